@@ -1,0 +1,41 @@
+/* The trajectory CSV: column selection and row formatting. */
+#ifndef FURUTA_CSV_H
+#define FURUTA_CSV_H
+
+#include <stdio.h>
+#include "furuta/model.h"
+
+typedef enum fu_column {
+    FU_COL_T, FU_COL_PHI, FU_COL_PHIDOT, FU_COL_THETA, FU_COL_THETADOT,
+    FU_COL_TAU_U, FU_COL_TAU_F, FU_COL_MODE, FU_COL_ENERGY, FU_COL_P_PHI,
+    FU_COL_COUNT
+} fu_column;
+
+#define FU_CSV_DEFAULT_COLUMNS "t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy"
+
+/* One sample of the trajectory, as the driver produces it. */
+typedef struct fu_sample {
+    double t;
+    double y[4];        /* phi, phidot, theta, thetadot */
+    double tau_u;       /* driving torque */
+    double tau_f;       /* friction torque acting on the arm */
+    int mode;           /* 1, -1, 0: see fu_friction_mode_code */
+} fu_sample;
+
+/* Parses a comma-separated list of column names (spaces around names
+ * allowed) into cols[0..*ncols-1] (at most FU_COL_COUNT, no repeats).
+ * Returns 0, or -1 with a static reason in *why. */
+int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
+                         int *ncols, const char **why);
+
+const char *fu_csv_column_name(fu_column c);
+
+/* Writes "t,phi,...\n". Returns 0, or -1 when the stream reports an error. */
+int fu_csv_write_header(FILE *out, const fu_column *cols, int ncols);
+
+/* Writes one row with `precision` significant digits (1..17; 17 round-trips
+ * every double). energy and p_phi are computed from p. Returns 0 or -1. */
+int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
+                     int precision, const fu_params *p, const fu_sample *s);
+
+#endif

@@ -1,0 +1,64 @@
+/* The Furuta pendulum's equations of motion (Gäfvert 1998; ../shared/MODEL.md).
+ *
+ * Pure mathematics on the lumped parameters alpha..delta of eq. (17): no
+ * solver, no friction modes, no I/O. theta is measured from the upward
+ * vertical (theta = 0 upright, theta = pi hanging). */
+#ifndef FURUTA_MODEL_H
+#define FURUTA_MODEL_H
+
+typedef struct fu_params {
+    double alpha, beta, gamma, delta;   /* eq. (17) */
+} fu_params;
+
+typedef struct fu_physical {
+    double m_p, l_p, m_a, l_a, M, J;    /* Table 1 names, SI units */
+    double g;                           /* gravitational acceleration */
+} fu_physical;
+
+/* Lumped parameters from physical ones, eq. (17). No validation. */
+void fu_model_lump(const fu_physical *ph, fu_params *p);
+
+/* NULL when ph is a physical parameter set (masses and J >= 0, lengths and g
+ * > 0), else a static string saying why not. */
+const char *fu_model_check_physical(const fu_physical *ph);
+
+/* NULL when p describes a pendulum (alpha, beta, delta > 0 and
+ * alpha*beta - gamma^2 > 0, so that D(theta) is positive definite for every
+ * theta), else a static string saying why not. */
+const char *fu_model_check(const fu_params *p);
+
+/* Accelerations of eq. (24): (phiddot, thetaddot) = D^-1 (tau - C qdot - G)
+ * for generalised torques tau_phi (arm joint) and tau_theta (pendulum joint).
+ * phi does not appear (it is cyclic). */
+void fu_model_accel(const fu_params *p, double phidot, double theta,
+                    double thetadot, double tau_phi, double tau_theta,
+                    double *phiddot, double *thetaddot);
+
+/* Total energy E (MODEL.md, "Invariants"); E = delta at rest upright. */
+double fu_model_energy(const fu_params *p, double phidot, double theta,
+                       double thetadot);
+
+/* Arm angular momentum p_phi = (alpha + beta s^2) phidot + gamma c thetadot. */
+double fu_model_p_phi(const fu_params *p, double phidot, double theta,
+                      double thetadot);
+
+/* Pendulum acceleration while the arm is held still (phidot = phiddot = 0):
+ * (delta sin(theta) + tau_theta) / beta. */
+double fu_model_stuck_thetaddot(const fu_params *p, double theta,
+                                double tau_theta);
+
+/* The torque tau_phi on the arm joint that makes phiddot = 0 at this state
+ * (eq. (24) is affine in tau_phi; this solves its first row for it). With
+ * phidot = 0 it is tau_u - fu_model_stick_torque; at phidot = +-phidot_eps
+ * it gives the friction of karnopp's sliding motion along the band edge. */
+double fu_model_hold_torque(const fu_params *p, double phidot, double theta,
+                            double thetadot, double tau_theta);
+
+/* Constraint torque that holds the arm still (MODEL.md, "Exact stick-slip"):
+ * tau_stick = tau_u - gamma cos(theta) thetaddot + gamma sin(theta) thetadot^2
+ * with thetaddot from fu_model_stuck_thetaddot. While slipping with friction
+ * torque F at phidot = 0, phiddot has the sign of tau_stick - F. */
+double fu_model_stick_torque(const fu_params *p, double theta, double thetadot,
+                             double tau_u, double tau_theta);
+
+#endif

@@ -1,0 +1,66 @@
+/* Scenario files: the INI document that describes one simulation run.
+ *
+ * Sections [model] [friction] [initial] [input] [solver] [output]; see the
+ * README for every key with its unit, default and range. Loading validates
+ * everything (unknown or duplicate keys, strict numbers, ranges, cross-key
+ * rules) and reports the first problem as "FILE:LINE: message". */
+#ifndef FURUTA_SCENARIO_H
+#define FURUTA_SCENARIO_H
+
+#include <stdio.h>
+#include "furuta/csv.h"
+#include "furuta/error.h"
+#include "furuta/friction.h"
+#include "furuta/input.h"
+#include "furuta/model.h"
+
+typedef enum fu_method { FU_METHOD_ADAMS, FU_METHOD_BDF } fu_method;
+
+typedef struct fu_scenario {
+    /* [model] */
+    int physical;             /* 1: given as m_p l_p m_a l_a M J (g) */
+    fu_physical ph;           /* valid when physical */
+    fu_params p;              /* always valid (derived when physical) */
+    double b_theta;           /* pendulum joint damping [N m s/rad] */
+    /* [friction] */
+    fu_friction fr;
+    /* [initial] phi, phidot, theta, thetadot */
+    double y0[4];
+    /* [input] */
+    fu_input in;
+    /* [solver] */
+    double t_end;
+    fu_method method;
+    double rtol, atol;
+    double max_step;          /* 0: no bound */
+    long max_steps;           /* solver steps between two output rows */
+    long max_events;          /* mode switches in the whole run */
+    /* [output] */
+    double dt;
+    fu_column cols[FU_COL_COUNT];
+    int ncols;
+    int precision;
+    int events;               /* 1: add a row at each mode switch */
+} fu_scenario;
+
+/* Loads the scenario at `path` ("-" reads stdin; it is then named "<stdin>"
+ * in messages and relative table paths resolve against the working
+ * directory), applies the overrides `sets[0..nsets-1]`, each
+ * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE"), and
+ * validates. On success returns 0 and *sc owns its table (free with
+ * fu_scenario_free). On failure returns -1, fills err, and *sc holds
+ * nothing to free. */
+int fu_scenario_load(const char *path, const char *const *sets, int nsets,
+                     fu_scenario *sc, fu_error *err);
+
+/* Frees what sc owns. */
+void fu_scenario_free(fu_scenario *sc);
+
+/* Writes the fully resolved scenario as an INI document that
+ * fu_scenario_load accepts and that gives the identical run: every key,
+ * defaults filled, numbers with 17 significant digits, the table's path
+ * absolute. When the model is physical, the derived alpha..delta follow as
+ * comments. Returns 0, or -1 when the stream reports an error. */
+int fu_scenario_describe(FILE *out, const fu_scenario *sc);
+
+#endif

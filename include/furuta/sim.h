@@ -1,0 +1,43 @@
+/* The CVODE driver: integrates a scenario, switching friction modes at the
+ * events it locates, and hands every output row and event to a sink.
+ * The only module that includes SUNDIALS headers. */
+#ifndef FURUTA_SIM_H
+#define FURUTA_SIM_H
+
+#include "furuta/csv.h"
+#include "furuta/error.h"
+#include "furuta/friction.h"
+#include "furuta/scenario.h"
+
+typedef struct fu_sim_sink {
+    /* Called for each output row in time order (at k*dt; with [output]
+     * events also at each switching instant, with the state and mode after
+     * the switch). A non-zero return stops the run with FU_SIM_OUTPUT. */
+    int (*row)(void *ctx, const fu_sample *s);
+    /* Called at each mode switch (may be NULL). Non-zero return: as above. */
+    int (*event)(void *ctx, double t, int from_mode, int to_mode,
+                 fu_cause cause);
+    void *ctx;
+} fu_sim_sink;
+
+typedef struct fu_sim_stats {
+    long steps, rhs_evals, root_evals, err_test_fails, nonlin_fails;
+    long events;      /* mode switches */
+    long restarts;    /* solver (re)initialisations: events and input breaks */
+    long rows;        /* rows handed to the sink */
+    double t_reached; /* the last time the solution is known at */
+} fu_sim_stats;
+
+typedef enum fu_sim_status {
+    FU_SIM_OK = 0,
+    FU_SIM_SOLVER,    /* CVODE failed, or max_steps / max_events exceeded */
+    FU_SIM_OUTPUT     /* the sink reported a failure */
+} fu_sim_status;
+
+/* Runs the scenario from t = 0 to sc->t_end. On FU_SIM_SOLVER err says at
+ * which time, in which mode and why; rows already handed to the sink stay
+ * handed. stats (may be NULL) is filled in every case. */
+fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
+                         fu_sim_stats *stats, fu_error *err);
+
+#endif

@@ -1,0 +1,38 @@
+project('furuta-sim', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0',
+  default_options : ['c_std=c11', 'warning_level=3', 'werror=true',
+                     'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+m_dep = cc.find_library('m', required : true)
+
+# Debian's libsundials-dev 6.4 ships no pkg-config files (SOLVER.md): look
+# for the libraries and headers directly, and say what to install if absent.
+sundials_libs = []
+foreach name : ['sundials_cvode', 'sundials_nvecserial']
+  lib = cc.find_library(name, required : false)
+  if not lib.found()
+    error('SUNDIALS library lib' + name + ' not found. ' +
+          'Install it with: apt-get install libsundials-dev')
+  endif
+  sundials_libs += lib
+endforeach
+if not cc.has_header('cvode/cvode.h')
+  error('SUNDIALS header cvode/cvode.h not found. ' +
+        'Install it with: apt-get install libsundials-dev')
+endif
+# SUNDIALS 7 moved the context and error handling into sundials_core.
+core = cc.find_library('sundials_core', required : false)
+if core.found()
+  sundials_libs += core
+endif
+sundials_dep = declare_dependency(dependencies : sundials_libs)
+
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
+
+inc = include_directories('include')
+subdir('src')
+subdir('tools')
+subdir('tests')

@@ -1,0 +1,121 @@
+/* The trajectory CSV (see furuta/csv.h). */
+#include "furuta/csv.h"
+
+#include <string.h>
+
+static const char *const column_names[FU_COL_COUNT] = {
+    [FU_COL_T] = "t",
+    [FU_COL_PHI] = "phi",
+    [FU_COL_PHIDOT] = "phidot",
+    [FU_COL_THETA] = "theta",
+    [FU_COL_THETADOT] = "thetadot",
+    [FU_COL_TAU_U] = "tau_u",
+    [FU_COL_TAU_F] = "tau_f",
+    [FU_COL_MODE] = "mode",
+    [FU_COL_ENERGY] = "energy",
+    [FU_COL_P_PHI] = "p_phi",
+};
+
+const char *fu_csv_column_name(fu_column c)
+{
+    return column_names[c];
+}
+
+static int lookup_column(const char *name, size_t len, fu_column *out)
+{
+    for (int i = 0; i < FU_COL_COUNT; i++) {
+        if (strlen(column_names[i]) == len
+            && strncmp(column_names[i], name, len) == 0) {
+            *out = (fu_column)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
+                         int *ncols, const char **why)
+{
+    int n = 0, seen[FU_COL_COUNT] = {0};
+    const char *p = list;
+    for (;;) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        const char *name = p;
+        while (*p && *p != ',' && *p != ' ' && *p != '\t')
+            p++;
+        const size_t len = (size_t)(p - name);
+        while (*p == ' ' || *p == '\t')
+            p++;
+        fu_column c;
+        if (len == 0) {
+            *why = "empty column name";
+            return -1;
+        }
+        if (lookup_column(name, len, &c) != 0) {
+            *why = "unknown column (known: t, phi, phidot, theta, thetadot, "
+                   "tau_u, tau_f, mode, energy, p_phi)";
+            return -1;
+        }
+        if (seen[c]) {
+            *why = "column listed twice";
+            return -1;
+        }
+        seen[c] = 1;
+        cols[n++] = c;
+        if (*p == '\0')
+            break;
+        if (*p != ',') {
+            *why = "column names must be separated by commas";
+            return -1;
+        }
+        p++;
+    }
+    *ncols = n;
+    return 0;
+}
+
+int fu_csv_write_header(FILE *out, const fu_column *cols, int ncols)
+{
+    for (int i = 0; i < ncols; i++) {
+        if (fputs(column_names[cols[i]], out) == EOF
+            || fputc(i + 1 < ncols ? ',' : '\n', out) == EOF)
+            return -1;
+    }
+    return 0;
+}
+
+static double column_value(fu_column c, const fu_params *p, const fu_sample *s)
+{
+    switch (c) {
+    case FU_COL_T: return s->t;
+    case FU_COL_PHI: return s->y[0];
+    case FU_COL_PHIDOT: return s->y[1];
+    case FU_COL_THETA: return s->y[2];
+    case FU_COL_THETADOT: return s->y[3];
+    case FU_COL_TAU_U: return s->tau_u;
+    case FU_COL_TAU_F: return s->tau_f;
+    case FU_COL_MODE: return s->mode;
+    case FU_COL_ENERGY: return fu_model_energy(p, s->y[1], s->y[2], s->y[3]);
+    case FU_COL_P_PHI: return fu_model_p_phi(p, s->y[1], s->y[2], s->y[3]);
+    case FU_COL_COUNT: break;
+    }
+    return 0.0;
+}
+
+int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
+                     int precision, const fu_params *p, const fu_sample *s)
+{
+    for (int i = 0; i < ncols; i++) {
+        const char sep = i + 1 < ncols ? ',' : '\n';
+        int rc;
+        if (cols[i] == FU_COL_MODE)
+            rc = fprintf(out, "%d%c", s->mode, sep);
+        else
+            rc = fprintf(out, "%.*g%c", precision,
+                         column_value(cols[i], p, s), sep);
+        if (rc < 0)
+            return -1;
+    }
+    return 0;
+}

@@ -1,0 +1,473 @@
+/* Friction on the arm joint and its hybrid modes (see furuta/friction.h).
+ *
+ * coulomb and stiction share one mechanism: three modes (FORWARD, BACKWARD,
+ * STUCK) switched where phidot reaches 0 or the sticking torque reaches the
+ * breakaway level; coulomb breaks away at tau_c (the loader sets tau_s =
+ * tau_c). karnopp (eq. 43) switches at the band edges |phidot| = phidot_eps,
+ * where it may slide along the edge, and, inside the band, where |tau_u|
+ * crosses tau_s.
+ *
+ * Every switch on a velocity surface (phidot = 0, phidot = +-eps) is decided
+ * the same way: phiddot is affine in the friction torque F, positive exactly
+ * when F < F_hold, the friction that would hold phiddot = 0 (see
+ * hold_friction). Comparing F_hold with the friction on each side of the
+ * surface tells whether the arm crosses, stays (sticks, or slides), or
+ * turns back. */
+#include "furuta/friction.h"
+
+#include <math.h>
+#include <string.h>
+
+enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
+
+static int is_exact(const fu_friction *fr)
+{
+    return fr->model == FU_FRICTION_COULOMB || fr->model == FU_FRICTION_STICTION;
+}
+
+static double tau_theta_of(const fu_forces *f, const double y[4])
+{
+    return -f->b_theta * y[Y_THETADOT];
+}
+
+/* The friction torque that holds phiddot = 0 at y (at phidot = 0: the
+ * sticking torque tau_stick of MODEL.md). */
+static double hold_friction(const fu_forces *f, const double y[4])
+{
+    if (y[Y_PHIDOT] == 0.0)
+        return fu_model_stick_torque(f->p, y[Y_THETA], y[Y_THETADOT],
+                                     f->tau_u, tau_theta_of(f, y));
+    return f->tau_u - fu_model_hold_torque(f->p, y[Y_PHIDOT], y[Y_THETA],
+                                           y[Y_THETADOT], tau_theta_of(f, y));
+}
+
+/* Root functions are divided by these so that they are of order one. */
+static double torque_scale(const fu_forces *f)
+{
+    return f->fr->tau_s > 0 ? f->fr->tau_s : f->p->delta;
+}
+
+static double velocity_scale(const fu_forces *f)
+{
+    return sqrt(f->p->delta / f->p->beta);
+}
+
+/* karnopp: the friction inside the band, eq. (43) */
+static double band_friction(const fu_forces *f)
+{
+    return fmax(-f->fr->tau_s, fmin(f->tau_u, f->fr->tau_s));
+}
+
+/* karnopp: the friction just outside the band edge on side `side` (+-1) */
+static double outside_friction(const fu_forces *f, int side)
+{
+    return side * (f->fr->tau_c + f->fr->tau_v * f->fr->phidot_eps);
+}
+
+static fu_mode band_mode(const fu_forces *f)
+{
+    if (f->tau_u >= f->fr->tau_s)
+        return FU_MODE_BAND_PUSH_FWD;
+    if (f->tau_u <= -f->fr->tau_s)
+        return FU_MODE_BAND_PUSH_BWD;
+    return FU_MODE_BAND_HOLD;
+}
+
+/* At phidot == 0: stuck if the sticking torque is within the static limit,
+ * else slipping the way it pushes. `strict` decides the case |tau_stick| ==
+ * tau_s: at the start of a run it breaks away (a root function exactly zero
+ * at the initial time is inactive in CVODE, so sticking there would miss the
+ * breakaway); when slipping comes to rest it sticks, as MODEL.md says. */
+static fu_mode rest_mode(const fu_forces *f, const double y[4], int strict)
+{
+    const double ts = hold_friction(f, y);
+    const double lim = f->fr->tau_s;
+    if (strict ? fabs(ts) < lim : fabs(ts) <= lim)
+        return FU_MODE_STUCK;
+    return ts > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+}
+
+/* karnopp, on the band edge phidot = side*eps (y[1] already set there):
+ * into the band, out of it, or sliding along it. `from_inside` breaks the
+ * tie where both sides lead away from the edge (only at a tangency). */
+static fu_mode edge_mode(const fu_forces *f, const double y[4], int side,
+                         int from_inside)
+{
+    const double hold = hold_friction(f, y);
+    const double in = band_friction(f), out = outside_friction(f, side);
+    /* with side = +1, phiddot > 0 iff F < hold; mirror for side = -1 */
+    const int goes_out = side > 0 ? hold >= out : hold <= out;
+    const int goes_in = side > 0 ? hold <= in : hold >= in;
+    const fu_mode slip = side > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+    if (goes_out && goes_in)
+        return from_inside ? slip : band_mode(f);
+    if (goes_out)
+        return slip;
+    if (goes_in)
+        return band_mode(f);
+    return side > 0 ? FU_MODE_EDGE_FWD : FU_MODE_EDGE_BWD;
+}
+
+fu_mode fu_friction_initial_mode(const fu_forces *f, const double y[4])
+{
+    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    switch (f->fr->model) {
+    case FU_FRICTION_NONE:
+    case FU_FRICTION_VISCOUS:
+        return FU_MODE_SMOOTH;
+    case FU_FRICTION_COULOMB:
+    case FU_FRICTION_STICTION:
+        if (v > 0)
+            return FU_MODE_FORWARD;
+        if (v < 0)
+            return FU_MODE_BACKWARD;
+        return rest_mode(f, y, 1);
+    case FU_FRICTION_KARNOPP:
+        if (v == eps || v == -eps)
+            return edge_mode(f, y, v > 0 ? 1 : -1, 1);
+        if (v > eps)
+            return FU_MODE_FORWARD;
+        if (v < -eps)
+            return FU_MODE_BACKWARD;
+        return band_mode(f);
+    }
+    return FU_MODE_SMOOTH;
+}
+
+double fu_friction_torque(const fu_forces *f, fu_mode m, const double y[4])
+{
+    const fu_friction *fr = f->fr;
+    const double v = y[Y_PHIDOT];
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return fr->model == FU_FRICTION_VISCOUS ? fr->tau_v * v : 0.0;
+    case FU_MODE_FORWARD:   /* eq. (42) */
+        return fr->tau_c + fr->tau_v * v;
+    case FU_MODE_BACKWARD:
+        return -fr->tau_c + fr->tau_v * v;
+    case FU_MODE_STUCK:
+    case FU_MODE_EDGE_FWD:
+    case FU_MODE_EDGE_BWD:
+        return hold_friction(f, y);
+    case FU_MODE_BAND_HOLD:  /* eq. (43): cancels the applied torque */
+        return f->tau_u;
+    case FU_MODE_BAND_PUSH_FWD:
+        return fr->tau_s;
+    case FU_MODE_BAND_PUSH_BWD:
+        return -fr->tau_s;
+    }
+    return 0.0;
+}
+
+void fu_friction_rhs(const fu_forces *f, fu_mode m, const double y[4],
+                     double ydot[4])
+{
+    const double tau_theta = tau_theta_of(f, y);
+    ydot[Y_PHI] = y[Y_PHIDOT];
+    ydot[Y_THETA] = y[Y_THETADOT];
+    if (m == FU_MODE_STUCK) {
+        ydot[Y_PHIDOT] = 0.0;
+        ydot[Y_THETADOT] = fu_model_stuck_thetaddot(f->p, y[Y_THETA], tau_theta);
+        return;
+    }
+    const double tau_phi = f->tau_u - fu_friction_torque(f, m, y);   /* eq. (23) */
+    fu_model_accel(f->p, y[Y_PHIDOT], y[Y_THETA], y[Y_THETADOT], tau_phi,
+                   tau_theta, &ydot[Y_PHIDOT], &ydot[Y_THETADOT]);
+    if (m == FU_MODE_EDGE_FWD || m == FU_MODE_EDGE_BWD)
+        ydot[Y_PHIDOT] = 0.0;   /* held exactly; the formula gives round-off */
+}
+
+int fu_friction_nroots(const fu_friction *fr, fu_mode m)
+{
+    (void)fr;
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return 0;
+    case FU_MODE_FORWARD:
+    case FU_MODE_BACKWARD:
+        return 1;
+    case FU_MODE_STUCK:         /* |tau_stick| reaches tau_s */
+    case FU_MODE_EDGE_FWD:      /* the hold friction leaves (in, out) */
+    case FU_MODE_EDGE_BWD:
+        return 2;
+    case FU_MODE_BAND_HOLD:     /* both band edges, both torque limits */
+        return 4;
+    case FU_MODE_BAND_PUSH_FWD: /* both band edges, the limit it pushes at */
+    case FU_MODE_BAND_PUSH_BWD:
+        return 3;
+    }
+    return 0;
+}
+
+void fu_friction_roots(const fu_forces *f, fu_mode m, const double y[4],
+                       double *g)
+{
+    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    const double ts = torque_scale(f);
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return;
+    case FU_MODE_FORWARD:
+        g[0] = is_exact(f->fr) ? v / velocity_scale(f) : (v - eps) / eps;
+        return;
+    case FU_MODE_BACKWARD:
+        g[0] = is_exact(f->fr) ? v / velocity_scale(f) : (v + eps) / eps;
+        return;
+    case FU_MODE_STUCK: {
+        const double hold = hold_friction(f, y);
+        g[0] = (hold - f->fr->tau_s) / ts;
+        g[1] = (hold + f->fr->tau_s) / ts;
+        return;
+    }
+    case FU_MODE_EDGE_FWD:
+    case FU_MODE_EDGE_BWD: {
+        const double hold = hold_friction(f, y);
+        const int side = m == FU_MODE_EDGE_FWD ? 1 : -1;
+        g[0] = (hold - band_friction(f)) / ts;
+        g[1] = (hold - outside_friction(f, side)) / ts;
+        return;
+    }
+    case FU_MODE_BAND_HOLD:
+    case FU_MODE_BAND_PUSH_FWD:
+    case FU_MODE_BAND_PUSH_BWD:
+        g[0] = (v - eps) / eps;
+        g[1] = (v + eps) / eps;
+        if (m == FU_MODE_BAND_PUSH_BWD) {
+            g[2] = (f->tau_u + f->fr->tau_s) / ts;
+            return;
+        }
+        g[2] = (f->tau_u - f->fr->tau_s) / ts;
+        if (m == FU_MODE_BAND_HOLD)
+            g[3] = (f->tau_u + f->fr->tau_s) / ts;
+        return;
+    }
+}
+
+void fu_friction_root_dirs(const fu_friction *fr, fu_mode m, int *dir)
+{
+    (void)fr;
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return;
+    case FU_MODE_FORWARD:     /* phidot falls to 0 (or to the band) */
+        dir[0] = -1;
+        return;
+    case FU_MODE_BACKWARD:
+        dir[0] = +1;
+        return;
+    case FU_MODE_STUCK:       /* |tau_stick| rises to tau_s */
+        dir[0] = +1;
+        dir[1] = -1;
+        return;
+    case FU_MODE_EDGE_FWD:    /* hold falls to the band's friction, or */
+        dir[0] = -1;          /* rises to the friction outside */
+        dir[1] = +1;
+        return;
+    case FU_MODE_EDGE_BWD:
+        dir[0] = +1;
+        dir[1] = -1;
+        return;
+    case FU_MODE_BAND_HOLD:   /* leaves the band; |tau_u| rises to tau_s */
+        dir[0] = +1;
+        dir[1] = -1;
+        dir[2] = +1;
+        dir[3] = -1;
+        return;
+    case FU_MODE_BAND_PUSH_FWD:   /* tau_u falls back below tau_s */
+        dir[0] = +1;
+        dir[1] = -1;
+        dir[2] = -1;
+        return;
+    case FU_MODE_BAND_PUSH_BWD:   /* tau_u rises back above -tau_s */
+        dir[0] = +1;
+        dir[1] = -1;
+        dir[2] = +1;
+        return;
+    }
+}
+
+/* Slipping, phidot reached 0: stick, reverse, or (a graze) slip on. */
+static fu_mode slip_ends(const fu_forces *f, fu_mode m, double y[4],
+                         fu_cause *cause)
+{
+    y[Y_PHIDOT] = 0.0;
+    const fu_mode next = rest_mode(f, y, 0);
+    if (next == FU_MODE_STUCK)
+        *cause = FU_CAUSE_STICK;
+    else if (next != m)
+        *cause = FU_CAUSE_REVERSAL;
+    return next;
+}
+
+static int is_band(fu_mode m)
+{
+    return m == FU_MODE_BAND_HOLD || m == FU_MODE_BAND_PUSH_FWD
+           || m == FU_MODE_BAND_PUSH_BWD;
+}
+
+static int is_edge(fu_mode m)
+{
+    return m == FU_MODE_EDGE_FWD || m == FU_MODE_EDGE_BWD;
+}
+
+static int is_slip(fu_mode m)
+{
+    return m == FU_MODE_FORWARD || m == FU_MODE_BACKWARD;
+}
+
+/* The cause of a karnopp switch from mode a to mode b at a band edge. */
+static fu_cause edge_cause(fu_mode a, fu_mode b)
+{
+    if (a == b)
+        return FU_CAUSE_NONE;
+    if (is_edge(b))
+        return FU_CAUSE_SLIDE;
+    if (is_slip(b))
+        return is_edge(a) ? FU_CAUSE_SLIDE_END
+               : is_band(a) ? FU_CAUSE_BAND_EXIT : FU_CAUSE_NONE;
+    return FU_CAUSE_BAND_ENTER;
+}
+
+/* karnopp: the arm reached the band edge on `side`, from inside or not. */
+static fu_mode reach_edge(const fu_forces *f, fu_mode m, double y[4],
+                          int side, int from_inside, fu_cause *cause)
+{
+    y[Y_PHIDOT] = side * f->fr->phidot_eps;
+    const fu_mode next = edge_mode(f, y, side, from_inside);
+    *cause = edge_cause(m, next);
+    return next;
+}
+
+fu_mode fu_friction_switch(const fu_forces *f, fu_mode m, int which,
+                           double y[4], fu_cause *cause)
+{
+    *cause = FU_CAUSE_NONE;
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return m;
+    case FU_MODE_FORWARD:
+    case FU_MODE_BACKWARD:
+        if (is_exact(f->fr))
+            return slip_ends(f, m, y, cause);
+        return reach_edge(f, m, y, m == FU_MODE_FORWARD ? 1 : -1, 0, cause);
+    case FU_MODE_STUCK:
+        *cause = FU_CAUSE_BREAKAWAY;
+        return which == 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+    case FU_MODE_EDGE_FWD:
+    case FU_MODE_EDGE_BWD: {
+        const fu_mode next = which == 0 ? band_mode(f)
+                             : m == FU_MODE_EDGE_FWD ? FU_MODE_FORWARD
+                                                     : FU_MODE_BACKWARD;
+        *cause = edge_cause(m, next);
+        return next;
+    }
+    case FU_MODE_BAND_HOLD:
+    case FU_MODE_BAND_PUSH_FWD:
+    case FU_MODE_BAND_PUSH_BWD:
+        if (which == 0 || which == 1)
+            return reach_edge(f, m, y, which == 0 ? 1 : -1, 1, cause);
+        if (m != FU_MODE_BAND_HOLD) {
+            *cause = FU_CAUSE_BAND_HOLD;
+            return FU_MODE_BAND_HOLD;
+        }
+        *cause = FU_CAUSE_BAND_PUSH;
+        return which == 2 ? FU_MODE_BAND_PUSH_FWD : FU_MODE_BAND_PUSH_BWD;
+    }
+    return m;
+}
+
+fu_mode fu_friction_restart(const fu_forces *f, fu_mode m, const double y[4],
+                            fu_cause *cause)
+{
+    const fu_mode next = fu_friction_initial_mode(f, y);
+    *cause = FU_CAUSE_NONE;
+    if (next == m)
+        return m;
+    if (next == FU_MODE_STUCK)
+        *cause = FU_CAUSE_STICK;
+    else if (m == FU_MODE_STUCK)
+        *cause = FU_CAUSE_BREAKAWAY;
+    else if (is_band(m) && is_band(next))
+        *cause = next == FU_MODE_BAND_HOLD ? FU_CAUSE_BAND_HOLD
+                                           : FU_CAUSE_BAND_PUSH;
+    else if (f->fr->model == FU_FRICTION_KARNOPP)
+        *cause = edge_cause(m, next);
+    else
+        *cause = FU_CAUSE_REVERSAL;
+    return next;
+}
+
+int fu_friction_mode_code(fu_mode m, double phidot)
+{
+    switch (m) {
+    case FU_MODE_SMOOTH:
+        return (phidot > 0) - (phidot < 0);
+    case FU_MODE_FORWARD:
+    case FU_MODE_EDGE_FWD:
+        return 1;
+    case FU_MODE_BACKWARD:
+    case FU_MODE_EDGE_BWD:
+        return -1;
+    default:
+        return 0;
+    }
+}
+
+static const char *const model_names[] = {
+    [FU_FRICTION_NONE] = "none",
+    [FU_FRICTION_VISCOUS] = "viscous",
+    [FU_FRICTION_COULOMB] = "coulomb",
+    [FU_FRICTION_STICTION] = "stiction",
+    [FU_FRICTION_KARNOPP] = "karnopp",
+};
+
+const char *fu_friction_model_name(fu_friction_model model)
+{
+    return model_names[model];
+}
+
+int fu_friction_model_parse(const char *name, fu_friction_model *out)
+{
+    for (size_t i = 0; i < sizeof model_names / sizeof model_names[0]; i++) {
+        if (strcmp(name, model_names[i]) == 0) {
+            *out = (fu_friction_model)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+static const char *const cause_names[] = {
+    [FU_CAUSE_NONE] = "none",
+    [FU_CAUSE_STICK] = "stick",
+    [FU_CAUSE_BREAKAWAY] = "breakaway",
+    [FU_CAUSE_REVERSAL] = "reversal",
+    [FU_CAUSE_BAND_ENTER] = "band_enter",
+    [FU_CAUSE_BAND_EXIT] = "band_exit",
+    [FU_CAUSE_BAND_PUSH] = "band_push",
+    [FU_CAUSE_BAND_HOLD] = "band_hold",
+    [FU_CAUSE_SLIDE] = "slide",
+    [FU_CAUSE_SLIDE_END] = "slide_end",
+};
+
+const char *fu_friction_cause_name(fu_cause c)
+{
+    return cause_names[c];
+}
+
+static const char *const mode_names[] = {
+    [FU_MODE_SMOOTH] = "smooth",
+    [FU_MODE_FORWARD] = "forward",
+    [FU_MODE_BACKWARD] = "backward",
+    [FU_MODE_STUCK] = "stuck",
+    [FU_MODE_BAND_HOLD] = "band_hold",
+    [FU_MODE_BAND_PUSH_FWD] = "band_push_forward",
+    [FU_MODE_BAND_PUSH_BWD] = "band_push_backward",
+    [FU_MODE_EDGE_FWD] = "edge_forward",
+    [FU_MODE_EDGE_BWD] = "edge_backward",
+};
+
+const char *fu_friction_mode_name(fu_mode m)
+{
+    return mode_names[m];
+}

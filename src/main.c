@@ -1,0 +1,290 @@
+/* furuta-sim: the command line. Parses the arguments, loads the scenario,
+ * runs the simulation with CSV sinks and maps the outcome to an exit status.
+ * Everything else lives in the library. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <sundials/sundials_config.h>
+
+#include "furuta/csv.h"
+#include "furuta/error.h"
+#include "furuta/scenario.h"
+#include "furuta/sim.h"
+
+#ifndef FU_VERSION
+#define FU_VERSION "unknown"
+#endif
+
+enum exit_status {
+    EXIT_OK = 0,
+    EXIT_INTERNAL = 1,   /* out of memory, cannot create a temporary file */
+    EXIT_USAGE = 2,      /* bad command line or scenario */
+    EXIT_SOLVER = 3,     /* the integration failed */
+    EXIT_OUTPUT = 4      /* writing the results failed */
+};
+
+static const char *const usage_text =
+    "Usage: furuta-sim [OPTIONS] SCENARIO        simulate, CSV to stdout\n"
+    "       furuta-sim describe [--set ...] SCENARIO\n"
+    "                                            print the resolved scenario\n"
+    "\n"
+    "SCENARIO is an INI file; - reads it from standard input.\n"
+    "\n"
+    "Options:\n"
+    "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
+    "  -o FILE                  write the trajectory to FILE (replaced only\n"
+    "                           when the run succeeds)\n"
+    "  --events FILE            write every mode switch to FILE as CSV\n"
+    "                           t,from_mode,to_mode,cause\n"
+    "  --stats                  print solver statistics on stderr\n"
+    "  -h, --help               print this help and exit\n"
+    "  --version                print the version and exit\n"
+    "\n"
+    "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
+    "scenario, 3 solver failure, 4 output failure.\n";
+
+typedef struct options {
+    int describe;
+    const char *scenario;
+    const char **sets;
+    int nsets;
+    const char *out_path;
+    const char *events_path;
+    int stats;
+} options;
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fputs("furuta-sim: ", stderr);
+    fprintf(stderr, fmt, arg);
+    fputs("\nTry 'furuta-sim --help'.\n", stderr);
+    return EXIT_USAGE;
+}
+
+/* Returns -1 to go on, else the exit status to end with. */
+static int parse_args(int argc, char **argv, options *o)
+{
+    int i = 1;
+    if (argc > 1 && strcmp(argv[1], "describe") == 0) {
+        o->describe = 1;
+        i = 2;
+    }
+    o->sets = calloc((size_t)argc, sizeof *o->sets);
+    if (o->sets == NULL)
+        return EXIT_INTERNAL;
+    for (; i < argc; i++) {
+        const char *a = argv[i];
+        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
+        } else if (strcmp(a, "--version") == 0) {
+            printf("furuta-sim %s (SUNDIALS %s)\n", FU_VERSION,
+                   SUNDIALS_VERSION);
+            return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
+        } else if (strcmp(a, "--stats") == 0 && !o->describe) {
+            o->stats = 1;
+        } else if (strcmp(a, "--set") == 0 || strcmp(a, "-o") == 0
+                   || strcmp(a, "--events") == 0) {
+            if (next == NULL)
+                return usage_error("option '%s' needs an argument", a);
+            if (a[2] == 's')
+                o->sets[o->nsets++] = next;
+            else if (o->describe)
+                return usage_error("option '%s' does not go with describe", a);
+            else if (a[1] == 'o')
+                o->out_path = next;
+            else
+                o->events_path = next;
+            i++;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            return usage_error("unknown option '%s'", a);
+        } else if (o->scenario != NULL) {
+            return usage_error("more than one scenario given ('%s')", a);
+        } else {
+            o->scenario = a;
+        }
+    }
+    if (o->scenario == NULL)
+        return usage_error("%sno scenario given", "");
+    return -1;
+}
+
+/* An output file written under a temporary name and renamed into place only
+ * when everything succeeded, so that a failed run never leaves a truncated
+ * file that looks complete. */
+typedef struct atomic_file {
+    const char *path;
+    char *tmp;
+    FILE *fp;
+} atomic_file;
+
+static int atomic_open(atomic_file *af, const char *path)
+{
+    af->path = path;
+    af->fp = NULL;
+    af->tmp = malloc(strlen(path) + sizeof ".tmp.XXXXXX");
+    if (af->tmp == NULL)
+        return -1;
+    strcpy(af->tmp, path);
+    strcat(af->tmp, ".tmp.XXXXXX");
+    const int fd = mkstemp(af->tmp);
+    if (fd < 0 || (af->fp = fdopen(fd, "w")) == NULL) {
+        fprintf(stderr, "furuta-sim: %s: cannot create: %s\n", path,
+                strerror(errno));
+        if (fd >= 0) {
+            close(fd);
+            unlink(af->tmp);
+        }
+        free(af->tmp);
+        af->tmp = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+/* Closes; on success renames into place, else removes. Returns 0 when the
+ * file is in place. */
+static int atomic_close(atomic_file *af, int success)
+{
+    if (af->tmp == NULL)
+        return 0;
+    int rc = 0;
+    if (fclose(af->fp) != 0) {
+        if (success)
+            fprintf(stderr, "furuta-sim: %s: writing failed: %s\n", af->path,
+                    strerror(errno));
+        rc = -1;
+    }
+    if (rc == 0 && success && rename(af->tmp, af->path) != 0) {
+        fprintf(stderr, "furuta-sim: %s: cannot rename into place: %s\n",
+                af->path, strerror(errno));
+        rc = -1;
+    }
+    if (rc != 0 || !success)
+        unlink(af->tmp);
+    free(af->tmp);
+    af->tmp = NULL;
+    return rc;
+}
+
+typedef struct sinks {
+    const fu_scenario *sc;
+    FILE *out;
+    FILE *events;   /* NULL: no events file */
+} sinks;
+
+static int write_row(void *ctx, const fu_sample *s)
+{
+    const sinks *k = ctx;
+    return fu_csv_write_row(k->out, k->sc->cols, k->sc->ncols,
+                            k->sc->precision, &k->sc->p, s);
+}
+
+static int write_event(void *ctx, double t, int from, int to, fu_cause cause)
+{
+    const sinks *k = ctx;
+    if (k->events == NULL)
+        return 0;
+    return fprintf(k->events, "%.17g,%d,%d,%s\n", t, from, to,
+                   fu_friction_cause_name(cause)) < 0 ? -1 : 0;
+}
+
+static void print_stats(const fu_sim_stats *st)
+{
+    fprintf(stderr,
+            "steps = %ld\nrhs_evals = %ld\nroot_evals = %ld\n"
+            "err_test_fails = %ld\nnonlin_conv_fails = %ld\nevents = %ld\n"
+            "restarts = %ld\nrows = %ld\nt_reached = %.17g\n",
+            st->steps, st->rhs_evals, st->root_evals, st->err_test_fails,
+            st->nonlin_fails, st->events, st->restarts, st->rows,
+            st->t_reached);
+}
+
+static int run(const options *o, const fu_scenario *sc)
+{
+    atomic_file out_file = {0}, events_file = {0};
+    sinks k = { sc, stdout, NULL };
+    int status = EXIT_INTERNAL;
+
+    if (o->out_path) {
+        if (atomic_open(&out_file, o->out_path) != 0)
+            goto cleanup;
+        k.out = out_file.fp;
+    }
+    if (o->events_path) {
+        if (atomic_open(&events_file, o->events_path) != 0)
+            goto cleanup;
+        k.events = events_file.fp;
+        if (fputs("t,from_mode,to_mode,cause\n", k.events) == EOF) {
+            status = EXIT_OUTPUT;
+            goto cleanup;
+        }
+    }
+    if (fu_csv_write_header(k.out, sc->cols, sc->ncols) != 0) {
+        status = EXIT_OUTPUT;
+        fputs("furuta-sim: writing output failed\n", stderr);
+        goto cleanup;
+    }
+
+    fu_sim_sink sink = { write_row, write_event, &k };
+    fu_sim_stats stats;
+    fu_error err;
+    fu_error_clear(&err);
+    const fu_sim_status rc = fu_sim_run(sc, &sink, &stats, &err);
+    if (o->stats)
+        print_stats(&stats);
+    if (rc != FU_SIM_OK) {
+        fprintf(stderr, "furuta-sim: %s\n", err.msg);
+        status = rc == FU_SIM_OUTPUT ? EXIT_OUTPUT : EXIT_SOLVER;
+        goto cleanup;
+    }
+    status = EXIT_OK;
+
+cleanup:
+    if (atomic_close(&events_file, status == EXIT_OK) != 0 && status == EXIT_OK)
+        status = EXIT_OUTPUT;
+    if (atomic_close(&out_file, status == EXIT_OK) != 0 && status == EXIT_OK)
+        status = EXIT_OUTPUT;
+    return status;
+}
+
+int main(int argc, char **argv)
+{
+    options o = {0};
+    int status = parse_args(argc, argv, &o);
+    if (status >= 0) {
+        free(o.sets);
+        return status;
+    }
+
+    static char outbuf[1 << 16];
+    setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
+
+    fu_scenario sc;
+    fu_error err;
+    fu_error_clear(&err);
+    if (fu_scenario_load(o.scenario, o.sets, o.nsets, &sc, &err) != 0) {
+        fprintf(stderr, "%s\n", err.msg);
+        free(o.sets);
+        return EXIT_USAGE;
+    }
+    if (o.describe)
+        status = fu_scenario_describe(stdout, &sc) == 0 ? EXIT_OK : EXIT_OUTPUT;
+    else
+        status = run(&o, &sc);
+    fu_scenario_free(&sc);
+    free(o.sets);
+
+    /* data still buffered for stdout must reach it, or the user hears */
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        if (status == EXIT_OK || status == EXIT_SOLVER) {
+            fputs("furuta-sim: writing output failed\n", stderr);
+            status = EXIT_OUTPUT;
+        }
+    }
+    return status;
+}

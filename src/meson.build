@@ -1,0 +1,24 @@
+lib_sources = files(
+  'csv.c',
+  'error.c',
+  'friction.c',
+  'ini.c',
+  'input.c',
+  'model.c',
+  'scenario.c',
+  'sim.c',
+  'table.c',
+)
+
+furuta_lib = static_library('furuta', lib_sources,
+  include_directories : inc,
+  dependencies : [sundials_dep, m_dep])
+
+furuta_dep = declare_dependency(link_with : furuta_lib,
+  include_directories : inc,
+  dependencies : [sundials_dep, m_dep])
+
+furuta_exe = executable('furuta-sim', 'main.c',
+  c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
+  dependencies : furuta_dep,
+  install : true)

@@ -1,0 +1,111 @@
+/* The Furuta pendulum's equations of motion (see furuta/model.h). */
+#include "furuta/model.h"
+
+#include <math.h>
+#include <stddef.h>
+
+void fu_model_lump(const fu_physical *ph, fu_params *p)
+{
+    /* eq. (17) */
+    p->alpha = ph->J + (ph->M + ph->m_a / 3.0 + ph->m_p) * ph->l_a * ph->l_a;
+    p->beta = (ph->M + ph->m_p / 3.0) * ph->l_p * ph->l_p;
+    p->gamma = (ph->M + ph->m_p / 2.0) * ph->l_a * ph->l_p;
+    p->delta = (ph->M + ph->m_p / 2.0) * ph->g * ph->l_p;
+}
+
+const char *fu_model_check_physical(const fu_physical *ph)
+{
+    if (!(ph->m_p >= 0 && ph->m_a >= 0 && ph->M >= 0))
+        return "masses must be >= 0";
+    if (!(ph->J >= 0))
+        return "the pillar inertia J must be >= 0";
+    if (!(ph->l_p > 0 && ph->l_a > 0))
+        return "lengths must be > 0";
+    if (!(ph->g > 0))
+        return "g must be > 0";
+    if (!(ph->M + ph->m_p > 0))
+        return "the pendulum has no mass (M + m_p = 0): it is not a pendulum";
+    return NULL;
+}
+
+const char *fu_model_check(const fu_params *p)
+{
+    if (!(p->alpha > 0))
+        return "alpha must be > 0";
+    if (!(p->beta > 0))
+        return "beta must be > 0";
+    if (!(p->delta > 0))
+        return "delta must be > 0";
+    if (!(p->alpha * p->beta - p->gamma * p->gamma > 0))
+        return "alpha*beta - gamma^2 must be > 0, else the mass matrix D is "
+               "singular at theta = 0 (det D = alpha*beta - gamma^2 there)";
+    return NULL;
+}
+
+void fu_model_accel(const fu_params *p, double phidot, double theta,
+                    double thetadot, double tau_phi, double tau_theta,
+                    double *phiddot, double *thetaddot)
+{
+    /* eq. (24), the integration form of (19) */
+    const double a = p->alpha, b = p->beta, g = p->gamma, d = p->delta;
+    const double s = sin(theta), c = cos(theta), s2 = s * s;
+    const double den = a * b - g * g + (b * b + g * g) * s2;
+    const double inertia = a + b * s2;
+    *phiddot = (b * g * (s2 - 1.0) * s * phidot * phidot
+                - 2.0 * b * b * c * s * phidot * thetadot
+                + b * g * s * thetadot * thetadot
+                - g * d * c * s
+                + b * tau_phi - g * c * tau_theta) / den;
+    *thetaddot = (b * inertia * c * s * phidot * phidot
+                  + 2.0 * b * g * (1.0 - s2) * s * phidot * thetadot
+                  - g * g * c * s * thetadot * thetadot
+                  + d * inertia * s
+                  - g * c * tau_phi + inertia * tau_theta) / den;
+}
+
+double fu_model_energy(const fu_params *p, double phidot, double theta,
+                       double thetadot)
+{
+    const double s = sin(theta), c = cos(theta);
+    return 0.5 * ((p->alpha + p->beta * s * s) * phidot * phidot
+                  + 2.0 * p->gamma * c * phidot * thetadot
+                  + p->beta * thetadot * thetadot)
+           + p->delta * c;
+}
+
+double fu_model_p_phi(const fu_params *p, double phidot, double theta,
+                      double thetadot)
+{
+    const double s = sin(theta), c = cos(theta);
+    return (p->alpha + p->beta * s * s) * phidot + p->gamma * c * thetadot;
+}
+
+double fu_model_hold_torque(const fu_params *p, double phidot, double theta,
+                            double thetadot, double tau_theta)
+{
+    /* numerator of phiddot in eq. (24) without the beta*tau_phi term */
+    const double b = p->beta, g = p->gamma;
+    const double s = sin(theta), c = cos(theta);
+    const double rest = b * g * (s * s - 1.0) * s * phidot * phidot
+                        - 2.0 * b * b * c * s * phidot * thetadot
+                        + b * g * s * thetadot * thetadot
+                        - g * p->delta * c * s
+                        - g * c * tau_theta;
+    return -rest / b;
+}
+
+double fu_model_stuck_thetaddot(const fu_params *p, double theta,
+                                double tau_theta)
+{
+    /* second row of (18) with phidot = phiddot = 0 */
+    return (p->delta * sin(theta) + tau_theta) / p->beta;
+}
+
+double fu_model_stick_torque(const fu_params *p, double theta, double thetadot,
+                             double tau_u, double tau_theta)
+{
+    /* first row of (18) with phidot = phiddot = 0 (MODEL.md) */
+    const double thetaddot = fu_model_stuck_thetaddot(p, theta, tau_theta);
+    return tau_u - p->gamma * cos(theta) * thetaddot
+           + p->gamma * sin(theta) * thetadot * thetadot;
+}

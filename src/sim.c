@@ -1,0 +1,434 @@
+/* The CVODE driver (see furuta/sim.h).
+ *
+ * The run is a sequence of smooth segments. A segment ends where a root
+ * function of the current friction mode crosses zero (CVODE locates the
+ * crossing; the mode switches there) or where a piece of the input ends (a
+ * stop time, so that f is never evaluated across a discontinuity of tau_u).
+ * At each switch or discontinuity the solver is re-initialised, because its
+ * history describes the old right-hand side.
+ *
+ * The solver runs in CV_ONE_STEP mode; output rows at k*dt inside each
+ * internal step come from its interpolant (CVodeGetDky), so producing a row
+ * costs no extra solver call. */
+#include "furuta/sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_version.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define FU_SUN_COMM_NULL SUN_COMM_NULL
+#else
+#define FU_SUN_COMM_NULL NULL
+#endif
+
+/* Output schedule: rows at k*dt for k = 0..n_grid (the last one may sit a
+ * rounding error past t_end), plus a row at t_end when t_end is not on the
+ * grid. */
+typedef struct schedule {
+    double dt;
+    long n_grid;
+    int extra_end;
+    double t_end;     /* the last row's time, where the integration stops */
+    long next;        /* index of the next row to write */
+} schedule;
+
+typedef struct driver {
+    const fu_scenario *sc;
+    const fu_sim_sink *sink;
+    fu_sim_stats *stats;
+    fu_error *err;
+
+    fu_mode mode;
+    long piece;           /* current piece of the input */
+    double piece_end;     /* where it ends */
+    int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
+    schedule out;
+    long steps_since_row;
+    fu_sim_status failure;   /* what a non-zero return means */
+
+    SUNContext ctx;
+    void *cvode;
+    N_Vector y, dky;
+    SUNNonlinearSolver nls;
+    SUNMatrix jac;
+    SUNLinearSolver ls;
+    char cvode_msg[512];  /* last error message CVODE reported */
+} driver;
+
+static fu_forces forces_at(const driver *d, double t)
+{
+    const fu_scenario *sc = d->sc;
+    fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
+                    fu_input_eval(&sc->in, d->piece, t) };
+    return f;
+}
+
+static int has_nan(const double *v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (isnan(v[i]))
+            return 1;
+    return 0;
+}
+
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    const driver *d = user;
+    const fu_forces f = forces_at(d, t);
+    double *yd = N_VGetArrayPointer(ydot);
+    fu_friction_rhs(&f, d->mode, N_VGetArrayPointer(y), yd);
+    /* recoverable: CVODE retries with a smaller step, and fails cleanly
+     * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
+    return has_nan(yd, 4) ? 1 : 0;
+}
+
+static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
+{
+    const driver *d = user;
+    const fu_forces f = forces_at(d, t);
+    fu_friction_roots(&f, d->mode, N_VGetArrayPointer(y), g);
+    /* a NaN can make CVODE's root search loop forever (SOLVER.md) */
+    return has_nan(g, fu_friction_nroots(&d->sc->fr, d->mode)) ? -1 : 0;
+}
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+static void on_cvode_error(int line, const char *func, const char *file,
+                           const char *msg, SUNErrCode code, void *user,
+                           SUNContext ctx)
+{
+    (void)line; (void)file; (void)code; (void)ctx;
+    driver *d = user;
+    snprintf(d->cvode_msg, sizeof d->cvode_msg, "%s: %s", func, msg);
+}
+#else
+static void on_cvode_error(int code, const char *module, const char *func,
+                           char *msg, void *user)
+{
+    (void)module;
+    driver *d = user;
+    if (code < 0)   /* warnings (CV_WARNING) are not failures */
+        snprintf(d->cvode_msg, sizeof d->cvode_msg, "%s: %s", func, msg);
+}
+#endif
+
+/* Records a failed SUNDIALS call "what" with flag and CVODE's message. */
+static int cvode_failed(driver *d, const char *what, int flag, double t)
+{
+    char *name = CVodeGetReturnFlagName(flag);
+    fu_error_set(d->err, "t = %.17g, mode %s: %s failed with %s%s%s", t,
+                 fu_friction_mode_name(d->mode), what, name ? name : "?",
+                 d->cvode_msg[0] ? ": " : "", d->cvode_msg);
+    free(name);
+    return -1;
+}
+
+#define CHECK_FLAG(d, call, what, t) do { \
+        int check_flag_ = (call); \
+        if (check_flag_ < 0) \
+            return cvode_failed((d), (what), check_flag_, (t)); \
+    } while (0)
+
+static void schedule_init(schedule *s, double dt, double t_end)
+{
+    /* tolerate a grid point a rounding error short of t_end (0.3 / 0.1) */
+    s->dt = dt;
+    s->n_grid = (long)floor(t_end / dt * (1.0 + 1e-12));
+    const double last = (double)s->n_grid * dt;
+    s->extra_end = last < t_end * (1.0 - 1e-12);
+    s->t_end = s->extra_end ? t_end : fmax(last, t_end);
+    s->next = 0;
+}
+
+static int schedule_done(const schedule *s)
+{
+    return s->next > s->n_grid + s->extra_end;
+}
+
+static double schedule_time(const schedule *s)
+{
+    return s->next > s->n_grid ? s->t_end : (double)s->next * s->dt;
+}
+
+static void sample_at(const driver *d, double t, const double y[4],
+                      fu_sample *s)
+{
+    const fu_forces f = forces_at(d, t);
+    s->t = t;
+    memcpy(s->y, y, sizeof s->y);
+    s->tau_u = f.tau_u;
+    s->tau_f = fu_friction_torque(&f, d->mode, y);
+    s->mode = fu_friction_mode_code(d->mode, y[1]);
+}
+
+static int emit(driver *d, double t, const double y[4])
+{
+    fu_sample s;
+    sample_at(d, t, y, &s);
+    d->stats->rows++;
+    d->steps_since_row = 0;
+    if (d->sink->row(d->sink->ctx, &s) != 0) {
+        d->failure = FU_SIM_OUTPUT;
+        return fu_error_set(d->err, "t = %.17g: writing output failed", t);
+    }
+    return 0;
+}
+
+/* Rows strictly before t, from the interpolant of the last step. */
+static int emit_rows_before(driver *d, double t)
+{
+    while (!schedule_done(&d->out) && schedule_time(&d->out) < t) {
+        const double tk = schedule_time(&d->out);
+        CHECK_FLAG(d, CVodeGetDky(d->cvode, tk, 0, d->dky), "CVodeGetDky", tk);
+        if (emit(d, tk, N_VGetArrayPointer(d->dky)) != 0)
+            return -1;
+        d->out.next++;
+    }
+    return 0;
+}
+
+/* Rows at exactly t (after a switch there), from the state y at t. */
+static int emit_rows_at(driver *d, double t, const double y[4])
+{
+    while (!schedule_done(&d->out) && schedule_time(&d->out) <= t) {
+        if (emit(d, schedule_time(&d->out), y) != 0)
+            return -1;
+        d->out.next++;
+    }
+    return 0;
+}
+
+static void add_solver_stats(driver *d)
+{
+    long v;
+    fu_sim_stats *st = d->stats;
+    if (CVodeGetNumSteps(d->cvode, &v) == CV_SUCCESS) st->steps += v;
+    if (CVodeGetNumRhsEvals(d->cvode, &v) == CV_SUCCESS) st->rhs_evals += v;
+    if (CVodeGetNumGEvals(d->cvode, &v) == CV_SUCCESS) st->root_evals += v;
+    if (CVodeGetNumErrTestFails(d->cvode, &v) == CV_SUCCESS)
+        st->err_test_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(d->cvode, &v) == CV_SUCCESS)
+        st->nonlin_fails += v;
+}
+
+/* Root functions and their directions for the current mode. */
+static int arm_roots(driver *d, double t)
+{
+    const int n = fu_friction_nroots(&d->sc->fr, d->mode);
+    CHECK_FLAG(d, CVodeRootInit(d->cvode, n, n > 0 ? roots : NULL),
+               "CVodeRootInit", t);
+    if (n > 0) {
+        int dir[FU_FRICTION_MAX_ROOTS];
+        fu_friction_root_dirs(&d->sc->fr, d->mode, dir);
+        CHECK_FLAG(d, CVodeSetRootDirection(d->cvode, dir),
+                   "CVodeSetRootDirection", t);
+    }
+    return 0;
+}
+
+/* Starts a new smooth segment at (t, y): counters kept, history dropped. */
+static int restart(driver *d, double t)
+{
+    add_solver_stats(d);
+    d->stats->restarts++;
+    CHECK_FLAG(d, CVodeReInit(d->cvode, t, d->y), "CVodeReInit", t);
+    return arm_roots(d, t);
+}
+
+/* The mode changes to `next` at t, because of `cause`. */
+static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
+{
+    const double *y = N_VGetArrayPointer(d->y);
+    const int from = fu_friction_mode_code(d->mode, y[1]);
+    const fu_mode prev = d->mode;
+    d->mode = next;
+    if (cause == FU_CAUSE_NONE)
+        return 0;
+    if (++d->stats->events > d->sc->max_events)
+        return fu_error_set(d->err,
+            "t = %.17g, mode %s: more than [solver] max_events = %ld mode "
+            "switches (the friction modes chatter); raise max_events if the "
+            "switching is genuine", t, fu_friction_mode_name(prev),
+            d->sc->max_events);
+    const int to = fu_friction_mode_code(next, y[1]);
+    if (d->sink->event
+        && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
+        d->failure = FU_SIM_OUTPUT;
+        return fu_error_set(d->err, "t = %.17g: writing events failed", t);
+    }
+    if (d->sc->events && emit(d, t, y) != 0)
+        return -1;
+    return 0;
+}
+
+/* A root of the current mode fired at t. */
+static int on_root(driver *d, double t)
+{
+    int found[FU_FRICTION_MAX_ROOTS] = {0};
+    CHECK_FLAG(d, CVodeGetRootInfo(d->cvode, found), "CVodeGetRootInfo", t);
+    int which = 0;
+    while (which < FU_FRICTION_MAX_ROOTS - 1 && found[which] == 0)
+        which++;
+    const fu_forces f = forces_at(d, t);
+    fu_cause cause;
+    const fu_mode next = fu_friction_switch(&f, d->mode, which,
+                                            N_VGetArrayPointer(d->y), &cause);
+    if (switch_mode(d, t, next, cause) != 0)
+        return -1;
+    return restart(d, t);
+}
+
+/* Moves to the input piece that contains t (the next one, usually). */
+static void next_piece(driver *d, double t)
+{
+    do {
+        d->piece++;
+        d->piece_end = fu_input_piece_end(&d->sc->in, d->piece,
+                                          &d->piece_restart);
+    } while (d->piece_end <= t);
+}
+
+/* The integration reached the end of an input piece at t. */
+static int on_piece_end(driver *d, double t)
+{
+    const int jump = d->piece_restart;
+    next_piece(d, t);
+    if (!jump)
+        return 0;   /* a turning point only: the solver goes on */
+    const fu_forces f = forces_at(d, t);
+    fu_cause cause;
+    const fu_mode next = fu_friction_restart(&f, d->mode,
+                                             N_VGetArrayPointer(d->y), &cause);
+    if (switch_mode(d, t, next, cause) != 0)
+        return -1;
+    return restart(d, t);
+}
+
+static int setup_solver(driver *d)
+{
+    const fu_scenario *sc = d->sc;
+    const double t0 = 0.0;
+    if (SUNContext_Create(FU_SUN_COMM_NULL, &d->ctx) != 0)
+        return fu_error_set(d->err, "SUNContext_Create failed");
+    d->y = N_VNew_Serial(4, d->ctx);
+    d->dky = N_VNew_Serial(4, d->ctx);
+    if (d->y == NULL || d->dky == NULL)
+        return fu_error_set(d->err, "N_VNew_Serial failed: out of memory");
+    memcpy(N_VGetArrayPointer(d->y), sc->y0, sizeof sc->y0);
+
+    d->cvode = CVodeCreate(sc->method == FU_METHOD_BDF ? CV_BDF : CV_ADAMS,
+                           d->ctx);
+    if (d->cvode == NULL)
+        return fu_error_set(d->err, "CVodeCreate failed");
+#if SUNDIALS_VERSION_MAJOR >= 7
+    SUNContext_ClearErrHandlers(d->ctx);
+    SUNContext_PushErrHandler(d->ctx, on_cvode_error, d);
+#else
+    CHECK_FLAG(d, CVodeSetErrHandlerFn(d->cvode, on_cvode_error, d),
+               "CVodeSetErrHandlerFn", t0);
+#endif
+    CHECK_FLAG(d, CVodeInit(d->cvode, rhs, t0, d->y), "CVodeInit", t0);
+    CHECK_FLAG(d, CVodeSetUserData(d->cvode, d), "CVodeSetUserData", t0);
+    CHECK_FLAG(d, CVodeSStolerances(d->cvode, sc->rtol, sc->atol),
+               "CVodeSStolerances", t0);
+    /* step counting is ours (max_steps between rows); CVODE's own limit
+     * applies per CVode call, which is one step here */
+    CHECK_FLAG(d, CVodeSetMaxNumSteps(d->cvode, -1), "CVodeSetMaxNumSteps", t0);
+    if (sc->max_step > 0)
+        CHECK_FLAG(d, CVodeSetMaxStep(d->cvode, sc->max_step),
+                   "CVodeSetMaxStep", t0);
+    /* after a breakaway the slip mode's root (phidot) is exactly 0 at the
+     * restart; that is expected, not worth a warning */
+    CHECK_FLAG(d, CVodeSetNoInactiveRootWarn(d->cvode),
+               "CVodeSetNoInactiveRootWarn", t0);
+    if (sc->method == FU_METHOD_BDF) {
+        d->jac = SUNDenseMatrix(4, 4, d->ctx);
+        d->ls = d->jac ? SUNLinSol_Dense(d->y, d->jac, d->ctx) : NULL;
+        if (d->ls == NULL)
+            return fu_error_set(d->err, "SUNLinSol_Dense failed");
+        CHECK_FLAG(d, CVodeSetLinearSolver(d->cvode, d->ls, d->jac),
+                   "CVodeSetLinearSolver", t0);
+    } else {
+        d->nls = SUNNonlinSol_FixedPoint(d->y, 0, d->ctx);
+        if (d->nls == NULL)
+            return fu_error_set(d->err, "SUNNonlinSol_FixedPoint failed");
+        CHECK_FLAG(d, CVodeSetNonlinearSolver(d->cvode, d->nls),
+                   "CVodeSetNonlinearSolver", t0);
+    }
+    return arm_roots(d, t0);
+}
+
+static void free_solver(driver *d)
+{
+    if (d->cvode)
+        add_solver_stats(d);
+    CVodeFree(&d->cvode);
+    if (d->ls) SUNLinSolFree(d->ls);
+    if (d->jac) SUNMatDestroy(d->jac);
+    if (d->nls) SUNNonlinSolFree(d->nls);
+    if (d->dky) N_VDestroy(d->dky);
+    if (d->y) N_VDestroy(d->y);
+    if (d->ctx) SUNContext_Free(&d->ctx);
+}
+
+/* Takes one internal step towards the next stop and handles what ends it. */
+static int advance(driver *d, double *t)
+{
+    const double tstop = fmin(d->piece_end, d->out.t_end);
+    CHECK_FLAG(d, CVodeSetStopTime(d->cvode, tstop), "CVodeSetStopTime", *t);
+    const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
+    if (flag < 0)
+        return cvode_failed(d, "CVode", flag, *t);
+    if (++d->steps_since_row > d->sc->max_steps)
+        return fu_error_set(d->err,
+            "t = %.17g, mode %s: more than [solver] max_steps = %ld solver "
+            "steps between two output rows", *t,
+            fu_friction_mode_name(d->mode), d->sc->max_steps);
+    if (emit_rows_before(d, *t) != 0)
+        return -1;
+    if (flag == CV_ROOT_RETURN) {
+        if (on_root(d, *t) != 0)
+            return -1;
+    } else if (flag == CV_TSTOP_RETURN && *t < d->out.t_end) {
+        if (on_piece_end(d, *t) != 0)
+            return -1;
+    }
+    return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
+}
+
+fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
+                         fu_sim_stats *stats, fu_error *err)
+{
+    fu_sim_stats local;
+    driver d;
+    memset(&d, 0, sizeof d);
+    d.sc = sc;
+    d.sink = sink;
+    d.stats = stats ? stats : &local;
+    memset(d.stats, 0, sizeof *d.stats);
+    d.err = err;
+    d.failure = FU_SIM_SOLVER;
+    schedule_init(&d.out, sc->dt, sc->t_end);
+
+    double t = 0.0;
+    d.piece = fu_input_piece(&sc->in, t) - 1;
+    next_piece(&d, t);
+    const fu_forces f0 = forces_at(&d, t);
+    d.mode = fu_friction_initial_mode(&f0, sc->y0);
+
+    int rc = setup_solver(&d);
+    if (rc == 0)
+        rc = emit_rows_at(&d, t, sc->y0);
+    while (rc == 0 && t < d.out.t_end)
+        rc = advance(&d, &t);
+    d.stats->t_reached = t;
+    free_solver(&d);
+    return rc == 0 ? FU_SIM_OK : d.failure;
+}

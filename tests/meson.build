@@ -1,0 +1,10 @@
+# Test suites: unit (per module), scenario (the loader), analytic (closed
+# forms and invariants), bad (the bad-input catalogue, via the binary),
+# regression (stored references, via the binary), cli (the binary's options).
+test_inc = include_directories('.')
+subdir('unit')
+subdir('scenario')
+subdir('analytic')
+subdir('bad')
+subdir('regression')
+subdir('cli')
