@@ -1,0 +1,968 @@
+/* The scenario loader: INI text and --set overrides in, a validated
+ * fu_scenario out; and the way back, describe (see furuta/scenario.h).
+ *
+ * Loading is three passes over one table of known keys. The lexer (ini.c)
+ * hands every line to on_line(), which checks section and key, rejects a
+ * duplicate, and parses the value by its kind and range: so the first bad
+ * line of the file is the one reported. The --set overrides then go through
+ * the same store_value(), replacing what the file said. Last, finish_*()
+ * apply the rules that involve several keys (exactly one parameter set, keys
+ * a friction model or input type does not use, tau_s >= tau_c, required
+ * keys) and fill in the defaults. Errors name the place a value came from:
+ * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ". */
+/* realpath() is an XSI function, beyond the project's POSIX.1-2008 base. */
+#define _XOPEN_SOURCE 700
+
+#include "furuta/scenario.h"
+
+#include "furuta/ini.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef enum section {
+    SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_SOLVER, SEC_OUTPUT,
+    SEC_COUNT
+} section;
+
+static const char *const section_names[SEC_COUNT] = {
+    "model", "friction", "initial", "input", "solver", "output",
+};
+
+typedef enum key_id {
+    KEY_M_P, KEY_L_P, KEY_M_A, KEY_L_A, KEY_M, KEY_J, KEY_G,
+    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA, KEY_B_THETA,
+    KEY_FRICTION_MODEL, KEY_TAU_C, KEY_TAU_S, KEY_TAU_V, KEY_PHIDOT_EPS,
+    KEY_PHI, KEY_PHIDOT, KEY_THETA, KEY_THETADOT,
+    KEY_TYPE, KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE,
+    KEY_AMPLITUDE, KEY_FREQUENCY, KEY_PHASE, KEY_OFFSET, KEY_FILE,
+    KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
+    KEY_MAX_EVENTS,
+    KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
+    KEY_COUNT
+} key_id;
+
+typedef enum kind {
+    KIND_REAL,       /* strict decimal double */
+    KIND_LONG,       /* strict decimal integer */
+    KIND_BOOL,       /* true | false */
+    KIND_METHOD,     /* adams | bdf */
+    KIND_FRICTION,   /* fu_friction_model_parse */
+    KIND_INPUT,      /* fu_input_type_parse */
+    KIND_COLUMNS,    /* fu_csv_parse_columns */
+    KIND_PATH        /* non-empty text */
+} kind;
+
+typedef enum range {
+    RANGE_ANY, RANGE_POSITIVE, RANGE_NONNEGATIVE, RANGE_UNIT_OPEN,
+    RANGE_AT_LEAST_1, RANGE_PRECISION
+} range;
+
+typedef struct key_spec {
+    section sec;
+    const char *name;
+    kind kind;
+    range range;
+} key_spec;
+
+/* Every key a scenario may hold; the single-key ranges are checked as each
+ * value is read (README: the keys, their units, defaults and ranges). */
+static const key_spec keys[KEY_COUNT] = {
+    [KEY_M_P] = { SEC_MODEL, "m_p", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_L_P] = { SEC_MODEL, "l_p", KIND_REAL, RANGE_POSITIVE },
+    [KEY_M_A] = { SEC_MODEL, "m_a", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_L_A] = { SEC_MODEL, "l_a", KIND_REAL, RANGE_POSITIVE },
+    [KEY_M] = { SEC_MODEL, "M", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_J] = { SEC_MODEL, "J", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_G] = { SEC_MODEL, "g", KIND_REAL, RANGE_POSITIVE },
+    [KEY_ALPHA] = { SEC_MODEL, "alpha", KIND_REAL, RANGE_POSITIVE },
+    [KEY_BETA] = { SEC_MODEL, "beta", KIND_REAL, RANGE_POSITIVE },
+    [KEY_GAMMA] = { SEC_MODEL, "gamma", KIND_REAL, RANGE_ANY },
+    [KEY_DELTA] = { SEC_MODEL, "delta", KIND_REAL, RANGE_POSITIVE },
+    [KEY_B_THETA] = { SEC_MODEL, "b_theta", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_FRICTION_MODEL] = { SEC_FRICTION, "model", KIND_FRICTION, RANGE_ANY },
+    [KEY_TAU_C] = { SEC_FRICTION, "tau_c", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_TAU_S] = { SEC_FRICTION, "tau_s", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_TAU_V] = { SEC_FRICTION, "tau_v", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_PHIDOT_EPS] = { SEC_FRICTION, "phidot_eps", KIND_REAL,
+                         RANGE_POSITIVE },
+    [KEY_PHI] = { SEC_INITIAL, "phi", KIND_REAL, RANGE_ANY },
+    [KEY_PHIDOT] = { SEC_INITIAL, "phidot", KIND_REAL, RANGE_ANY },
+    [KEY_THETA] = { SEC_INITIAL, "theta", KIND_REAL, RANGE_ANY },
+    [KEY_THETADOT] = { SEC_INITIAL, "thetadot", KIND_REAL, RANGE_ANY },
+    [KEY_TYPE] = { SEC_INPUT, "type", KIND_INPUT, RANGE_ANY },
+    [KEY_VALUE] = { SEC_INPUT, "value", KIND_REAL, RANGE_ANY },
+    [KEY_TIME] = { SEC_INPUT, "time", KIND_REAL, RANGE_ANY },
+    [KEY_START] = { SEC_INPUT, "start", KIND_REAL, RANGE_ANY },
+    [KEY_SLOPE] = { SEC_INPUT, "slope", KIND_REAL, RANGE_ANY },
+    [KEY_AMPLITUDE] = { SEC_INPUT, "amplitude", KIND_REAL, RANGE_ANY },
+    [KEY_FREQUENCY] = { SEC_INPUT, "frequency", KIND_REAL, RANGE_POSITIVE },
+    [KEY_PHASE] = { SEC_INPUT, "phase", KIND_REAL, RANGE_ANY },
+    [KEY_OFFSET] = { SEC_INPUT, "offset", KIND_REAL, RANGE_ANY },
+    [KEY_FILE] = { SEC_INPUT, "file", KIND_PATH, RANGE_ANY },
+    [KEY_T_END] = { SEC_SOLVER, "t_end", KIND_REAL, RANGE_POSITIVE },
+    [KEY_METHOD] = { SEC_SOLVER, "method", KIND_METHOD, RANGE_ANY },
+    [KEY_RTOL] = { SEC_SOLVER, "rtol", KIND_REAL, RANGE_UNIT_OPEN },
+    [KEY_ATOL] = { SEC_SOLVER, "atol", KIND_REAL, RANGE_POSITIVE },
+    [KEY_MAX_STEP] = { SEC_SOLVER, "max_step", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_MAX_STEPS] = { SEC_SOLVER, "max_steps", KIND_LONG, RANGE_AT_LEAST_1 },
+    [KEY_MAX_EVENTS] = { SEC_SOLVER, "max_events", KIND_LONG,
+                         RANGE_AT_LEAST_1 },
+    [KEY_DT] = { SEC_OUTPUT, "dt", KIND_REAL, RANGE_POSITIVE },
+    [KEY_COLUMNS] = { SEC_OUTPUT, "columns", KIND_COLUMNS, RANGE_ANY },
+    [KEY_PRECISION] = { SEC_OUTPUT, "precision", KIND_LONG, RANGE_PRECISION },
+    [KEY_EVENTS] = { SEC_OUTPUT, "events", KIND_BOOL, RANGE_ANY },
+};
+
+/* The physical set (g last: it is optional) and the lumped set. */
+static const key_id physical_keys[] = {
+    KEY_M_P, KEY_L_P, KEY_M_A, KEY_L_A, KEY_M, KEY_J, KEY_G,
+};
+#define N_PHYSICAL_REQUIRED 6
+static const key_id lumped_keys[] = {
+    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA,
+};
+#define N_LUMPED 4
+
+/* Which keys each friction model and each input type reads. A key a
+ * variant does not use is an error, not silently ignored: it would mean the
+ * file does not say what the run does. */
+enum { UNUSED, OPTIONAL, REQUIRED };
+
+static const key_id friction_keys[] = {
+    KEY_TAU_C, KEY_TAU_S, KEY_TAU_V, KEY_PHIDOT_EPS,
+};
+#define N_FRICTION_KEYS 4
+static const unsigned char friction_uses[][N_FRICTION_KEYS] = {
+    /*                         tau_c     tau_s     tau_v     phidot_eps */
+    [FU_FRICTION_NONE]     = { UNUSED,   UNUSED,   UNUSED,   UNUSED },
+    [FU_FRICTION_VISCOUS]  = { UNUSED,   UNUSED,   REQUIRED, UNUSED },
+    /* coulomb breaks away at tau_c: a tau_s would be a second, unused level */
+    [FU_FRICTION_COULOMB]  = { REQUIRED, UNUSED,   OPTIONAL, UNUSED },
+    [FU_FRICTION_STICTION] = { REQUIRED, REQUIRED, OPTIONAL, UNUSED },
+    [FU_FRICTION_KARNOPP]  = { REQUIRED, REQUIRED, OPTIONAL, REQUIRED },
+};
+
+static const key_id input_keys[] = {
+    KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE, KEY_AMPLITUDE, KEY_FREQUENCY,
+    KEY_PHASE, KEY_OFFSET, KEY_FILE,
+};
+#define N_INPUT_KEYS 9
+#define R REQUIRED
+#define O OPTIONAL
+#define U UNUSED
+static const unsigned char input_uses[][N_INPUT_KEYS] = {
+    /*                      value time start slope ampl freq phase off file */
+    [FU_INPUT_NONE]     = { U,    U,   U,    U,    U,   U,   U,    U,  U },
+    [FU_INPUT_CONSTANT] = { R,    U,   U,    U,    U,   U,   U,    U,  U },
+    [FU_INPUT_STEP]     = { R,    R,   U,    U,    U,   U,   U,    U,  U },
+    [FU_INPUT_RAMP]     = { U,    U,   R,    R,    U,   U,   U,    U,  U },
+    [FU_INPUT_SINE]     = { U,    U,   U,    U,    R,   R,   O,    O,  U },
+    [FU_INPUT_TABLE]    = { U,    U,   U,    U,    U,   U,   U,    U,  R },
+};
+#undef R
+#undef O
+#undef U
+
+static const char *const method_names[] = {
+    [FU_METHOD_ADAMS] = "adams",
+    [FU_METHOD_BDF] = "bdf",
+};
+
+/* Where a value came from. */
+typedef struct where {
+    int seq;            /* order of arrival; 0: not given */
+    int line;           /* line in the scenario; 0 when unknown */
+    const char *set;    /* the --set argument, NULL for the file */
+} where;
+
+typedef union value {
+    char *text;         /* KIND_PATH, owned; first, so that {0} makes it NULL */
+    double real;
+    long integer;       /* KIND_LONG, KIND_BOOL and the named kinds */
+} value;
+
+typedef struct loader {
+    const char *name;              /* the scenario in messages */
+    const char *table_base;        /* relative table files start from this
+                                      path's directory; NULL: the working
+                                      directory (stdin) */
+    fu_error *err;
+    section current;               /* section of the lines being read */
+    int header_line[SEC_COUNT];    /* first [section] line; 0: none */
+    int seq;
+    where given[KEY_COUNT];
+    value val[KEY_COUNT];
+    fu_column cols[FU_COL_COUNT];  /* KEY_COLUMNS */
+    int ncols;
+} loader;
+
+/* ---- errors ---------------------------------------------------------- */
+
+static int fail(loader *ld, const where *w, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static int fail(loader *ld, const where *w, const char *fmt, ...)
+{
+    char msg[FU_ERROR_MAX];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (w->set != NULL)
+        return fu_error_set(ld->err, "--set %s: %s", w->set, msg);
+    return fu_error_at(ld->err, ld->name, w->line, "%s", msg);
+}
+
+/* For a rule about a section as a whole: its header line when it has one. */
+static where section_where(const loader *ld, section sec)
+{
+    where w = { 0, ld->header_line[sec], NULL };
+    return w;
+}
+
+/* x in the shortest %g form that reads back as x: messages show the value
+ * the user wrote, not 0.0050000000000000001. */
+static const char *real_text(double x, char buf[32])
+{
+    for (int digits = 1; digits <= 17; digits++) {
+        snprintf(buf, 32, "%.*g", digits, x);
+        if (strtod(buf, NULL) == x)
+            break;
+    }
+    return buf;
+}
+
+/* ---- the key table --------------------------------------------------- */
+
+static int find_section(const char *name, section *out)
+{
+    for (int s = 0; s < SEC_COUNT; s++) {
+        if (strcmp(name, section_names[s]) == 0) {
+            *out = (section)s;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+static int find_key(section sec, const char *name)
+{
+    for (int k = 0; k < KEY_COUNT; k++) {
+        if (keys[k].sec == sec && strcmp(keys[k].name, name) == 0)
+            return k;
+    }
+    return -1;
+}
+
+/* Appends ", name" (or "name" when buf is empty) to buf, truncating. */
+static void append_name(char *buf, size_t size, const char *name)
+{
+    const size_t len = strlen(buf);
+    snprintf(buf + len, size - len, "%s%s", len ? ", " : "", name);
+}
+
+static void list_section_keys(section sec, char *buf, size_t size)
+{
+    buf[0] = '\0';
+    for (int k = 0; k < KEY_COUNT; k++) {
+        if (keys[k].sec == sec)
+            append_name(buf, size, keys[k].name);
+    }
+}
+
+static int is_given(const loader *ld, key_id k)
+{
+    return ld->given[k].seq != 0;
+}
+
+static double real_or(const loader *ld, key_id k, double dflt)
+{
+    return is_given(ld, k) ? ld->val[k].real : dflt;
+}
+
+static long integer_or(const loader *ld, key_id k, long dflt)
+{
+    return is_given(ld, k) ? ld->val[k].integer : dflt;
+}
+
+/* The key of ks[0..n-1] given first (first == 1) or last, or -1. */
+static int given_at_end(const loader *ld, const key_id *ks, size_t n,
+                        int first)
+{
+    int best = -1;
+    for (size_t i = 0; i < n; i++) {
+        const int seq = ld->given[ks[i]].seq;
+        if (seq == 0)
+            continue;
+        if (best < 0 || (first ? seq < ld->given[best].seq
+                               : seq > ld->given[best].seq))
+            best = (int)ks[i];
+    }
+    return best;
+}
+
+/* ---- pass 1 and 2: one value ------------------------------------------ */
+
+static int bad_value(loader *ld, key_id k, const char *text, const where *w,
+                     const char *why)
+{
+    const char *sec = section_names[keys[k].sec];
+    if (*text == '\0')
+        return fail(ld, w, "[%s] %s: %s", sec, keys[k].name, why);
+    return fail(ld, w, "[%s] %s = %s: %s", sec, keys[k].name, text, why);
+}
+
+static const char *range_why(range r, double x)
+{
+    switch (r) {
+    case RANGE_ANY:
+        return NULL;
+    case RANGE_POSITIVE:
+        return x > 0 ? NULL : "must be > 0";
+    case RANGE_NONNEGATIVE:
+        return x >= 0 ? NULL : "must be >= 0";
+    case RANGE_UNIT_OPEN:
+        return x > 0 && x < 1 ? NULL : "must be > 0 and < 1";
+    case RANGE_AT_LEAST_1:
+        return x >= 1 ? NULL : "must be >= 1";
+    case RANGE_PRECISION:
+        return x >= 1 && x <= 17 ? NULL : "must be between 1 and 17";
+    }
+    return NULL;
+}
+
+/* Parses a name of one of the enumerations into *out. */
+static const char *parse_name(kind kd, const char *text, long *out)
+{
+    switch (kd) {
+    case KIND_BOOL:
+        if (strcmp(text, "true") == 0 || strcmp(text, "false") == 0) {
+            *out = strcmp(text, "true") == 0;
+            return NULL;
+        }
+        return "expected true or false";
+    case KIND_METHOD:
+        for (size_t i = 0; i < sizeof method_names / sizeof *method_names;
+             i++) {
+            if (strcmp(text, method_names[i]) == 0) {
+                *out = (long)i;
+                return NULL;
+            }
+        }
+        return "unknown method (known: adams, bdf)";
+    case KIND_FRICTION: {
+        fu_friction_model m;
+        if (fu_friction_model_parse(text, &m) != 0)
+            return "unknown friction model (known: none, viscous, coulomb, "
+                   "stiction, karnopp)";
+        *out = (long)m;
+        return NULL;
+    }
+    case KIND_INPUT: {
+        fu_input_type t;
+        if (fu_input_type_parse(text, &t) != 0)
+            return "unknown input type (known: none, constant, step, ramp, "
+                   "sine, table)";
+        *out = (long)t;
+        return NULL;
+    }
+    default:
+        return "internal error: not a named kind";
+    }
+}
+
+static const char *parse_path(const char *text, value *v)
+{
+    if (*text == '\0')
+        return "empty value, expected a file name";
+    char *copy = malloc(strlen(text) + 1);
+    if (copy == NULL)
+        return "out of memory";
+    strcpy(copy, text);
+    free(v->text);
+    v->text = copy;
+    return NULL;
+}
+
+static const char *parse_columns(loader *ld, const char *text)
+{
+    fu_column cols[FU_COL_COUNT];
+    int ncols;
+    const char *why;
+    if (fu_csv_parse_columns(text, cols, &ncols, &why) != 0)
+        return why;
+    memcpy(ld->cols, cols, sizeof cols);
+    ld->ncols = ncols;
+    return NULL;
+}
+
+/* Parses text as the value of key k into ld->val[k] (or ld->cols);
+ * returns NULL or why not. */
+static const char *parse_value(loader *ld, key_id k, const char *text)
+{
+    value *v = &ld->val[k];
+    const char *why;
+    switch (keys[k].kind) {
+    case KIND_REAL: {
+        double x;
+        if ((why = fu_ini_parse_real(text, &x)) != NULL
+            || (why = range_why(keys[k].range, x)) != NULL)
+            return why;
+        v->real = x;
+        return NULL;
+    }
+    case KIND_LONG: {
+        long x;
+        if ((why = fu_ini_parse_long(text, &x)) != NULL
+            || (why = range_why(keys[k].range, (double)x)) != NULL)
+            return why;
+        v->integer = x;
+        return NULL;
+    }
+    case KIND_COLUMNS:
+        return parse_columns(ld, text);
+    case KIND_PATH:
+        return parse_path(text, v);
+    default:
+        return parse_name(keys[k].kind, text, &v->integer);
+    }
+}
+
+/* The one way a value enters: from the file (w->set == NULL), where a
+ * second occurrence is an error, or from --set, which replaces. */
+static int store_value(loader *ld, section sec, const char *name,
+                       const char *text, const where *w)
+{
+    const int k = find_key(sec, name);
+    if (k < 0) {
+        char known[256];
+        list_section_keys(sec, known, sizeof known);
+        return fail(ld, w, "[%s] unknown key '%s' (known: %s)",
+                    section_names[sec], name, known);
+    }
+    if (is_given(ld, (key_id)k) && w->set == NULL)
+        return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
+                    section_names[sec], name, ld->given[k].line);
+    const char *why = parse_value(ld, (key_id)k, text);
+    if (why != NULL)
+        return bad_value(ld, (key_id)k, text, w, why);
+    ld->given[k] = *w;
+    return 0;
+}
+
+static int unknown_section(loader *ld, const char *name, const where *w)
+{
+    return fail(ld, w, "unknown section [%s] (known: [model], [friction], "
+                "[initial], [input], [solver], [output])", name);
+}
+
+/* The lexer's callback: one header or one key = value line of the file. */
+static int on_line(void *user, const char *sec, const char *key,
+                   const char *value, int line)
+{
+    loader *ld = user;
+    const where w = { ++ld->seq, line, NULL };
+    if (key != NULL)
+        return store_value(ld, ld->current, key, value, &w);
+    if (find_section(sec, &ld->current) != 0)
+        return unknown_section(ld, sec, &w);
+    if (ld->header_line[ld->current] == 0)
+        ld->header_line[ld->current] = line;
+    return 0;
+}
+
+/* One --set SECTION.KEY=VALUE (blanks around the parts are trimmed; the
+ * value is taken literally, with no comment stripping). */
+static int apply_set(loader *ld, const char *arg)
+{
+    const where w = { ++ld->seq, 0, arg };
+    char *copy = malloc(strlen(arg) + 1);
+    int rc = -1;
+    if (copy == NULL)
+        return fail(ld, &w, "out of memory");
+    strcpy(copy, arg);
+
+    char *eq = strchr(copy, '=');
+    if (eq == NULL) {
+        fail(ld, &w, "expected SECTION.KEY=VALUE (no '=')");
+        goto cleanup;
+    }
+    *eq = '\0';
+    char *dot = strchr(copy, '.');
+    if (dot == NULL) {
+        fail(ld, &w, "expected SECTION.KEY=VALUE (no '.' between section "
+             "and key)");
+        goto cleanup;
+    }
+    *dot = '\0';
+    const char *sec_name = fu_ini_trim(copy);
+    const char *key = fu_ini_trim(dot + 1);
+    const char *text = fu_ini_trim(eq + 1);
+    section sec;
+    if (find_section(sec_name, &sec) != 0) {
+        unknown_section(ld, sec_name, &w);
+        goto cleanup;
+    }
+    rc = store_value(ld, sec, key, text, &w);
+
+cleanup:
+    free(copy);
+    return rc;
+}
+
+/* ---- pass 3: the rules across keys, and the defaults ------------------ */
+
+/* Writes into buf the names of the keys of ks[0..n-1] that are not given;
+ * returns how many there are. */
+static int list_missing(const loader *ld, const key_id *ks, size_t n,
+                        char *buf, size_t size)
+{
+    int missing = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < n; i++) {
+        if (!is_given(ld, ks[i])) {
+            append_name(buf, size, keys[ks[i]].name);
+            missing++;
+        }
+    }
+    return missing;
+}
+
+static int finish_physical(loader *ld, fu_scenario *sc)
+{
+    char missing[128];
+    if (list_missing(ld, physical_keys, N_PHYSICAL_REQUIRED, missing,
+                     sizeof missing) > 0) {
+        const where w = section_where(ld, SEC_MODEL);
+        return fail(ld, &w, "[model] incomplete physical set: missing %s",
+                    missing);
+    }
+    const where *last = &ld->given[given_at_end(ld, physical_keys,
+                                                N_PHYSICAL_REQUIRED + 1, 0)];
+    sc->physical = 1;
+    sc->ph.m_p = ld->val[KEY_M_P].real;
+    sc->ph.l_p = ld->val[KEY_L_P].real;
+    sc->ph.m_a = ld->val[KEY_M_A].real;
+    sc->ph.l_a = ld->val[KEY_L_A].real;
+    sc->ph.M = ld->val[KEY_M].real;
+    sc->ph.J = ld->val[KEY_J].real;
+    sc->ph.g = real_or(ld, KEY_G, 9.81);
+    const char *why = fu_model_check_physical(&sc->ph);
+    if (why != NULL)
+        return fail(ld, last, "[model] not a physical parameter set: %s", why);
+    fu_model_lump(&sc->ph, &sc->p);   /* eq. (17) */
+    why = fu_model_check(&sc->p);
+    if (why != NULL)
+        return fail(ld, last, "[model] the lumped parameters of this "
+                    "physical set are not a pendulum: %s", why);
+    return 0;
+}
+
+static int finish_lumped(loader *ld, fu_scenario *sc)
+{
+    char missing[128];
+    if (list_missing(ld, lumped_keys, N_LUMPED, missing, sizeof missing) > 0) {
+        const where w = section_where(ld, SEC_MODEL);
+        return fail(ld, &w, "[model] incomplete lumped set: missing %s",
+                    missing);
+    }
+    sc->physical = 0;
+    sc->p.alpha = ld->val[KEY_ALPHA].real;
+    sc->p.beta = ld->val[KEY_BETA].real;
+    sc->p.gamma = ld->val[KEY_GAMMA].real;
+    sc->p.delta = ld->val[KEY_DELTA].real;
+    const char *why = fu_model_check(&sc->p);
+    if (why != NULL) {
+        char a[32], b[32], g[32], k[32];
+        /* blame the one of alpha, beta, gamma given last */
+        const where *last = &ld->given[given_at_end(ld, lumped_keys, 3, 0)];
+        const double det0 = sc->p.alpha * sc->p.beta - sc->p.gamma * sc->p.gamma;
+        return fail(ld, last, "[model] alpha = %s, beta = %s, gamma = %s "
+                    "give alpha*beta - gamma^2 = %s: %s",
+                    real_text(sc->p.alpha, a), real_text(sc->p.beta, b),
+                    real_text(sc->p.gamma, g), real_text(det0, k), why);
+    }
+    return 0;
+}
+
+static int finish_model(loader *ld, fu_scenario *sc)
+{
+    const int phys = given_at_end(ld, physical_keys,
+                                  N_PHYSICAL_REQUIRED + 1, 1);
+    const int lump = given_at_end(ld, lumped_keys, N_LUMPED, 1);
+    if (phys >= 0 && lump >= 0) {
+        const int later = ld->given[phys].seq > ld->given[lump].seq ? phys
+                                                                    : lump;
+        const int other = later == phys ? lump : phys;
+        return fail(ld, &ld->given[later], "[model] %s given together with "
+                    "%s: give either the physical set (m_p l_p m_a l_a M J, "
+                    "optional g) or the lumped set (alpha beta gamma delta), "
+                    "not both", keys[later].name, keys[other].name);
+    }
+    if (phys < 0 && lump < 0) {
+        const where w = section_where(ld, SEC_MODEL);
+        return fail(ld, &w, "[model] no model parameters: give the physical "
+                    "set m_p l_p m_a l_a M J (optional g) or the lumped set "
+                    "alpha beta gamma delta");
+    }
+    sc->b_theta = real_or(ld, KEY_B_THETA, 0.0);
+    return phys >= 0 ? finish_physical(ld, sc) : finish_lumped(ld, sc);
+}
+
+/* Checks the keys ks[0..n-1] of a section against uses[] of the variant
+ * `selector = variant` that was chosen: a key given but unused is an error
+ * at that key; required keys missing are an error at the selector. */
+static int check_uses(loader *ld, const key_id *ks,
+                      const unsigned char *uses, size_t n, key_id selector,
+                      const char *variant)
+{
+    const char *sec = section_names[keys[selector].sec];
+    const char *sel = keys[selector].name;
+    char used[128] = "", missing[128] = "";
+    for (size_t i = 0; i < n; i++) {
+        if (uses[i] != UNUSED)
+            append_name(used, sizeof used, keys[ks[i]].name);
+        if (uses[i] == REQUIRED && !is_given(ld, ks[i]))
+            append_name(missing, sizeof missing, keys[ks[i]].name);
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (uses[i] == UNUSED && is_given(ld, ks[i]))
+            return fail(ld, &ld->given[ks[i]], "[%s] %s: key not used by "
+                        "%s = %s (it uses %s)", sec, keys[ks[i]].name, sel,
+                        variant, used[0] ? used : "no other key");
+    }
+    if (missing[0] != '\0') {
+        const where w = is_given(ld, selector) ? ld->given[selector]
+                                               : section_where(ld, keys[selector].sec);
+        return fail(ld, &w, "[%s] %s = %s needs %s", sec, sel, variant,
+                    missing);
+    }
+    return 0;
+}
+
+static int finish_friction(loader *ld, fu_scenario *sc)
+{
+    const fu_friction_model model = (fu_friction_model)
+        integer_or(ld, KEY_FRICTION_MODEL, FU_FRICTION_NONE);
+    if (check_uses(ld, friction_keys, friction_uses[model], N_FRICTION_KEYS,
+                   KEY_FRICTION_MODEL, fu_friction_model_name(model)) != 0)
+        return -1;
+    if (is_given(ld, KEY_TAU_S) && is_given(ld, KEY_TAU_C)
+        && ld->val[KEY_TAU_S].real < ld->val[KEY_TAU_C].real) {
+        char s[32], c[32];
+        const key_id later = ld->given[KEY_TAU_S].seq > ld->given[KEY_TAU_C].seq
+                                 ? KEY_TAU_S : KEY_TAU_C;
+        return fail(ld, &ld->given[later], "[friction] tau_s = %s is below "
+                    "tau_c = %s (the breakaway level is at least the Coulomb "
+                    "level)", real_text(ld->val[KEY_TAU_S].real, s),
+                    real_text(ld->val[KEY_TAU_C].real, c));
+    }
+    sc->fr.model = model;
+    sc->fr.tau_c = real_or(ld, KEY_TAU_C, 0.0);
+    /* coulomb breaks away at tau_c (eq. 42): its breakaway level is tau_c */
+    sc->fr.tau_s = model == FU_FRICTION_COULOMB ? sc->fr.tau_c
+                                                : real_or(ld, KEY_TAU_S, 0.0);
+    sc->fr.tau_v = real_or(ld, KEY_TAU_V, 0.0);
+    sc->fr.phidot_eps = real_or(ld, KEY_PHIDOT_EPS, 0.0);
+    return 0;
+}
+
+static int finish_initial(loader *ld, fu_scenario *sc)
+{
+    sc->y0[0] = real_or(ld, KEY_PHI, 0.0);
+    sc->y0[1] = real_or(ld, KEY_PHIDOT, 0.0);
+    sc->y0[2] = real_or(ld, KEY_THETA, 0.0);
+    sc->y0[3] = real_or(ld, KEY_THETADOT, 0.0);
+    return 0;
+}
+
+/* The table path as written, made relative to the scenario's directory
+ * (unless absolute, or the scenario is stdin). Returns NULL when out of
+ * memory. */
+static char *table_path(const char *scenario_path, const char *file)
+{
+    const char *slash = scenario_path ? strrchr(scenario_path, '/') : NULL;
+    const size_t dir_len = file[0] == '/' || slash == NULL
+                               ? 0 : (size_t)(slash - scenario_path) + 1;
+    char *path = malloc(dir_len + strlen(file) + 1);
+    if (path == NULL)
+        return NULL;
+    if (dir_len > 0)
+        memcpy(path, scenario_path, dir_len);
+    strcpy(path + dir_len, file);
+    return path;
+}
+
+static int load_table(loader *ld, fu_input *in)
+{
+    const where *w = &ld->given[KEY_FILE];
+    const char *file = ld->val[KEY_FILE].text;
+    char *path = NULL, *resolved = NULL;
+    int rc = -1;
+
+    path = table_path(ld->table_base, file);
+    if (path == NULL) {
+        fail(ld, w, "out of memory");
+        goto cleanup;
+    }
+    resolved = realpath(path, NULL);
+    if (resolved == NULL) {
+        fail(ld, w, "[input] file = %s: cannot open %s: %s", file, path,
+             strerror(errno));
+        goto cleanup;
+    }
+    if (fu_input_load_table(in, path, ld->err) != 0)
+        goto cleanup;
+    in->file = resolved;   /* absolute, so that describe works from anywhere */
+    resolved = NULL;
+    rc = 0;
+
+cleanup:
+    free(resolved);
+    free(path);
+    return rc;
+}
+
+static int finish_input(loader *ld, fu_scenario *sc)
+{
+    const fu_input_type type = (fu_input_type)
+        integer_or(ld, KEY_TYPE, FU_INPUT_NONE);
+    if (check_uses(ld, input_keys, input_uses[type], N_INPUT_KEYS, KEY_TYPE,
+                   fu_input_type_name(type)) != 0)
+        return -1;
+    fu_input *in = &sc->in;
+    in->type = type;
+    in->value = real_or(ld, KEY_VALUE, 0.0);
+    in->time = real_or(ld, KEY_TIME, 0.0);
+    in->start = real_or(ld, KEY_START, 0.0);
+    in->slope = real_or(ld, KEY_SLOPE, 0.0);
+    in->amplitude = real_or(ld, KEY_AMPLITUDE, 0.0);
+    in->frequency = real_or(ld, KEY_FREQUENCY, 0.0);
+    in->phase = real_or(ld, KEY_PHASE, 0.0);
+    in->offset = real_or(ld, KEY_OFFSET, 0.0);
+    return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
+}
+
+static int finish_solver(loader *ld, fu_scenario *sc)
+{
+    if (!is_given(ld, KEY_T_END)) {
+        const where w = section_where(ld, SEC_SOLVER);
+        return fail(ld, &w, "[solver] t_end is required (the end time of the "
+                    "run, > 0)");
+    }
+    sc->t_end = ld->val[KEY_T_END].real;
+    sc->method = (fu_method)integer_or(ld, KEY_METHOD, FU_METHOD_ADAMS);
+    sc->rtol = real_or(ld, KEY_RTOL, 1e-10);
+    sc->atol = real_or(ld, KEY_ATOL, 1e-12);
+    sc->max_step = real_or(ld, KEY_MAX_STEP, 0.0);
+    sc->max_steps = integer_or(ld, KEY_MAX_STEPS, 10000);
+    sc->max_events = integer_or(ld, KEY_MAX_EVENTS, 10000);
+    return 0;
+}
+
+static int finish_output(loader *ld, fu_scenario *sc)
+{
+    const char *why;
+    if (!is_given(ld, KEY_COLUMNS)
+        && fu_csv_parse_columns(FU_CSV_DEFAULT_COLUMNS, ld->cols, &ld->ncols,
+                                &why) != 0)
+        return fu_error_set(ld->err, "internal error: default columns: %s",
+                            why);
+    sc->dt = real_or(ld, KEY_DT, 0.001);
+    memcpy(sc->cols, ld->cols, sizeof sc->cols);
+    sc->ncols = ld->ncols;
+    sc->precision = (int)integer_or(ld, KEY_PRECISION, 17);
+    sc->events = (int)integer_or(ld, KEY_EVENTS, 0);
+    return 0;
+}
+
+static int finish(loader *ld, fu_scenario *sc)
+{
+    if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
+        || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
+        || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0)
+        return -1;
+    return 0;
+}
+
+/* ---- load -------------------------------------------------------------- */
+
+static int read_scenario(loader *ld, const char *path)
+{
+    if (strcmp(path, "-") == 0)
+        return fu_ini_parse(stdin, ld->name, on_line, ld, ld->err);
+    FILE *in = fopen(path, "r");
+    if (in == NULL)
+        return fu_error_at(ld->err, path, 0, "cannot open: %s",
+                           strerror(errno));
+    const int rc = fu_ini_parse(in, ld->name, on_line, ld, ld->err);
+    fclose(in);
+    return rc;
+}
+
+int fu_scenario_load(const char *path, const char *const *sets, int nsets,
+                     fu_scenario *sc, fu_error *err)
+{
+    const int from_stdin = strcmp(path, "-") == 0;
+    loader ld = { 0 };
+    ld.name = from_stdin ? "<stdin>" : path;
+    ld.table_base = from_stdin ? NULL : path;
+    ld.err = err;
+    int rc = -1;
+    memset(sc, 0, sizeof *sc);
+
+    if (read_scenario(&ld, path) != 0)
+        goto cleanup;
+    for (int i = 0; i < nsets; i++) {
+        if (apply_set(&ld, sets[i]) != 0)
+            goto cleanup;
+    }
+    if (finish(&ld, sc) != 0)
+        goto cleanup;
+    rc = 0;
+
+cleanup:
+    free(ld.val[KEY_FILE].text);
+    if (rc != 0) {
+        fu_scenario_free(sc);
+        memset(sc, 0, sizeof *sc);
+    }
+    return rc;
+}
+
+void fu_scenario_free(fu_scenario *sc)
+{
+    fu_input_free(&sc->in);
+}
+
+/* ---- describe ---------------------------------------------------------- */
+
+static void put_real(FILE *out, const char *key, double x)
+{
+    fprintf(out, "%s = %.17g\n", key, x);
+}
+
+/* The value of key k in sc, for the keys of the friction and input
+ * variants. */
+static double variant_value(const fu_scenario *sc, key_id k)
+{
+    switch (k) {
+    case KEY_TAU_C: return sc->fr.tau_c;
+    case KEY_TAU_S: return sc->fr.tau_s;
+    case KEY_TAU_V: return sc->fr.tau_v;
+    case KEY_PHIDOT_EPS: return sc->fr.phidot_eps;
+    case KEY_VALUE: return sc->in.value;
+    case KEY_TIME: return sc->in.time;
+    case KEY_START: return sc->in.start;
+    case KEY_SLOPE: return sc->in.slope;
+    case KEY_AMPLITUDE: return sc->in.amplitude;
+    case KEY_FREQUENCY: return sc->in.frequency;
+    case KEY_PHASE: return sc->in.phase;
+    case KEY_OFFSET: return sc->in.offset;
+    default: return 0.0;
+    }
+}
+
+/* Every key the variant uses, required and optional: writing a key it does
+ * not use would make the output a file the loader rejects. */
+static void put_variant_keys(FILE *out, const fu_scenario *sc,
+                             const key_id *ks, const unsigned char *uses,
+                             size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (uses[i] == UNUSED)
+            continue;
+        if (ks[i] == KEY_FILE)
+            fprintf(out, "file = %s\n", sc->in.file ? sc->in.file : "");
+        else
+            put_real(out, keys[ks[i]].name, variant_value(sc, ks[i]));
+    }
+}
+
+static void describe_model(FILE *out, const fu_scenario *sc)
+{
+    fputs("[model]\n", out);
+    if (sc->physical) {
+        put_real(out, "m_p", sc->ph.m_p);
+        put_real(out, "l_p", sc->ph.l_p);
+        put_real(out, "m_a", sc->ph.m_a);
+        put_real(out, "l_a", sc->ph.l_a);
+        put_real(out, "M", sc->ph.M);
+        put_real(out, "J", sc->ph.J);
+        put_real(out, "g", sc->ph.g);
+        /* as comments: keys would clash with the physical set */
+        fputs("# derived lumped parameters, eq. (17):\n", out);
+        fprintf(out, "# alpha = %.17g\n# beta = %.17g\n# gamma = %.17g\n"
+                "# delta = %.17g\n", sc->p.alpha, sc->p.beta, sc->p.gamma,
+                sc->p.delta);
+    } else {
+        put_real(out, "alpha", sc->p.alpha);
+        put_real(out, "beta", sc->p.beta);
+        put_real(out, "gamma", sc->p.gamma);
+        put_real(out, "delta", sc->p.delta);
+    }
+    put_real(out, "b_theta", sc->b_theta);
+}
+
+static void describe_friction(FILE *out, const fu_scenario *sc)
+{
+    fprintf(out, "\n[friction]\nmodel = %s\n",
+            fu_friction_model_name(sc->fr.model));
+    put_variant_keys(out, sc, friction_keys, friction_uses[sc->fr.model],
+                     N_FRICTION_KEYS);
+}
+
+static void describe_initial(FILE *out, const fu_scenario *sc)
+{
+    fputs("\n[initial]\n", out);
+    put_real(out, "phi", sc->y0[0]);
+    put_real(out, "phidot", sc->y0[1]);
+    put_real(out, "theta", sc->y0[2]);
+    put_real(out, "thetadot", sc->y0[3]);
+}
+
+static void describe_input(FILE *out, const fu_scenario *sc)
+{
+    fprintf(out, "\n[input]\ntype = %s\n", fu_input_type_name(sc->in.type));
+    put_variant_keys(out, sc, input_keys, input_uses[sc->in.type],
+                     N_INPUT_KEYS);
+}
+
+static void describe_solver(FILE *out, const fu_scenario *sc)
+{
+    fputs("\n[solver]\n", out);
+    put_real(out, "t_end", sc->t_end);
+    fprintf(out, "method = %s\n", method_names[sc->method]);
+    put_real(out, "rtol", sc->rtol);
+    put_real(out, "atol", sc->atol);
+    put_real(out, "max_step", sc->max_step);
+    fprintf(out, "max_steps = %ld\nmax_events = %ld\n", sc->max_steps,
+            sc->max_events);
+}
+
+static void describe_output(FILE *out, const fu_scenario *sc)
+{
+    fputs("\n[output]\n", out);
+    put_real(out, "dt", sc->dt);
+    fputs("columns = ", out);
+    for (int i = 0; i < sc->ncols; i++)
+        fprintf(out, "%s%s", i ? "," : "", fu_csv_column_name(sc->cols[i]));
+    fprintf(out, "\nprecision = %d\nevents = %s\n", sc->precision,
+            sc->events ? "true" : "false");
+}
+
+int fu_scenario_describe(FILE *out, const fu_scenario *sc)
+{
+    fputs("# furuta-sim scenario, fully resolved (every key, defaults "
+          "filled)\n", out);
+    describe_model(out, sc);
+    describe_friction(out, sc);
+    describe_initial(out, sc);
+    describe_input(out, sc);
+    describe_solver(out, sc);
+    describe_output(out, sc);
+    return ferror(out) ? -1 : 0;
+}

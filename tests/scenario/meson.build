@@ -1,0 +1,10 @@
+# The scenario loader's unit test (suite 'unit'). It runs in this directory
+# for its data files: lund.ini (the Lund rig, MODEL.md Tables 1 and 3),
+# table.ini with torque.csv (a table input relative to the scenario), and
+# crlf.ini (CRLF line ends, no final newline).
+test_scenario_exe = executable('test_scenario', 'test_scenario.c',
+  include_directories : test_inc,
+  dependencies : furuta_dep)
+test('scenario', test_scenario_exe,
+  suite : 'unit',
+  workdir : meson.current_source_dir())
