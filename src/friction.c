@@ -2,10 +2,9 @@
  *
  * coulomb and stiction share one mechanism: three modes (FORWARD, BACKWARD,
  * STUCK) switched where phidot reaches 0 or the sticking torque reaches the
- * breakaway level; coulomb breaks away at tau_c (the loader sets tau_s =
- * tau_c). karnopp (eq. 43) switches at the band edges |phidot| = phidot_eps,
- * where it may slide along the edge, and, inside the band, where |tau_u|
- * crosses tau_s.
+ * breakaway level; coulomb breaks away at tau_c. karnopp (eq. 43)
+ * switches at the band edges |phidot| = phidot_eps, where it may slide along
+ * the edge, and, inside the band, where |tau_u| crosses tau_s.
  *
  * Every switch on a velocity surface (phidot = 0, phidot = +-eps) is decided
  * the same way: phiddot is affine in the friction torque F, positive exactly
@@ -41,10 +40,19 @@ static double hold_friction(const fu_forces *f, const double y[4])
                                            y[Y_THETADOT], tau_theta_of(f, y));
 }
 
+/* The level |tau_stick| must reach to break away: coulomb uses tau_c
+ * whatever tau_s holds. */
+static double breakaway_level(const fu_friction *fr)
+{
+    return fr->model == FU_FRICTION_COULOMB ? fr->tau_c : fr->tau_s;
+}
+
 /* Root functions are divided by these so that they are of order one. */
 static double torque_scale(const fu_forces *f)
 {
-    return f->fr->tau_s > 0 ? f->fr->tau_s : f->p->delta;
+    const double level = f->fr->model == FU_FRICTION_KARNOPP
+                         ? f->fr->tau_s : breakaway_level(f->fr);
+    return level > 0 ? level : f->p->delta;
 }
 
 static double velocity_scale(const fu_forces *f)
@@ -81,7 +89,7 @@ static fu_mode band_mode(const fu_forces *f)
 static fu_mode rest_mode(const fu_forces *f, const double y[4], int strict)
 {
     const double ts = hold_friction(f, y);
-    const double lim = f->fr->tau_s;
+    const double lim = breakaway_level(f->fr);
     if (strict ? fabs(ts) < lim : fabs(ts) <= lim)
         return FU_MODE_STUCK;
     return ts > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
@@ -214,9 +222,9 @@ void fu_friction_roots(const fu_forces *f, fu_mode m, const double y[4],
         g[0] = is_exact(f->fr) ? v / velocity_scale(f) : (v + eps) / eps;
         return;
     case FU_MODE_STUCK: {
-        const double hold = hold_friction(f, y);
-        g[0] = (hold - f->fr->tau_s) / ts;
-        g[1] = (hold + f->fr->tau_s) / ts;
+        const double hold = hold_friction(f, y), lim = breakaway_level(f->fr);
+        g[0] = (hold - lim) / ts;
+        g[1] = (hold + lim) / ts;
         return;
     }
     case FU_MODE_EDGE_FWD:

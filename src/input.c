@@ -31,6 +31,19 @@ static long table_piece(const fu_input *in, double t)
     return (long)lo;
 }
 
+static long sine_piece(const fu_input *in, double t)
+{
+    /* piece_end rounds differently from floor(u): let it decide, so that
+     * t = piece_end(k) always lies in piece k + 1 */
+    long k = (long)floor(sine_half_periods(in, t));
+    int restart;
+    while (fu_input_piece_end(in, k, &restart) <= t)
+        k++;
+    while (fu_input_piece_end(in, k - 1, &restart) > t)
+        k--;
+    return k;
+}
+
 long fu_input_piece(const fu_input *in, double t)
 {
     switch (in->type) {
@@ -39,7 +52,7 @@ long fu_input_piece(const fu_input *in, double t)
     case FU_INPUT_RAMP:
         return t >= in->start;
     case FU_INPUT_SINE:
-        return (long)floor(sine_half_periods(in, t));
+        return sine_piece(in, t);
     case FU_INPUT_TABLE:
         return table_piece(in, t);
     default:

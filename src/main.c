@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 #include <sundials/sundials_config.h>
 
@@ -20,10 +21,10 @@
 
 enum exit_status {
     EXIT_OK = 0,
-    EXIT_INTERNAL = 1,   /* out of memory, cannot create a temporary file */
+    EXIT_INTERNAL = 1,   /* out of memory */
     EXIT_USAGE = 2,      /* bad command line or scenario */
     EXIT_SOLVER = 3,     /* the integration failed */
-    EXIT_OUTPUT = 4      /* writing the results failed */
+    EXIT_OUTPUT = 4      /* creating or writing an output failed */
 };
 
 static const char *const usage_text =
@@ -126,13 +127,28 @@ static int atomic_open(atomic_file *af, const char *path)
 {
     af->path = path;
     af->fp = NULL;
+    af->tmp = NULL;
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* a device or pipe (/dev/stdout, a FIFO): nothing to replace */
+        if ((af->fp = fopen(path, "w")) == NULL) {
+            fprintf(stderr, "furuta-sim: %s: cannot open: %s\n", path,
+                    strerror(errno));
+            return -1;
+        }
+        return 0;
+    }
     af->tmp = malloc(strlen(path) + sizeof ".tmp.XXXXXX");
     if (af->tmp == NULL)
         return -1;
     strcpy(af->tmp, path);
     strcat(af->tmp, ".tmp.XXXXXX");
     const int fd = mkstemp(af->tmp);
-    if (fd < 0 || (af->fp = fdopen(fd, "w")) == NULL) {
+    /* mkstemp makes the file private; give it the mode a new file gets */
+    const mode_t mask = umask(0);
+    umask(mask);
+    if (fd < 0 || fchmod(fd, 0666 & ~mask) != 0
+        || (af->fp = fdopen(fd, "w")) == NULL) {
         fprintf(stderr, "furuta-sim: %s: cannot create: %s\n", path,
                 strerror(errno));
         if (fd >= 0) {
@@ -150,8 +166,16 @@ static int atomic_open(atomic_file *af, const char *path)
  * file is in place. */
 static int atomic_close(atomic_file *af, int success)
 {
-    if (af->tmp == NULL)
+    if (af->fp == NULL)
         return 0;
+    if (af->tmp == NULL) {
+        const int rc = fclose(af->fp);
+        af->fp = NULL;
+        if (rc != 0 && success)
+            fprintf(stderr, "furuta-sim: %s: writing failed: %s\n", af->path,
+                    strerror(errno));
+        return rc == 0 ? 0 : -1;
+    }
     int rc = 0;
     if (fclose(af->fp) != 0) {
         if (success)
@@ -168,6 +192,7 @@ static int atomic_close(atomic_file *af, int success)
         unlink(af->tmp);
     free(af->tmp);
     af->tmp = NULL;
+    af->fp = NULL;
     return rc;
 }
 
@@ -208,7 +233,7 @@ static int run(const options *o, const fu_scenario *sc)
 {
     atomic_file out_file = {0}, events_file = {0};
     sinks k = { sc, stdout, NULL };
-    int status = EXIT_INTERNAL;
+    int status = EXIT_OUTPUT;
 
     if (o->out_path) {
         if (atomic_open(&out_file, o->out_path) != 0)
@@ -219,13 +244,10 @@ static int run(const options *o, const fu_scenario *sc)
         if (atomic_open(&events_file, o->events_path) != 0)
             goto cleanup;
         k.events = events_file.fp;
-        if (fputs("t,from_mode,to_mode,cause\n", k.events) == EOF) {
-            status = EXIT_OUTPUT;
+        if (fputs("t,from_mode,to_mode,cause\n", k.events) == EOF)
             goto cleanup;
-        }
     }
     if (fu_csv_write_header(k.out, sc->cols, sc->ncols) != 0) {
-        status = EXIT_OUTPUT;
         fputs("furuta-sim: writing output failed\n", stderr);
         goto cleanup;
     }

@@ -13,7 +13,8 @@
 typedef enum fu_friction_model {
     FU_FRICTION_NONE,      /* tau_F = 0 */
     FU_FRICTION_VISCOUS,   /* tau_F = tau_v phidot */
-    FU_FRICTION_COULOMB,   /* eq. (42), exact switching, breakaway at tau_c */
+    FU_FRICTION_COULOMB,   /* eq. (42), exact switching, breakaway at tau_c
+                              (tau_s is not used) */
     FU_FRICTION_STICTION,  /* exact stick-slip, breakaway at tau_s */
     FU_FRICTION_KARNOPP    /* eq. (43) with the band |phidot| < phidot_eps */
 } fu_friction_model;
