@@ -1,0 +1,3 @@
+test('cli', find_program('sh'),
+  args : [files('run.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')

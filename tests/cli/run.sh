@@ -1,0 +1,129 @@
+#!/bin/sh
+# Command-line behaviour of the built binary: help, version, misuse, -o,
+# --events, --stats, stdin, describe, determinism, failure exit statuses.
+# Usage: run.sh FURUTA_SIM DIR   (DIR holds small.ini)
+set -u
+bin=$1
+dir=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+# run NAME EXPECTED_STATUS ARGS...: runs the binary, keeps stdout/stderr
+run() {
+    name=$1 want=$2
+    shift 2
+    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+    got=$?
+    [ "$got" -eq "$want" ] || fail "$name: exit status $got, want $want ($(head -c 300 "$tmp/$name.err"))"
+}
+
+has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2'"; }
+empty() { [ ! -s "$tmp/$1" ] || fail "$1 is not empty: $(head -c 200 "$tmp/$1")"; }
+
+sc=$dir/small.ini
+
+run help 0 --help
+has help.out "Usage: furuta-sim"
+has help.out "Exit status"
+empty help.err
+
+run version 0 --version
+has version.out "furuta-sim "
+has version.out "SUNDIALS"
+
+run badopt 2 --frobnicate "$sc"
+has badopt.err "unknown option '--frobnicate'"
+empty badopt.out
+
+run noscenario 2
+has noscenario.err "no scenario given"
+
+run twoscenarios 2 "$sc" "$sc"
+has twoscenarios.err "more than one scenario"
+
+run setnoarg 2 "$sc" --set
+has setnoarg.err "needs an argument"
+
+# a plain run: header, 101 rows, deterministic
+run plain 0 "$sc"
+head -n 1 "$tmp/plain.out" | grep -qx 't,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy' \
+    || fail "plain: wrong header: $(head -n 1 "$tmp/plain.out")"
+[ "$(wc -l <"$tmp/plain.out")" -eq 102 ] || fail "plain: $(wc -l <"$tmp/plain.out") lines, want 102"
+tail -n 1 "$tmp/plain.out" | grep -q '^1,' || fail "plain: last row is not at t = 1"
+empty plain.err
+run plain2 0 "$sc"
+cmp -s "$tmp/plain.out" "$tmp/plain2.out" || fail "two runs differ"
+
+# stdin
+run stdin 0 - <"$sc"
+cmp -s "$tmp/plain.out" "$tmp/stdin.out" || fail "stdin run differs from file run"
+
+# -o writes the file and nothing to stdout
+run ofile 0 -o "$tmp/o.csv" "$sc"
+empty ofile.out
+cmp -s "$tmp/plain.out" "$tmp/o.csv" || fail "-o file differs from stdout"
+ls "$tmp" | grep -q '\.tmp\.' && fail "-o left a temporary file"
+
+# --events: header and a breakaway first
+run events 0 --events "$tmp/ev.csv" "$sc"
+head -n 1 "$tmp/ev.csv" | grep -qx 't,from_mode,to_mode,cause' || fail "events: wrong header"
+sed -n 2p "$tmp/ev.csv" | grep -q ',0,1,breakaway$' || fail "events: first is not a breakaway: $(sed -n 2p "$tmp/ev.csv")"
+cmp -s "$tmp/plain.out" "$tmp/events.out" || fail "--events changed the trajectory"
+
+# --stats on stderr only
+run stats 0 --stats "$sc"
+has stats.err "steps = "
+has stats.err "rhs_evals = "
+has stats.err "events = "
+cmp -s "$tmp/plain.out" "$tmp/stats.out" || fail "--stats changed stdout"
+
+# --set overrides, and its errors name --set
+run set 0 --set output.dt=0.1 "$sc"
+[ "$(wc -l <"$tmp/set.out")" -eq 12 ] || fail "--set output.dt=0.1: $(wc -l <"$tmp/set.out") lines, want 12"
+run setbad 2 --set solver.rtol=abc "$sc"
+has setbad.err "--set solver.rtol=abc"
+empty setbad.out
+
+# describe gives a scenario that gives the identical run
+run describe 0 describe "$sc"
+"$bin" - <"$tmp/describe.out" >"$tmp/redescribed.out" 2>"$tmp/redescribed.err" \
+    || fail "describe output is not accepted: $(cat "$tmp/redescribed.err")"
+cmp -s "$tmp/plain.out" "$tmp/redescribed.out" || fail "describe output gives a different run"
+
+# solver failure: status 3, time and reason named, rows so far kept, -o
+# leaves no file
+run solver 3 --set solver.max_steps=1 "$sc"
+has solver.err "t = "
+has solver.err "max_steps"
+[ "$(wc -l <"$tmp/solver.out")" -ge 2 ] || fail "solver failure: rows written before it were lost"
+run solver_o 3 --set solver.max_steps=1 -o "$tmp/failed.csv" "$sc"
+[ -e "$tmp/failed.csv" ] && fail "-o left a file after a solver failure"
+ls "$tmp" | grep -q '\.tmp\.' && fail "-o left a temporary file after a failure"
+
+# an existing -o file is kept when the run fails
+echo keep >"$tmp/keep.csv"
+run keep 3 --set solver.max_steps=1 -o "$tmp/keep.csv" "$sc"
+grep -qx keep "$tmp/keep.csv" || fail "a failed run replaced the existing -o file"
+
+# output failure: status 4 and a message
+if [ -w /dev/full ]; then
+    "$bin" "$sc" >/dev/full 2>"$tmp/full.err"
+    st=$?
+    [ "$st" -eq 4 ] || fail "/dev/full: exit status $st, want 4"
+    has full.err "writing output failed"
+fi
+
+# a reader that stops early: quiet
+"$bin" --set solver.t_end=100 "$sc" 2>"$tmp/head.err" | head -n 3 >/dev/null
+empty head.err
+
+# a scenario error writes nothing to stdout
+run missing 2 "$tmp/nonexistent.ini"
+empty missing.out
+has missing.err "nonexistent.ini"
+
+[ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
+echo "all command-line checks passed"
