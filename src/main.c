@@ -2,10 +2,13 @@
  * runs the simulation with CSV sinks and maps the outcome to an exit status.
  * Everything else lives in the library. */
 #include <errno.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <sundials/sundials_config.h>
@@ -24,8 +27,13 @@ enum exit_status {
     EXIT_INTERNAL = 1,   /* out of memory */
     EXIT_USAGE = 2,      /* bad command line or scenario */
     EXIT_SOLVER = 3,     /* the integration failed */
-    EXIT_OUTPUT = 4      /* creating or writing an output failed */
+    EXIT_OUTPUT = 4,     /* creating or writing an output failed */
+    EXIT_INTERRUPTED = 5 /* stopped by SIGINT or SIGTERM */
 };
+
+/* Refuse runs that would write more rows than this unless --max-rows says
+ * otherwise: a typo in dt or t_end should not fill the disk. */
+#define DEFAULT_MAX_ROWS 1e9
 
 static const char *const usage_text =
     "Usage: furuta-sim [OPTIONS] SCENARIO        simulate, CSV to stdout\n"
@@ -41,11 +49,13 @@ static const char *const usage_text =
     "  --events FILE            write every mode switch to FILE as CSV\n"
     "                           t,from_mode,to_mode,cause\n"
     "  --stats                  print solver statistics on stderr\n"
+    "  --max-rows N             refuse a run of more than N output rows\n"
+    "                           (default 1e9; 0 for no limit)\n"
     "  -h, --help               print this help and exit\n"
     "  --version                print the version and exit\n"
     "\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
-    "scenario, 3 solver failure, 4 output failure.\n";
+    "scenario, 3 solver failure, 4 output failure, 5 interrupted.\n";
 
 typedef struct options {
     int describe;
@@ -55,6 +65,7 @@ typedef struct options {
     const char *out_path;
     const char *events_path;
     int stats;
+    double max_rows;
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -88,6 +99,15 @@ static int parse_args(int argc, char **argv, options *o)
             return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
         } else if (strcmp(a, "--stats") == 0 && !o->describe) {
             o->stats = 1;
+        } else if (strcmp(a, "--max-rows") == 0 && !o->describe) {
+            char *end;
+            errno = 0;
+            o->max_rows = next ? strtod(next, &end) : -1;
+            if (next == NULL || errno != 0 || end == next || *end != '\0'
+                || !(o->max_rows >= 0) || isinf(o->max_rows))
+                return usage_error("--max-rows needs a number >= 0, not '%s'",
+                                   next ? next : "");
+            i++;
         } else if (strcmp(a, "--set") == 0 || strcmp(a, "-o") == 0
                    || strcmp(a, "--events") == 0) {
             if (next == NULL)
@@ -162,10 +182,18 @@ static int atomic_open(atomic_file *af, const char *path)
     return 0;
 }
 
-/* Closes; on success renames into place, else removes. Returns 0 when the
- * file is in place. */
-static int atomic_close(atomic_file *af, int success)
+/* What becomes of an output file when the run ends. */
+typedef enum outcome {
+    OUTCOME_KEEP,      /* success: the file takes its name */
+    OUTCOME_PARTIAL,   /* the run stopped early: kept as FILE.partial */
+    OUTCOME_DROP       /* nothing worth keeping: removed */
+} outcome;
+
+/* Closes; renames into place (FILE or FILE.partial) or removes, as `what`
+ * says. Returns 0 when the file is where `what` wants it. */
+static int atomic_close(atomic_file *af, outcome what)
 {
+    const int success = what == OUTCOME_KEEP;
     if (af->fp == NULL)
         return 0;
     if (af->tmp == NULL) {
@@ -178,17 +206,28 @@ static int atomic_close(atomic_file *af, int success)
     }
     int rc = 0;
     if (fclose(af->fp) != 0) {
-        if (success)
+        if (what != OUTCOME_DROP)
             fprintf(stderr, "furuta-sim: %s: writing failed: %s\n", af->path,
                     strerror(errno));
         rc = -1;
     }
-    if (rc == 0 && success && rename(af->tmp, af->path) != 0) {
-        fprintf(stderr, "furuta-sim: %s: cannot rename into place: %s\n",
-                af->path, strerror(errno));
-        rc = -1;
+    if (rc == 0 && what != OUTCOME_DROP) {
+        char *dest = malloc(strlen(af->path) + sizeof ".partial");
+        if (dest == NULL) {
+            rc = -1;
+        } else {
+            strcpy(dest, af->path);
+            if (what == OUTCOME_PARTIAL)
+                strcat(dest, ".partial");
+            if (rename(af->tmp, dest) != 0) {
+                fprintf(stderr, "furuta-sim: %s: cannot rename into place: "
+                        "%s\n", dest, strerror(errno));
+                rc = -1;
+            }
+            free(dest);
+        }
     }
-    if (rc != 0 || !success)
+    if (rc != 0 || what == OUTCOME_DROP)
         unlink(af->tmp);
     free(af->tmp);
     af->tmp = NULL;
@@ -227,6 +266,28 @@ static void print_stats(const fu_sim_stats *st)
             st->steps, st->rhs_evals, st->root_evals, st->err_test_fails,
             st->nonlin_fails, st->events, st->restarts, st->rows,
             st->t_reached);
+    struct rusage ru;
+    if (getrusage(RUSAGE_SELF, &ru) == 0)
+        fprintf(stderr, "peak_rss_kib = %ld\n", ru.ru_maxrss);
+}
+
+static volatile sig_atomic_t stop_signal;
+
+static void on_stop_signal(int signo)
+{
+    stop_signal = signo;
+}
+
+/* SIGINT and SIGTERM end the run at the next solver step, cleanly. */
+static void catch_stop_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sa.sa_flags = SA_RESTART;   /* a write in progress completes */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
 }
 
 static int run(const options *o, const fu_scenario *sc)
@@ -234,6 +295,7 @@ static int run(const options *o, const fu_scenario *sc)
     atomic_file out_file = {0}, events_file = {0};
     sinks k = { sc, stdout, NULL };
     int status = EXIT_OUTPUT;
+    outcome what = OUTCOME_DROP;
 
     if (o->out_path) {
         if (atomic_open(&out_file, o->out_path) != 0)
@@ -252,24 +314,39 @@ static int run(const options *o, const fu_scenario *sc)
         goto cleanup;
     }
 
-    fu_sim_sink sink = { write_row, write_event, &k };
+    catch_stop_signals();
+    fu_sim_sink sink = { write_row, write_event, &k, &stop_signal };
     fu_sim_stats stats;
     fu_error err;
     fu_error_clear(&err);
     const fu_sim_status rc = fu_sim_run(sc, &sink, &stats, &err);
     if (o->stats)
         print_stats(&stats);
-    if (rc != FU_SIM_OK) {
+    switch (rc) {
+    case FU_SIM_OK:
+        status = EXIT_OK;
+        what = OUTCOME_KEEP;
+        break;
+    case FU_SIM_SOLVER:
         fprintf(stderr, "furuta-sim: %s\n", err.msg);
-        status = rc == FU_SIM_OUTPUT ? EXIT_OUTPUT : EXIT_SOLVER;
-        goto cleanup;
+        status = EXIT_SOLVER;
+        what = OUTCOME_PARTIAL;
+        break;
+    case FU_SIM_INTERRUPTED:
+        fprintf(stderr, "furuta-sim: %s (%s)\n", err.msg,
+                stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+        status = EXIT_INTERRUPTED;
+        what = OUTCOME_PARTIAL;
+        break;
+    case FU_SIM_OUTPUT:
+        fprintf(stderr, "furuta-sim: %s\n", err.msg);
+        break;
     }
-    status = EXIT_OK;
 
 cleanup:
-    if (atomic_close(&events_file, status == EXIT_OK) != 0 && status == EXIT_OK)
+    if (atomic_close(&events_file, what) != 0 && status == EXIT_OK)
         status = EXIT_OUTPUT;
-    if (atomic_close(&out_file, status == EXIT_OK) != 0 && status == EXIT_OK)
+    if (atomic_close(&out_file, what) != 0 && status == EXIT_OK)
         status = EXIT_OUTPUT;
     return status;
 }
@@ -277,6 +354,7 @@ cleanup:
 int main(int argc, char **argv)
 {
     options o = {0};
+    o.max_rows = DEFAULT_MAX_ROWS;
     int status = parse_args(argc, argv, &o);
     if (status >= 0) {
         free(o.sets);
@@ -294,16 +372,25 @@ int main(int argc, char **argv)
         free(o.sets);
         return EXIT_USAGE;
     }
-    if (o.describe)
+    if (o.describe) {
         status = fu_scenario_describe(stdout, &sc) == 0 ? EXIT_OK : EXIT_OUTPUT;
-    else
+    } else if (o.max_rows > 0 && fu_sim_rows(&sc) > o.max_rows) {
+        fprintf(stderr, "furuta-sim: %s: the run would write %.17g rows "
+                "([solver] t_end = %.17g, [output] dt = %.17g), more than "
+                "--max-rows %.17g; give a larger --max-rows (0: no limit) to "
+                "confirm\n", o.scenario, fu_sim_rows(&sc), sc.t_end, sc.dt,
+                o.max_rows);
+        status = EXIT_USAGE;
+    } else {
         status = run(&o, &sc);
+    }
     fu_scenario_free(&sc);
     free(o.sets);
 
     /* data still buffered for stdout must reach it, or the user hears */
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        if (status == EXIT_OK || status == EXIT_SOLVER) {
+        if (status == EXIT_OK || status == EXIT_SOLVER
+            || status == EXIT_INTERRUPTED) {
             fputs("furuta-sim: writing output failed\n", stderr);
             status = EXIT_OUTPUT;
         }

@@ -52,6 +52,8 @@ typedef struct driver {
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
     schedule out;
     long steps_since_row;
+    double last_event;       /* time of the last mode switch */
+    long chatter;            /* switches in a row, each close to the last */
     fu_sim_status failure;   /* what a non-zero return means */
 
     SUNContext ctx;
@@ -61,6 +63,8 @@ typedef struct driver {
     SUNMatrix jac;
     SUNLinearSolver ls;
     char cvode_msg[512];  /* last error message CVODE reported */
+    const char *nan_in;   /* "right-hand side" or "root functions" once a
+                           * NaN was met there, else NULL */
 } driver;
 
 static fu_forces forces_at(const driver *d, double t)
@@ -81,22 +85,28 @@ static int has_nan(const double *v, int n)
 
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
-    const driver *d = user;
+    driver *d = user;
     const fu_forces f = forces_at(d, t);
     double *yd = N_VGetArrayPointer(ydot);
     fu_friction_rhs(&f, d->mode, N_VGetArrayPointer(y), yd);
     /* recoverable: CVODE retries with a smaller step, and fails cleanly
      * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
-    return has_nan(yd, 4) ? 1 : 0;
+    if (!has_nan(yd, 4))
+        return 0;
+    d->nan_in = "right-hand side";
+    return 1;
 }
 
 static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
-    const driver *d = user;
+    driver *d = user;
     const fu_forces f = forces_at(d, t);
     fu_friction_roots(&f, d->mode, N_VGetArrayPointer(y), g);
     /* a NaN can make CVODE's root search loop forever (SOLVER.md) */
-    return has_nan(g, fu_friction_nroots(&d->sc->fr, d->mode)) ? -1 : 0;
+    if (!has_nan(g, fu_friction_nroots(&d->sc->fr, d->mode)))
+        return 0;
+    d->nan_in = "root functions";
+    return -1;
 }
 
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -123,9 +133,13 @@ static void on_cvode_error(int code, const char *module, const char *func,
 static int cvode_failed(driver *d, const char *what, int flag, double t)
 {
     char *name = CVodeGetReturnFlagName(flag);
-    fu_error_set(d->err, "t = %.17g, mode %s: %s failed with %s%s%s", t,
+    char nan[128] = "";
+    if (d->nan_in)
+        snprintf(nan, sizeof nan, " (NaN in the %s: the state overflowed "
+                 "or left the model's domain)", d->nan_in);
+    fu_error_set(d->err, "t = %.17g, mode %s: %s failed with %s%s%s%s", t,
                  fu_friction_mode_name(d->mode), what, name ? name : "?",
-                 d->cvode_msg[0] ? ": " : "", d->cvode_msg);
+                 d->cvode_msg[0] ? ": " : "", d->cvode_msg, nan);
     free(name);
     return -1;
 }
@@ -145,6 +159,13 @@ static void schedule_init(schedule *s, double dt, double t_end)
     s->extra_end = last < t_end * (1.0 - 1e-12);
     s->t_end = s->extra_end ? t_end : fmax(last, t_end);
     s->next = 0;
+}
+
+double fu_sim_rows(const fu_scenario *sc)
+{
+    schedule s;
+    schedule_init(&s, sc->dt, sc->t_end);
+    return (double)s.n_grid + 1.0 + s.extra_end;
 }
 
 static int schedule_done(const schedule *s)
@@ -242,6 +263,15 @@ static int restart(driver *d, double t)
     return arm_roots(d, t);
 }
 
+/* Counts a switch at t; 1 once the switches chatter (see sim.h). */
+static int chattering(driver *d, double t)
+{
+    const double window = FU_SIM_CHATTER_WINDOW * fmax(1.0, fabs(t));
+    d->chatter = t - d->last_event <= window ? d->chatter + 1 : 0;
+    d->last_event = t;
+    return d->chatter >= FU_SIM_CHATTER_COUNT;
+}
+
 /* The mode changes to `next` at t, because of `cause`. */
 static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
 {
@@ -257,6 +287,12 @@ static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
             "switches (the friction modes chatter); raise max_events if the "
             "switching is genuine", t, fu_friction_mode_name(prev),
             d->sc->max_events);
+    if (chattering(d, t))
+        return fu_error_set(d->err,
+            "t = %.17g, mode %s: chattering: %d mode switches in a row, each "
+            "within %g s of the previous one (Zeno behaviour); the model "
+            "cannot be resolved here", t, fu_friction_mode_name(prev),
+            FU_SIM_CHATTER_COUNT, FU_SIM_CHATTER_WINDOW * fmax(1.0, fabs(t)));
     const int to = fu_friction_mode_code(next, y[1]);
     if (d->sink->event
         && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
@@ -381,6 +417,10 @@ static void free_solver(driver *d)
 /* Takes one internal step towards the next stop and handles what ends it. */
 static int advance(driver *d, double *t)
 {
+    if (d->sink->stop && *d->sink->stop) {
+        d->failure = FU_SIM_INTERRUPTED;
+        return fu_error_set(d->err, "interrupted at t = %.17g", *t);
+    }
     const double tstop = fmin(d->piece_end, d->out.t_end);
     CHECK_FLAG(d, CVodeSetStopTime(d->cvode, tstop), "CVodeSetStopTime", *t);
     const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
@@ -415,6 +455,7 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
     memset(d.stats, 0, sizeof *d.stats);
     d.err = err;
     d.failure = FU_SIM_SOLVER;
+    d.last_event = -INFINITY;
     schedule_init(&d.out, sc->dt, sc->t_end);
 
     double t = 0.0;

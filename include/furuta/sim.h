@@ -4,6 +4,8 @@
 #ifndef FURUTA_SIM_H
 #define FURUTA_SIM_H
 
+#include <signal.h>
+
 #include "furuta/csv.h"
 #include "furuta/error.h"
 #include "furuta/friction.h"
@@ -18,7 +20,17 @@ typedef struct fu_sim_sink {
     int (*event)(void *ctx, double t, int from_mode, int to_mode,
                  fu_cause cause);
     void *ctx;
+    /* Polled once per solver step (may be NULL): when it becomes non-zero
+     * the run stops with FU_SIM_INTERRUPTED. A signal handler sets it. */
+    const volatile sig_atomic_t *stop;
 } fu_sim_sink;
+
+/* Chattering bound: the run fails once FU_SIM_CHATTER_COUNT mode switches
+ * in a row each follow the previous one within FU_SIM_CHATTER_WINDOW *
+ * max(1, |t|) seconds (Zeno behaviour, which no finite run resolves; cf.
+ * Simulink's limit on consecutive zero crossings). */
+#define FU_SIM_CHATTER_COUNT 100
+#define FU_SIM_CHATTER_WINDOW 1e-9
 
 typedef struct fu_sim_stats {
     long steps, rhs_evals, root_evals, err_test_fails, nonlin_fails;
@@ -31,12 +43,19 @@ typedef struct fu_sim_stats {
 typedef enum fu_sim_status {
     FU_SIM_OK = 0,
     FU_SIM_SOLVER,    /* CVODE failed, or max_steps / max_events exceeded */
-    FU_SIM_OUTPUT     /* the sink reported a failure */
+    FU_SIM_OUTPUT,    /* the sink reported a failure */
+    FU_SIM_INTERRUPTED   /* *sink->stop became non-zero */
 } fu_sim_status;
 
+/* The number of rows a run of sc writes on its k*dt grid (without the rows
+ * [output] events adds). */
+double fu_sim_rows(const fu_scenario *sc);
+
 /* Runs the scenario from t = 0 to sc->t_end. On FU_SIM_SOLVER err says at
- * which time, in which mode and why; rows already handed to the sink stay
- * handed. stats (may be NULL) is filled in every case. */
+ * which time, in which mode and why (CVODE's flag and message, max_steps,
+ * max_events, or chattering); on FU_SIM_INTERRUPTED the time reached. Rows
+ * already handed to the sink stay handed. stats (may be NULL) is filled in
+ * every case. */
 fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
                          fu_sim_stats *stats, fu_error *err);
 

@@ -117,7 +117,7 @@ static int run(const fu_scenario *sc, recording *r, const char *what)
 {
     memset(r, 0, sizeof *r);
     fu_error_clear(&r->err);
-    fu_sim_sink sink = {rec_row, rec_event_cb, r};
+    fu_sim_sink sink = {rec_row, rec_event_cb, r, NULL};
     r->status = fu_sim_run(sc, &sink, &r->stats, &r->err);
     if (r->status != FU_SIM_OK) {
         fprintf(stderr, "%s: fu_sim_run failed (%d): %s\n", what,

@@ -1,3 +1,8 @@
 test('cli', find_program('sh'),
   args : [files('run.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
+
+test('failures', find_program('sh'),
+  args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'reliability',
+  timeout : 120)

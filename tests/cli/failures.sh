@@ -1,0 +1,163 @@
+#!/bin/sh
+# Failure semantics and robustness of the built binary (issue: reliability):
+# solver failures, NaN, write errors, signals, the row limit, streaming
+# memory, and scenarios that provoke rapid mode switching, which must be
+# resolved quickly with consistent modes.
+# Usage: failures.sh FURUTA_SIM DIR   (DIR holds small.ini, hover.ini)
+set -u
+bin=$1
+dir=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+sc=$dir/small.ini
+
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+has() { grep -q -- "$2" "$1" || fail "$1 lacks '$2': $(head -c 300 "$1")"; }
+
+# expect STATUS NAME ARGS...: run, keep NAME.out / NAME.err, check status
+expect() {
+    want=$1 name=$2
+    shift 2
+    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+    got=$?
+    [ "$got" -eq "$want" ] || fail "$name: exit status $got, want $want: $(head -c 300 "$tmp/$name.err")"
+}
+
+# every line but the header complete: as many fields as the header
+complete_rows() {
+    awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit bad }' "$1" \
+        || fail "$1 has an incomplete row"
+    [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" = '\n' ] || fail "$1 does not end with a newline"
+}
+
+# check_modes CSV MODEL EPS: the mode column agrees with phidot in every row
+# (default columns: phidot is field 3, mode field 8). Exact models: stuck
+# means phidot == 0 exactly, slipping means phidot of that sign (up to the
+# rounding of a row next to the event). karnopp: 0 inside the band.
+check_modes() {
+    awk -F, -v model="$2" -v eps="$3" '
+        NR == 1 { next }
+        {
+            v = $3 + 0; m = $8 + 0; tol = 1e-9
+            if (model == "exact") {
+                if (m == 0 && v != 0) bad = bad "row " NR ": stuck, phidot " $3 "\n"
+                if (m == 1 && v < -tol) bad = bad "row " NR ": forward, phidot " $3 "\n"
+                if (m == -1 && v > tol) bad = bad "row " NR ": backward, phidot " $3 "\n"
+            } else {
+                a = v < 0 ? -v : v
+                if (m == 0 && a > eps * (1 + 1e-6)) bad = bad "row " NR ": in band, phidot " $3 "\n"
+                if (m == 1 && v < eps * (1 - 1e-6)) bad = bad "row " NR ": forward, phidot " $3 "\n"
+                if (m == -1 && v > -eps * (1 - 1e-6)) bad = bad "row " NR ": backward, phidot " $3 "\n"
+            }
+        }
+        END { if (bad != "") { printf "%s", substr(bad, 1, 600); exit 1 } }' "$1" \
+        || fail "$1: mode column disagrees with phidot"
+}
+
+# --- solver failures -------------------------------------------------------
+expect 3 maxsteps --set solver.max_steps=1 "$sc"
+has "$tmp/maxsteps.err" "t = "
+has "$tmp/maxsteps.err" "mode "
+has "$tmp/maxsteps.err" "max_steps"
+complete_rows "$tmp/maxsteps.out"
+
+expect 3 nan --set initial.thetadot=1e200 "$sc"
+has "$tmp/nan.err" "NaN in the"
+has "$tmp/nan.err" "CV_"
+
+expect 3 maxevents --set solver.max_events=1 "$sc"
+has "$tmp/maxevents.err" "max_events = 1"
+
+# -o on a solver failure: FILE.partial with the complete rows, no FILE
+expect 3 partial --set solver.max_steps=1 -o "$tmp/p.csv" --events "$tmp/pe.csv" "$sc"
+[ -e "$tmp/p.csv" ] && fail "a failed run left p.csv"
+[ -e "$tmp/p.csv.partial" ] || fail "a failed run left no p.csv.partial"
+[ -e "$tmp/pe.csv.partial" ] || fail "a failed run left no pe.csv.partial"
+complete_rows "$tmp/p.csv.partial"
+[ -s "$tmp/partial.out" ] && fail "-o run wrote to stdout"
+
+# --- write errors ----------------------------------------------------------
+"$bin" "$sc" >&- 2>"$tmp/closed.err"
+st=$?
+[ "$st" -eq 4 ] || fail "closed stdout: exit status $st, want 4"
+has "$tmp/closed.err" "writing output failed"
+expect 4 nodir -o "$tmp/no/such/dir.csv" "$sc"
+has "$tmp/nodir.err" "cannot create"
+
+# --- signals: stop at the next step, complete rows, time reported ---------
+for sig in INT TERM; do
+    "$bin" --set solver.t_end=100000 --set output.dt=0.001 -o "$tmp/sig.csv" "$sc" 2>"$tmp/sig.err" &
+    pid=$!
+    sleep 1
+    kill -s "$sig" "$pid"
+    wait "$pid"
+    st=$?
+    [ "$st" -eq 5 ] || fail "SIG$sig: exit status $st, want 5"
+    has "$tmp/sig.err" "interrupted at t = "
+    has "$tmp/sig.err" "SIG$sig"
+    [ -e "$tmp/sig.csv" ] && fail "SIG$sig: an interrupted run left sig.csv"
+    [ -s "$tmp/sig.csv.partial" ] || fail "SIG$sig: no sig.csv.partial"
+    complete_rows "$tmp/sig.csv.partial"
+    rm -f "$tmp/sig.csv.partial"
+done
+
+# --- the row limit ----------------------------------------------------------
+expect 2 huge --set solver.t_end=1e7 "$sc"
+has "$tmp/huge.err" "more than --max-rows"
+[ -s "$tmp/huge.out" ] && fail "a refused run wrote to stdout"
+expect 2 limit --max-rows 100 "$sc"
+expect 0 limitok --max-rows 101 "$sc"
+expect 0 nolimit --max-rows 0 "$sc"
+expect 2 badlimit --max-rows -3 "$sc"
+
+# --- streaming: peak memory does not grow with the number of rows --------
+rss() {
+    "$bin" --stats --set solver.t_end="$1" --set output.dt=1e-5 --set output.columns=t \
+        --set solver.rtol=1e-8 "$dir/../../scenarios/free-swing.ini" 2>&1 >/dev/null \
+        | sed -n 's/^peak_rss_kib = //p'
+}
+small_rss=$(rss 0.1)     # 10 thousand rows
+big_rss=$(rss 100)       # 10 million rows
+if [ -z "$small_rss" ] || [ -z "$big_rss" ]; then
+    fail "no peak_rss_kib in --stats"
+else
+    echo "peak RSS: 1e4 rows $small_rss KiB, 1e7 rows $big_rss KiB"
+    [ "$big_rss" -le $((small_rss + small_rss / 20)) ] \
+        || fail "peak RSS grows with the rows: $small_rss KiB -> $big_rss KiB"
+fi
+
+# --- rapid switching is resolved, quickly, with consistent modes ---------
+# coulomb (tau_s = tau_c) with a torque hovering at the threshold: exactly
+# at it, just above, just below, and oscillating around it by 1e-9
+for input in "constant value=0.01" "constant value=0.0100000000001" \
+             "constant value=0.0099999999999" "sine offset=0.01 amplitude=1e-9 frequency=5"; do
+    set -- $input
+    type=$1
+    shift
+    args="--set input.type=$type"
+    for kv in "$@"; do args="$args --set input.$kv"; done
+    # shellcheck disable=SC2086
+    expect 0 hover $args --stats "$dir/hover.ini"
+    check_modes "$tmp/hover.out" exact 0
+    ev=$(sed -n 's/^events = //p' "$tmp/hover.err")
+    [ "${ev:-99999}" -le 20 ] || fail "hovering torque ($input): $ev events"
+done
+# karnopp with a band far narrower than the solver's velocity noise
+for eps in 1e-6 1e-10 1e-14; do
+    expect 0 narrow --set friction.model=karnopp --set friction.phidot_eps=$eps \
+        --set solver.t_end=10 --stats "$sc"
+    check_modes "$tmp/narrow.out" karnopp "$eps"
+    ev=$(sed -n 's/^events = //p' "$tmp/narrow.err")
+    [ "${ev:-99999}" -le 100 ] || fail "karnopp band $eps: $ev events"
+done
+# and the shipped scenarios
+for f in lund-release:exact:0 lund-karnopp:karnopp:0.02 sine-stickslip:exact:0 \
+         ramp-breakaway:exact:0; do
+    name=${f%%:*} rest=${f#*:}
+    expect 0 shipped "$dir/../../scenarios/$name.ini"
+    check_modes "$tmp/shipped.out" "${rest%%:*}" "${rest#*:}"
+done
+
+[ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
+echo "all failure-semantics checks passed"
