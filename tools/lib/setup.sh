@@ -11,6 +11,9 @@
 # Environment:
 #   FURUTA_BUILD   the build directory (default: build, relative to the
 #                  repository root unless absolute)
+#   FURUTA_MESON_OPTIONS
+#                  extra `meson setup` options, used when the build
+#                  directory is configured (e.g. -Db_sanitize=address)
 #
 # After fu_setup: FU_ROOT is the repository root, FU_BUILD the absolute
 # build directory, FU_EXE the simulator and FU_CSVCMP the comparison tool.
@@ -112,7 +115,8 @@ fu_quietly() {
 fu_build() {
     if [ ! -f "$FU_BUILD/meson-private/coredata.dat" ]; then
         fu_say "configuring $FU_BUILD"
-        meson setup "$FU_BUILD" "$FU_ROOT" >&2 ||
+        # shellcheck disable=SC2086  # options are words on purpose
+        meson setup ${FURUTA_MESON_OPTIONS:-} "$FU_BUILD" "$FU_ROOT" >&2 ||
             fu_die "meson setup $FU_BUILD failed"
     fi
     # ninja itself, not `meson compile`: the same build (meson's ninja
@@ -136,6 +140,12 @@ fu_with_lock() {
     else
         "$@"
     fi
+}
+
+# fu_require "package|probe"...: adds what a particular tool needs beyond
+# the build (valgrind, clang) to FU_REQUIREMENTS; fu_setup installs it.
+fu_require() {
+    FU_REQUIREMENTS+=("$@")
 }
 
 fu_setup_unlocked() {
