@@ -14,6 +14,7 @@ static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_MODE] = "mode",
     [FU_COL_ENERGY] = "energy",
     [FU_COL_P_PHI] = "p_phi",
+    [FU_COL_U] = "u",
 };
 
 const char *fu_csv_column_name(fu_column c)
@@ -54,7 +55,7 @@ int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
         }
         if (lookup_column(name, len, &c) != 0) {
             *why = "unknown column (known: t, phi, phidot, theta, thetadot, "
-                   "tau_u, tau_f, mode, energy, p_phi)";
+                   "u, tau_u, tau_f, mode, energy, p_phi)";
             return -1;
         }
         if (seen[c]) {
@@ -98,6 +99,7 @@ static double column_value(fu_column c, const fu_params *p, const fu_sample *s)
     case FU_COL_MODE: return s->mode;
     case FU_COL_ENERGY: return fu_model_energy(p, s->y[1], s->y[2], s->y[3]);
     case FU_COL_P_PHI: return fu_model_p_phi(p, s->y[1], s->y[2], s->y[3]);
+    case FU_COL_U: return s->u;
     case FU_COL_COUNT: break;
     }
     return 0.0;

@@ -248,13 +248,14 @@ static int write_row(void *ctx, const fu_sample *s)
                             k->sc->precision, &k->sc->p, s);
 }
 
-static int write_event(void *ctx, double t, int from, int to, fu_cause cause)
+static int write_event(void *ctx, double t, int from, int to,
+                       const char *cause)
 {
     const sinks *k = ctx;
     if (k->events == NULL)
         return 0;
-    return fprintf(k->events, "%.17g,%d,%d,%s\n", t, from, to,
-                   fu_friction_cause_name(cause)) < 0 ? -1 : 0;
+    return fprintf(k->events, "%.17g,%d,%d,%s\n", t, from, to, cause) < 0
+           ? -1 : 0;
 }
 
 static void print_stats(const fu_sim_stats *st)

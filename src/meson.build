@@ -1,4 +1,5 @@
 lib_sources = files(
+  'control.c',
   'csv.c',
   'error.c',
   'friction.c',

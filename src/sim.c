@@ -7,11 +7,15 @@
  * At each switch or discontinuity the solver is re-initialised, because its
  * history describes the old right-hand side.
  *
+ * A controller (furuta/control.h) adds its own root functions after the
+ * friction mode's, and a sampled one its sampling instants as stops.
+ *
  * The solver runs in CV_ONE_STEP mode; output rows at k*dt inside each
  * internal step come from its interpolant (CVodeGetDky), so producing a row
  * costs no extra solver call. */
 #include "furuta/sim.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,6 +51,8 @@ typedef struct driver {
     fu_error *err;
 
     fu_mode mode;
+    fu_ctl_state ctl;     /* the controller's hybrid state */
+    long next_sample;     /* index of the next sampling instant (sampled law) */
     long piece;           /* current piece of the input */
     double piece_end;     /* where it ends */
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
@@ -67,12 +73,33 @@ typedef struct driver {
                            * NaN was met there, else NULL */
 } driver;
 
-static fu_forces forces_at(const driver *d, double t)
+static double open_input(const driver *d, double t)
+{
+    return fu_input_eval(&d->sc->in, d->piece, t);
+}
+
+/* The forces at (t, y); *u (may be NULL) gets the actuator signal. */
+static fu_forces actuate(const driver *d, double t, const double y[4],
+                         double *u)
 {
     const fu_scenario *sc = d->sc;
+    const double signal = fu_control_u(&sc->ctl, &d->ctl, &sc->p,
+                                       open_input(d, t), y);
+    if (u)
+        *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
-                    fu_input_eval(&sc->in, d->piece, t) };
+                    fu_control_torque(&sc->ctl, signal, y[1]) };
     return f;
+}
+
+static int friction_roots(const driver *d)
+{
+    return fu_friction_nroots(&d->sc->fr, d->mode);
+}
+
+static int control_roots(const driver *d)
+{
+    return fu_control_nroots(&d->sc->ctl, &d->ctl);
 }
 
 static int has_nan(const double *v, int n)
@@ -86,9 +113,10 @@ static int has_nan(const double *v, int n)
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
     driver *d = user;
-    const fu_forces f = forces_at(d, t);
+    const double *x = N_VGetArrayPointer(y);
+    const fu_forces f = actuate(d, t, x, NULL);
     double *yd = N_VGetArrayPointer(ydot);
-    fu_friction_rhs(&f, d->mode, N_VGetArrayPointer(y), yd);
+    fu_friction_rhs(&f, d->mode, x, yd);
     /* recoverable: CVODE retries with a smaller step, and fails cleanly
      * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
     if (!has_nan(yd, 4))
@@ -100,10 +128,14 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
     driver *d = user;
-    const fu_forces f = forces_at(d, t);
-    fu_friction_roots(&f, d->mode, N_VGetArrayPointer(y), g);
+    const double *x = N_VGetArrayPointer(y);
+    const fu_forces f = actuate(d, t, x, NULL);
+    const int nf = friction_roots(d);
+    fu_friction_roots(&f, d->mode, x, g);
+    fu_control_roots(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t), x,
+                     g + nf);
     /* a NaN can make CVODE's root search loop forever (SOLVER.md) */
-    if (!has_nan(g, fu_friction_nroots(&d->sc->fr, d->mode)))
+    if (!has_nan(g, nf + control_roots(d)))
         return 0;
     d->nan_in = "root functions";
     return -1;
@@ -181,7 +213,7 @@ static double schedule_time(const schedule *s)
 static void sample_at(const driver *d, double t, const double y[4],
                       fu_sample *s)
 {
-    const fu_forces f = forces_at(d, t);
+    const fu_forces f = actuate(d, t, y, &s->u);
     s->t = t;
     memcpy(s->y, y, sizeof s->y);
     s->tau_u = f.tau_u;
@@ -239,15 +271,17 @@ static void add_solver_stats(driver *d)
         st->nonlin_fails += v;
 }
 
-/* Root functions and their directions for the current mode. */
+/* Root functions and their directions for the current modes: the
+ * friction mode's first, then the controller's. */
 static int arm_roots(driver *d, double t)
 {
-    const int n = fu_friction_nroots(&d->sc->fr, d->mode);
+    const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeRootInit(d->cvode, n, n > 0 ? roots : NULL),
                "CVodeRootInit", t);
     if (n > 0) {
-        int dir[FU_FRICTION_MAX_ROOTS];
+        int dir[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS];
         fu_friction_root_dirs(&d->sc->fr, d->mode, dir);
+        fu_control_root_dirs(&d->sc->ctl, &d->ctl, dir + nf);
         CHECK_FLAG(d, CVodeSetRootDirection(d->cvode, dir),
                    "CVodeSetRootDirection", t);
     }
@@ -272,19 +306,17 @@ static int chattering(driver *d, double t)
     return d->chatter >= FU_SIM_CHATTER_COUNT;
 }
 
-/* The mode changes to `next` at t, because of `cause`. */
-static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
+/* Reports a switch at t (friction mode codes `from` -> the current one),
+ * within the bounds on events and chattering. */
+static int record_event(driver *d, double t, fu_mode prev, const char *cause)
 {
     const double *y = N_VGetArrayPointer(d->y);
-    const int from = fu_friction_mode_code(d->mode, y[1]);
-    const fu_mode prev = d->mode;
-    d->mode = next;
-    if (cause == FU_CAUSE_NONE)
-        return 0;
+    const int from = fu_friction_mode_code(prev, y[1]);
+    const int to = fu_friction_mode_code(d->mode, y[1]);
     if (++d->stats->events > d->sc->max_events)
         return fu_error_set(d->err,
             "t = %.17g, mode %s: more than [solver] max_events = %ld mode "
-            "switches (the friction modes chatter); raise max_events if the "
+            "switches (the modes chatter); raise max_events if the "
             "switching is genuine", t, fu_friction_mode_name(prev),
             d->sc->max_events);
     if (chattering(d, t))
@@ -293,7 +325,6 @@ static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
             "within %g s of the previous one (Zeno behaviour); the model "
             "cannot be resolved here", t, fu_friction_mode_name(prev),
             FU_SIM_CHATTER_COUNT, FU_SIM_CHATTER_WINDOW * fmax(1.0, fabs(t)));
-    const int to = fu_friction_mode_code(next, y[1]);
     if (d->sink->event
         && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
         d->failure = FU_SIM_OUTPUT;
@@ -304,15 +335,75 @@ static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
     return 0;
 }
 
-/* A root of the current mode fired at t. */
+/* The friction mode changes to `next` at t, because of `cause`. */
+static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
+{
+    const fu_mode prev = d->mode;
+    d->mode = next;
+    if (cause == FU_CAUSE_NONE)
+        return 0;
+    return record_event(d, t, prev, fu_friction_cause_name(cause));
+}
+
+/* tau_u may have jumped at t (input discontinuity, sample, controller
+ * switch): the friction mode is decided afresh, then a new segment. */
+static int on_jump(driver *d, double t)
+{
+    double *y = N_VGetArrayPointer(d->y);
+    fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t),
+                          y);
+    const fu_forces f = actuate(d, t, y, NULL);
+    fu_cause cause;
+    const fu_mode next = fu_friction_restart(&f, d->mode, y, &cause);
+    if (switch_mode(d, t, next, cause) != 0)
+        return -1;
+    return restart(d, t);
+}
+
+/* The first sampling instant after t of a sampled law (LONG_MAX: none). */
+static long sample_after(const driver *d, double t)
+{
+    if (!fu_control_sampled(&d->sc->ctl, &d->ctl))
+        return LONG_MAX;
+    long k = (long)floor(t / d->sc->ctl.period);
+    while (fu_control_sample_time(&d->sc->ctl, k) <= t)
+        k++;
+    return k;
+}
+
+static double next_sample_time(const driver *d)
+{
+    if (d->next_sample == LONG_MAX)
+        return INFINITY;
+    return fu_control_sample_time(&d->sc->ctl, d->next_sample);
+}
+
+/* A root of the controller fired at t. */
+static int on_control_root(driver *d, double t, int which)
+{
+    const double *y = N_VGetArrayPointer(d->y);
+    const fu_ctl_cause cause = fu_control_switch(&d->sc->ctl, &d->ctl,
+                                                 &d->sc->p, which,
+                                                 open_input(d, t), y);
+    d->next_sample = sample_after(d, t);
+    if (cause != FU_CTL_NONE
+        && record_event(d, t, d->mode, fu_control_cause_name(cause)) != 0)
+        return -1;
+    return on_jump(d, t);
+}
+
+/* A root of the current modes fired at t. */
 static int on_root(driver *d, double t)
 {
-    int found[FU_FRICTION_MAX_ROOTS] = {0};
+    int found[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS] = {0};
+    const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeGetRootInfo(d->cvode, found), "CVodeGetRootInfo", t);
     int which = 0;
-    while (which < FU_FRICTION_MAX_ROOTS - 1 && found[which] == 0)
+    while (which < n - 1 && found[which] == 0)
         which++;
-    const fu_forces f = forces_at(d, t);
+    if (which >= nf)
+        return on_control_root(d, t, which - nf);
+    const fu_forces f = actuate(d, t, N_VGetArrayPointer(d->y), NULL);
     fu_cause cause;
     const fu_mode next = fu_friction_switch(&f, d->mode, which,
                                             N_VGetArrayPointer(d->y), &cause);
@@ -331,20 +422,23 @@ static void next_piece(driver *d, double t)
     } while (d->piece_end <= t);
 }
 
-/* The integration reached the end of an input piece at t. */
-static int on_piece_end(driver *d, double t)
+/* The integration reached a stop at t: the end of an input piece, a
+ * sampling instant, or both. */
+static int on_stop(driver *d, double t)
 {
-    const int jump = d->piece_restart;
-    next_piece(d, t);
-    if (!jump)
-        return 0;   /* a turning point only: the solver goes on */
-    const fu_forces f = forces_at(d, t);
-    fu_cause cause;
-    const fu_mode next = fu_friction_restart(&f, d->mode,
-                                             N_VGetArrayPointer(d->y), &cause);
-    if (switch_mode(d, t, next, cause) != 0)
-        return -1;
-    return restart(d, t);
+    int jump = 0;
+    if (t >= d->piece_end) {
+        jump = d->piece_restart;
+        next_piece(d, t);
+    }
+    if (t >= next_sample_time(d)) {
+        fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample,
+                          N_VGetArrayPointer(d->y));
+        d->next_sample = sample_after(d, t);
+        jump = 1;
+    }
+    /* a turning point only: the solver goes on */
+    return jump ? on_jump(d, t) : 0;
 }
 
 static int setup_solver(driver *d)
@@ -421,7 +515,8 @@ static int advance(driver *d, double *t)
         d->failure = FU_SIM_INTERRUPTED;
         return fu_error_set(d->err, "interrupted at t = %.17g", *t);
     }
-    const double tstop = fmin(d->piece_end, d->out.t_end);
+    const double tstop = fmin(fmin(d->piece_end, next_sample_time(d)),
+                              d->out.t_end);
     CHECK_FLAG(d, CVodeSetStopTime(d->cvode, tstop), "CVodeSetStopTime", *t);
     const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
     if (flag < 0)
@@ -437,7 +532,7 @@ static int advance(driver *d, double *t)
         if (on_root(d, *t) != 0)
             return -1;
     } else if (flag == CV_TSTOP_RETURN && *t < d->out.t_end) {
-        if (on_piece_end(d, *t) != 0)
+        if (on_stop(d, *t) != 0)
             return -1;
     }
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
@@ -461,7 +556,9 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
     double t = 0.0;
     d.piece = fu_input_piece(&sc->in, t) - 1;
     next_piece(&d, t);
-    const fu_forces f0 = forces_at(&d, t);
+    fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
+    d.next_sample = sample_after(&d, t);
+    const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
     d.mode = fu_friction_initial_mode(&f0, sc->y0);
 
     int rc = setup_solver(&d);

@@ -8,15 +8,19 @@
 typedef enum fu_column {
     FU_COL_T, FU_COL_PHI, FU_COL_PHIDOT, FU_COL_THETA, FU_COL_THETADOT,
     FU_COL_TAU_U, FU_COL_TAU_F, FU_COL_MODE, FU_COL_ENERGY, FU_COL_P_PHI,
+    FU_COL_U,
     FU_COL_COUNT
 } fu_column;
 
 #define FU_CSV_DEFAULT_COLUMNS "t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy"
+/* with a [motor]: the voltage u joins them */
+#define FU_CSV_MOTOR_COLUMNS "t,phi,phidot,theta,thetadot,u,tau_u,tau_f,mode,energy"
 
 /* One sample of the trajectory, as the driver produces it. */
 typedef struct fu_sample {
     double t;
     double y[4];        /* phi, phidot, theta, thetadot */
+    double u;           /* actuator signal: tau_u, or the motor's voltage */
     double tau_u;       /* driving torque */
     double tau_f;       /* friction torque acting on the arm */
     int mode;           /* 1, -1, 0: see fu_friction_mode_code */

@@ -8,6 +8,7 @@
 #define FURUTA_SCENARIO_H
 
 #include <stdio.h>
+#include "furuta/control.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
 #include "furuta/friction.h"
@@ -26,8 +27,9 @@ typedef struct fu_scenario {
     fu_friction fr;
     /* [initial] phi, phidot, theta, thetadot */
     double y0[4];
-    /* [input] */
+    /* [input] (open-loop types) and [motor] */
     fu_input in;
+    fu_control ctl;           /* law FU_LAW_OPEN for open-loop inputs */
     /* [solver] */
     double t_end;
     fu_method method;
@@ -52,6 +54,15 @@ typedef struct fu_scenario {
  * nothing to free. */
 int fu_scenario_load(const char *path, const char *const *sets, int nsets,
                      fu_scenario *sc, fu_error *err);
+
+/* fu_scenario_load for a scenario already open as `in` (read to its end,
+ * not closed), named `name` in messages. Relative table paths resolve
+ * against the directory part of name (the working directory when name has
+ * no '/'). Same overrides, results and failure contract as
+ * fu_scenario_load. */
+int fu_scenario_load_stream(FILE *in, const char *name,
+                            const char *const *sets, int nsets,
+                            fu_scenario *sc, fu_error *err);
 
 /* Frees what sc owns. */
 void fu_scenario_free(fu_scenario *sc);

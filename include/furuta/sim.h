@@ -16,9 +16,11 @@ typedef struct fu_sim_sink {
      * events also at each switching instant, with the state and mode after
      * the switch). A non-zero return stops the run with FU_SIM_OUTPUT. */
     int (*row)(void *ctx, const fu_sample *s);
-    /* Called at each mode switch (may be NULL). Non-zero return: as above. */
+    /* Called at each switch of the friction mode or the controller (may be
+     * NULL); cause is fu_friction_cause_name's or fu_control_cause_name's.
+     * Non-zero return: as above. */
     int (*event)(void *ctx, double t, int from_mode, int to_mode,
-                 fu_cause cause);
+                 const char *cause);
     void *ctx;
     /* Polled once per solver step (may be NULL): when it becomes non-zero
      * the run stops with FU_SIM_INTERRUPTED. A signal handler sets it. */

@@ -21,7 +21,7 @@ static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
 typedef struct rec_event {
     double t;
     int from, to;          /* mode codes */
-    fu_cause cause;
+    const char *cause;     /* a static name */
 } rec_event;
 
 typedef struct recording {
@@ -49,7 +49,8 @@ static int rec_row(void *ctx, const fu_sample *s)
     return 0;
 }
 
-static int rec_event_cb(void *ctx, double t, int from, int to, fu_cause cause)
+static int rec_event_cb(void *ctx, double t, int from, int to,
+                        const char *cause)
 {
     recording *r = ctx;
     if (r->nevents == r->events_cap) {

@@ -38,6 +38,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 static const fu_params block = {0.0033472, 0.003885234375, 0.0,
                                 0.097624828125};
@@ -154,7 +155,7 @@ static void test_slip_to_stop(const slip_case *c, int events)
         return;
     }
     const rec_event *ev = &r.events[0];
-    CHECK(ev->from == sigma && ev->to == 0 && ev->cause == FU_CAUSE_STICK);
+    CHECK(ev->from == sigma && ev->to == 0 && strcmp(ev->cause, "stick") == 0);
     double t_err = fabs(ev->t - (double)t_stop) / (double)t_stop;
     CHECK(t_err <= REL);
 
@@ -240,7 +241,7 @@ static void test_ramp_breakaway(const ramp_case *c)
     }
     const rec_event *ev = &r.events[0];
     CHECK(ev->from == 0 && ev->to == (int)sigma
-          && ev->cause == FU_CAUSE_BREAKAWAY);
+          && strcmp(ev->cause, "breakaway") == 0);
     double t_err = (double)(fabsl(ev->t - t_b) / t_b);
     CHECK(t_err <= REL);
 

@@ -1,0 +1,115 @@
+/* Controllers and the actuator: what turns the state into the driving
+ * torque tau_u on the arm joint.
+ *
+ * The actuator signal u is either an open-loop input (furuta/input.h) or a
+ * controller's output: linear state feedback (eqs. 36-41), continuous or
+ * sampled with a zero-order hold, or energy-based swing-up (Åström & Furuta,
+ * Automatica 36, 2000) that hands over to feedback near upright. u may be
+ * saturated. Without a motor tau_u = u; with a DC motor u is a voltage and
+ * tau_u = k_t (u - k_m phidot) / R_m.
+ *
+ * Like the friction modes, a controller is hybrid: its discontinuities
+ * (saturation corners, the wrap of the angle error at +-pi, the sign switch
+ * of the swing-up law, the catch) are root functions located by the
+ * integrator, and a sampled controller changes u only at its sampling
+ * instants, where the driver stops. This module is pure: no solver. */
+#ifndef FURUTA_CONTROL_H
+#define FURUTA_CONTROL_H
+
+#include "furuta/friction.h"
+#include "furuta/model.h"
+
+typedef enum fu_about { FU_ABOUT_UPRIGHT, FU_ABOUT_HANGING } fu_about;
+
+typedef enum fu_law {
+    FU_LAW_OPEN,       /* u = the open-loop input */
+    FU_LAW_FEEDBACK,   /* u = -L (x - x0) */
+    FU_LAW_SWINGUP     /* u = k E_p sgn(gamma thetadot cos theta), then catch */
+} fu_law;
+
+typedef struct fu_control {
+    fu_law law;
+    /* feedback (and the balancing law a swing-up hands over to) */
+    fu_about about;
+    double L[4];          /* l_phi, l_phidot, l_theta, l_thetadot */
+    double period;        /* 0: continuous; > 0: sampled, zero-order hold */
+    double limit;         /* |u| <= limit; 0: none */
+    /* swing-up */
+    double gain;          /* k, u per joule of pendulum energy error */
+    double catch_angle;   /* hand over when |theta| (wrapped) < catch_angle */
+    /* motor: present when R_m > 0 */
+    double R_m, k_t, k_m;
+} fu_control;
+
+/* The controller's hybrid state. */
+typedef struct fu_ctl_state {
+    fu_law law;           /* the law acting now (a swing-up becomes FEEDBACK) */
+    int sat;              /* continuous saturation: -1, 0, +1 */
+    long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
+    int sign;             /* swing-up: sgn(gamma thetadot cos theta), +-1 */
+    double held;          /* sampled feedback: u held since the last sample */
+    long sample;          /* index of the last sample taken */
+} fu_ctl_state;
+
+/* Why the controller's state changed (for --events). */
+typedef enum fu_ctl_cause {
+    FU_CTL_NONE,          /* a switch not worth reporting (wrap, sign) */
+    FU_CTL_SATURATE,
+    FU_CTL_DESATURATE,
+    FU_CTL_CATCH
+} fu_ctl_cause;
+
+#define FU_CONTROL_MAX_ROOTS 4
+
+/* The state at the start: wrap chosen so the angle error is in (-pi, pi],
+ * saturation by the initial value, a first sample at t = 0. u_open is the
+ * open-loop input at t = 0. */
+void fu_control_init(const fu_control *c, fu_ctl_state *st,
+                     const fu_params *p, const double y[4], double u_open);
+
+/* The actuator signal u at state y in state st (saturated as st says). */
+double fu_control_u(const fu_control *c, const fu_ctl_state *st,
+                    const fu_params *p, double u_open, const double y[4]);
+
+/* The torque the actuator applies for signal u: u itself, or the motor's
+ * k_t (u - k_m phidot) / R_m. */
+double fu_control_torque(const fu_control *c, double u, double phidot);
+
+/* Root functions of the controller in state st (0..FU_CONTROL_MAX_ROOTS),
+ * each of order one, and their directions. */
+int fu_control_nroots(const fu_control *c, const fu_ctl_state *st);
+void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
+                      const fu_params *p, double u_open, const double y[4],
+                      double *g);
+void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
+                          int *dir);
+
+/* Root `which` fired at y: updates st and tells why. */
+fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
+                               const fu_params *p, int which, double u_open,
+                               const double y[4]);
+
+/* The time of sampling instant k (k * period), and taking the sample k at
+ * y: u held from now on. Only for a sampled feedback law. */
+int fu_control_sampled(const fu_control *c, const fu_ctl_state *st);
+double fu_control_sample_time(const fu_control *c, long k);
+void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
+                       const double y[4]);
+
+/* Saturation state matching u_raw (used at restarts, where u may jump). */
+void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
+                           const fu_params *p, double u_open,
+                           const double y[4]);
+
+/* The pendulum's energy relative to upright at rest:
+ * beta thetadot^2 / 2 + delta (cos theta - 1). */
+double fu_control_pendulum_energy(const fu_params *p, const double y[4]);
+
+/* "upright", "hanging"; and back (-1 for an unknown name). */
+const char *fu_control_about_name(fu_about a);
+int fu_control_about_parse(const char *name, fu_about *out);
+
+/* "saturate", "desaturate", "catch" */
+const char *fu_control_cause_name(fu_ctl_cause c);
+
+#endif
