@@ -16,9 +16,17 @@ typedef enum root_kind {
     R_SAT_LO_RISE,   /* at -limit: u_raw rises back above it */
     R_WRAP_UP,       /* the angle error rises to +pi */
     R_WRAP_DOWN,     /* the angle error falls to -pi */
-    R_SIGN,          /* swing-up: gamma thetadot cos theta changes sign */
     R_CATCH          /* swing-up: |theta| falls to catch_angle */
 } root_kind;
+
+/* The saturation of u: the controller's limit and the motor's u_max,
+ * whichever is tighter (0: none). */
+static double limit_of(const fu_control *c)
+{
+    if (c->limit > 0 && c->u_max > 0)
+        return fmin(c->limit, c->u_max);
+    return c->limit > 0 ? c->limit : c->u_max;
+}
 
 static int is_sampled(const fu_control *c, const fu_ctl_state *st)
 {
@@ -56,17 +64,62 @@ static double feedback(const fu_control *c, long wrap, const double y[4])
 
 double fu_control_pendulum_energy(const fu_params *p, const double y[4])
 {
+    const double s = sin(y[Y_THETA]);
     return 0.5 * p->beta * y[Y_THETADOT] * y[Y_THETADOT]
-           + p->delta * (cos(y[Y_THETA]) - 1.0);
+           + p->delta * (cos(y[Y_THETA]) - 1.0)
+           - 0.5 * p->beta * s * s * y[Y_PHIDOT] * y[Y_PHIDOT];
 }
 
-/* Åström & Furuta: the pendulum's energy E_p changes at the rate
- * -gamma thetadot cos(theta) phiddot (second row of (18)), so pushing the
- * arm with u ~ E_p sgn(gamma thetadot cos theta) drives E_p to 0, the
- * energy of the upright pendulum at rest. */
+/* Åström & Furuta's energy control, for the pendulum seen from the arm.
+ * With the arm spinning at a constant rate, the pendulum conserves
+ * E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2 theta phidot^2/2
+ * (second row of (18) with phiddot = 0, times thetadot); E_p = 0 upright at
+ * rest. In general dE_p/dt = -phiddot w with
+ * w = gamma thetadot cos theta + beta sin^2 theta phidot, so pushing the arm
+ * with phiddot = a = k E_p w / w_ref drives E_p to 0 monotonically
+ * (dE_p/dt = -k E_p w^2 / w_ref). As in the paper, the law commands the
+ * pivot's acceleration a; the torque that gives it follows from eq. (24),
+ * which is affine in tau_phi (the nominal, frictionless model), and is then
+ * saturated. Departures from the paper's a = sat(k E sgn(thetadot cos
+ * theta)), each found necessary on the Lund rig, whose light arm the
+ * pendulum whips round: without the arm's rate term in E_p and w the
+ * centrifugal term eats what the torque pumps in (the swing stalls 1 rad
+ * short of upright); a torque law instead of an acceleration law does not
+ * even set the sign of phiddot; and w enters linearly, not by its sign,
+ * since u acts on dw/dt directly (through phiddot), which makes w = 0 a
+ * sliding surface for the sign law. w_ref = beta sqrt(delta/beta) makes
+ * w / w_ref dimensionless, so k is in rad/s^2 per joule. */
 static double pump_direction(const fu_params *p, const double y[4])
 {
-    return p->gamma * y[Y_THETADOT] * cos(y[Y_THETA]);
+    const double s = sin(y[Y_THETA]);
+    const double w = p->gamma * y[Y_THETADOT] * cos(y[Y_THETA])
+                     + p->beta * s * s * y[Y_PHIDOT];
+    return w / (p->beta * sqrt(p->delta / p->beta));
+}
+
+/* The signal u that makes tau_u = tau: inverts fu_control_torque. */
+static double signal_for_torque(const fu_control *c, double tau,
+                                double phidot)
+{
+    if (c->R_m > 0)
+        return tau * c->R_m / c->k_t + c->k_m * phidot;
+    return tau;
+}
+
+static double swingup(const fu_control *c, const fu_params *p,
+                      const double y[4])
+{
+    const double a = c->gain * fu_control_pendulum_energy(p, y)
+                     * pump_direction(p, y);
+    const double s = sin(y[Y_THETA]);
+    const double den = p->alpha * p->beta - p->gamma * p->gamma
+                       + (p->beta * p->beta + p->gamma * p->gamma) * s * s;
+    /* eq. (24): phiddot = beta (tau_phi - hold) / den */
+    const double tau = fu_model_hold_torque(p, y[Y_PHIDOT], y[Y_THETA],
+                                            y[Y_THETADOT], -c->b_theta
+                                            * y[Y_THETADOT])
+                       + a * den / p->beta;
+    return signal_for_torque(c, tau, y[Y_PHIDOT]);
 }
 
 static double u_raw(const fu_control *c, const fu_ctl_state *st,
@@ -78,7 +131,7 @@ static double u_raw(const fu_control *c, const fu_ctl_state *st,
     case FU_LAW_FEEDBACK:
         return c->period > 0 ? st->held : feedback(c, st->wrap, y);
     case FU_LAW_SWINGUP:
-        return c->gain * fu_control_pendulum_energy(p, y) * st->sign;
+        return swingup(c, p, y);
     }
     return 0.0;
 }
@@ -92,7 +145,7 @@ double fu_control_u(const fu_control *c, const fu_ctl_state *st,
                     const fu_params *p, double u_open, const double y[4])
 {
     if (st->sat != 0)
-        return st->sat * c->limit;
+        return st->sat * limit_of(c);
     return u_raw(c, st, p, u_open, y);
 }
 
@@ -108,9 +161,9 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const double y[4])
 {
     st->sat = 0;
-    if (c->limit > 0 && !is_sampled(c, st)) {
+    if (limit_of(c) > 0 && !is_sampled(c, st)) {
         const double u = u_raw(c, st, p, u_open, y);
-        st->sat = u > c->limit ? 1 : u < -c->limit ? -1 : 0;
+        st->sat = u > limit_of(c) ? 1 : u < -limit_of(c) ? -1 : 0;
     }
 }
 
@@ -118,7 +171,7 @@ void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
     st->sample = k;
-    st->held = clamp(feedback(c, nearest_wrap(c, y[Y_THETA]), y), c->limit);
+    st->held = clamp(feedback(c, nearest_wrap(c, y[Y_THETA]), y), limit_of(c));
 }
 
 double fu_control_sample_time(const fu_control *c, long k)
@@ -143,8 +196,6 @@ void fu_control_init(const fu_control *c, fu_ctl_state *st,
     memset(st, 0, sizeof *st);
     st->law = c->law;
     st->wrap = nearest_wrap(c, y[Y_THETA]);
-    /* at rest the direction is 0: push either way to get going */
-    st->sign = pump_direction(p, y) < 0 ? -1 : 1;
     if (is_sampled(c, st))
         fu_control_sample(c, st, 0, y);
     fu_control_resaturate(c, st, p, u_open, y);
@@ -154,7 +205,7 @@ static int root_plan(const fu_control *c, const fu_ctl_state *st,
                      root_kind kind[FU_CONTROL_MAX_ROOTS])
 {
     int n = 0;
-    if (c->limit > 0 && !is_sampled(c, st)) {
+    if (limit_of(c) > 0 && !is_sampled(c, st)) {
         if (st->sat == 0) {
             kind[n++] = R_SAT_HI_RISE;
             kind[n++] = R_SAT_LO_FALL;
@@ -166,10 +217,8 @@ static int root_plan(const fu_control *c, const fu_ctl_state *st,
         kind[n++] = R_WRAP_UP;
         kind[n++] = R_WRAP_DOWN;
     }
-    if (st->law == FU_LAW_SWINGUP) {
-        kind[n++] = R_SIGN;
+    if (st->law == FU_LAW_SWINGUP)
         kind[n++] = R_CATCH;
-    }
     return n;
 }
 
@@ -189,21 +238,17 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
         switch (kind[i]) {
         case R_SAT_HI_RISE:
         case R_SAT_HI_FALL:
-            g[i] = (u_raw(c, st, p, u_open, y) - c->limit) / c->limit;
+            g[i] = (u_raw(c, st, p, u_open, y) - limit_of(c)) / limit_of(c);
             break;
         case R_SAT_LO_FALL:
         case R_SAT_LO_RISE:
-            g[i] = (u_raw(c, st, p, u_open, y) + c->limit) / c->limit;
+            g[i] = (u_raw(c, st, p, u_open, y) + limit_of(c)) / limit_of(c);
             break;
         case R_WRAP_UP:
             g[i] = (angle_error(c, st->wrap, y[Y_THETA]) - pi) / pi;
             break;
         case R_WRAP_DOWN:
             g[i] = (angle_error(c, st->wrap, y[Y_THETA]) + pi) / pi;
-            break;
-        case R_SIGN:
-            g[i] = pump_direction(p, y)
-                   / (fabs(p->gamma) * sqrt(p->delta / p->beta));
             break;
         case R_CATCH:
             g[i] = cos(y[Y_THETA]) - cos(c->catch_angle);
@@ -225,7 +270,6 @@ void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
         case R_SAT_LO_RISE: dir[i] = +1; break;
         case R_WRAP_UP: dir[i] = +1; break;
         case R_WRAP_DOWN: dir[i] = -1; break;
-        case R_SIGN: dir[i] = st->sign > 0 ? -1 : +1; break;
         case R_CATCH: dir[i] = +1; break;
         }
     }
@@ -233,11 +277,15 @@ void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
 
 fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
                                const fu_params *p, int which, double u_open,
-                               const double y[4])
+                               const double y[4], double rate)
 {
     root_kind kind[FU_CONTROL_MAX_ROOTS];
+    int dir[FU_CONTROL_MAX_ROOTS];
     const int n = root_plan(c, st, kind);
     if (which < 0 || which >= n)
+        return FU_CTL_NONE;
+    fu_control_root_dirs(c, st, dir);
+    if (rate * dir[which] < 0)
         return FU_CTL_NONE;
     const int was_sat = st->sat;
     switch (kind[which]) {
@@ -256,9 +304,6 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
         /* u_raw jumps by 2 pi l_theta: saturation decided afresh */
         st->wrap += kind[which] == R_WRAP_UP ? 1 : -1;
         break;
-    case R_SIGN:
-        st->sign = -st->sign;
-        break;
     case R_CATCH:
         enter_feedback(c, st, p, u_open, y);
         return FU_CTL_CATCH;
@@ -267,6 +312,29 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
     if (st->sat == was_sat)
         return FU_CTL_NONE;
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
+}
+
+void fu_control_design(const fu_params *p, fu_about about, double w1,
+                       double zeta1, double w2, double zeta2, double L[4])
+{
+    const double a = p->alpha, b = p->beta, g = p->gamma, d = p->delta;
+    const double k = a * b - g * g;
+    const double w1w2 = w1 * w1 * w2 * w2;
+    const double sum = w1 * w1 + w2 * w2 + 4.0 * w1 * w2 * zeta1 * zeta2;
+    const double cross = w1 * zeta1 + w2 * zeta2;
+    const double beta_terms = (b / d) * (w1 * w1 * w2 * zeta2
+                                         + w1 * w2 * w2 * zeta1);
+    if (about == FU_ABOUT_UPRIGHT) {   /* eq. (40) */
+        L[0] = -(k / d) * w1w2;
+        L[1] = -2.0 * (k / d) * w1 * w2 * (w1 * zeta2 + w2 * zeta1);
+        L[2] = -a * d / g - (k / g) * ((b / d) * w1w2 + sum);
+        L[3] = -2.0 * (k / g) * (beta_terms + cross);
+    } else {                           /* eq. (41) */
+        L[0] = (k / d) * w1w2;
+        L[1] = 2.0 * (k / d) * w1 * w2 * (w1 * zeta2 + w2 * zeta1);
+        L[2] = -a * d / g + (k / g) * (-(b / d) * w1w2 + sum);
+        L[3] = 2.0 * (k / g) * (-beta_terms + cross);
+    }
 }
 
 static const char *const about_names[] = {

@@ -64,6 +64,8 @@ double fu_input_eval(const fu_input *in, long k, double t)
 {
     switch (in->type) {
     case FU_INPUT_NONE:
+    case FU_INPUT_FEEDBACK:
+    case FU_INPUT_SWINGUP:
         return 0.0;
     case FU_INPUT_CONSTANT:
         return in->value;
@@ -123,6 +125,8 @@ static const char *const type_names[] = {
     [FU_INPUT_RAMP] = "ramp",
     [FU_INPUT_SINE] = "sine",
     [FU_INPUT_TABLE] = "table",
+    [FU_INPUT_FEEDBACK] = "feedback",
+    [FU_INPUT_SWINGUP] = "swingup",
 };
 
 const char *fu_input_type_name(fu_input_type type)

@@ -23,12 +23,12 @@
 #include <string.h>
 
 typedef enum section {
-    SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_SOLVER, SEC_OUTPUT,
-    SEC_COUNT
+    SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_MOTOR, SEC_SOLVER,
+    SEC_OUTPUT, SEC_COUNT
 } section;
 
 static const char *const section_names[SEC_COUNT] = {
-    "model", "friction", "initial", "input", "solver", "output",
+    "model", "friction", "initial", "input", "motor", "solver", "output",
 };
 
 typedef enum key_id {
@@ -38,6 +38,9 @@ typedef enum key_id {
     KEY_PHI, KEY_PHIDOT, KEY_THETA, KEY_THETADOT,
     KEY_TYPE, KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE,
     KEY_AMPLITUDE, KEY_FREQUENCY, KEY_PHASE, KEY_OFFSET, KEY_FILE,
+    KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
+    KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
+    KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX,
     KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
     KEY_MAX_EVENTS,
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
@@ -52,12 +55,14 @@ typedef enum kind {
     KIND_FRICTION,   /* fu_friction_model_parse */
     KIND_INPUT,      /* fu_input_type_parse */
     KIND_COLUMNS,    /* fu_csv_parse_columns */
+    KIND_ABOUT,      /* fu_control_about_parse */
+    KIND_GAINS,      /* four strict reals, comma-separated */
     KIND_PATH        /* non-empty text */
 } kind;
 
 typedef enum range {
     RANGE_ANY, RANGE_POSITIVE, RANGE_NONNEGATIVE, RANGE_UNIT_OPEN,
-    RANGE_AT_LEAST_1, RANGE_PRECISION
+    RANGE_AT_LEAST_1, RANGE_PRECISION, RANGE_ANGLE
 } range;
 
 typedef struct key_spec {
@@ -102,6 +107,20 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_PHASE] = { SEC_INPUT, "phase", KIND_REAL, RANGE_ANY },
     [KEY_OFFSET] = { SEC_INPUT, "offset", KIND_REAL, RANGE_ANY },
     [KEY_FILE] = { SEC_INPUT, "file", KIND_PATH, RANGE_ANY },
+    [KEY_ABOUT] = { SEC_INPUT, "about", KIND_ABOUT, RANGE_ANY },
+    [KEY_GAINS] = { SEC_INPUT, "gains", KIND_GAINS, RANGE_ANY },
+    [KEY_OMEGA1] = { SEC_INPUT, "omega1", KIND_REAL, RANGE_POSITIVE },
+    [KEY_ZETA1] = { SEC_INPUT, "zeta1", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_OMEGA2] = { SEC_INPUT, "omega2", KIND_REAL, RANGE_POSITIVE },
+    [KEY_ZETA2] = { SEC_INPUT, "zeta2", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_PERIOD] = { SEC_INPUT, "period", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_LIMIT] = { SEC_INPUT, "limit", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_GAIN] = { SEC_INPUT, "gain", KIND_REAL, RANGE_POSITIVE },
+    [KEY_CATCH_ANGLE] = { SEC_INPUT, "catch_angle", KIND_REAL, RANGE_ANGLE },
+    [KEY_R_M] = { SEC_MOTOR, "R_m", KIND_REAL, RANGE_POSITIVE },
+    [KEY_K_T] = { SEC_MOTOR, "k_t", KIND_REAL, RANGE_POSITIVE },
+    [KEY_K_M] = { SEC_MOTOR, "k_m", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_U_MAX] = { SEC_MOTOR, "u_max", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_T_END] = { SEC_SOLVER, "t_end", KIND_REAL, RANGE_POSITIVE },
     [KEY_METHOD] = { SEC_SOLVER, "method", KIND_METHOD, RANGE_ANY },
     [KEY_RTOL] = { SEC_SOLVER, "rtol", KIND_REAL, RANGE_UNIT_OPEN },
@@ -148,19 +167,34 @@ static const unsigned char friction_uses[][N_FRICTION_KEYS] = {
 static const key_id input_keys[] = {
     KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE, KEY_AMPLITUDE, KEY_FREQUENCY,
     KEY_PHASE, KEY_OFFSET, KEY_FILE,
+    KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
+    KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
 };
-#define N_INPUT_KEYS 9
+#define N_INPUT_KEYS 19
 #define R REQUIRED
 #define O OPTIONAL
 #define U UNUSED
+/* feedback and swingup take either `gains` or the four design keys
+ * omega1 zeta1 omega2 zeta2 (finish_control checks that rule). */
 static const unsigned char input_uses[][N_INPUT_KEYS] = {
-    /*                      value time start slope ampl freq phase off file */
-    [FU_INPUT_NONE]     = { U,    U,   U,    U,    U,   U,   U,    U,  U },
-    [FU_INPUT_CONSTANT] = { R,    U,   U,    U,    U,   U,   U,    U,  U },
-    [FU_INPUT_STEP]     = { R,    R,   U,    U,    U,   U,   U,    U,  U },
-    [FU_INPUT_RAMP]     = { U,    U,   R,    R,    U,   U,   U,    U,  U },
-    [FU_INPUT_SINE]     = { U,    U,   U,    U,    R,   R,   O,    O,  U },
-    [FU_INPUT_TABLE]    = { U,    U,   U,    U,    U,   U,   U,    U,  R },
+    /*      value time start slope ampl freq phase off file
+     *      about gains w1 z1 w2 z2 period limit gain catch */
+    [FU_INPUT_NONE]     = { U, U, U, U, U, U, U, U, U,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_CONSTANT] = { R, U, U, U, U, U, U, U, U,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_STEP]     = { R, R, U, U, U, U, U, U, U,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_RAMP]     = { U, U, R, R, U, U, U, U, U,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_SINE]     = { U, U, U, U, R, R, O, O, U,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_TABLE]    = { U, U, U, U, U, U, U, U, R,
+                            U, U, U, U, U, U, U, U, U, U },
+    [FU_INPUT_FEEDBACK] = { U, U, U, U, U, U, U, U, U,
+                            O, O, O, O, O, O, O, O, U, U },
+    [FU_INPUT_SWINGUP]  = { U, U, U, U, U, U, U, U, U,
+                            U, O, O, O, O, O, O, R, R, O },
 };
 #undef R
 #undef O
@@ -187,8 +221,8 @@ typedef union value {
 typedef struct loader {
     const char *name;              /* the scenario in messages */
     const char *table_base;        /* relative table files start from this
-                                      path's directory; NULL: the working
-                                      directory (stdin) */
+                                      path's directory; the working
+                                      directory when it has no '/' (stdin) */
     fu_error *err;
     section current;               /* section of the lines being read */
     int header_line[SEC_COUNT];    /* first [section] line; 0: none */
@@ -197,6 +231,7 @@ typedef struct loader {
     value val[KEY_COUNT];
     fu_column cols[FU_COL_COUNT];  /* KEY_COLUMNS */
     int ncols;
+    double gains[4];               /* KEY_GAINS */
 } loader;
 
 /* ---- errors ---------------------------------------------------------- */
@@ -330,6 +365,9 @@ static const char *range_why(range r, double x)
         return x >= 1 ? NULL : "must be >= 1";
     case RANGE_PRECISION:
         return x >= 1 && x <= 17 ? NULL : "must be between 1 and 17";
+    case RANGE_ANGLE:
+        return x > 0 && x < 3.14159265358979323846
+               ? NULL : "must be > 0 and < pi";
     }
     return NULL;
 }
@@ -365,8 +403,15 @@ static const char *parse_name(kind kd, const char *text, long *out)
         fu_input_type t;
         if (fu_input_type_parse(text, &t) != 0)
             return "unknown input type (known: none, constant, step, ramp, "
-                   "sine, table)";
+                   "sine, table, feedback, swingup)";
         *out = (long)t;
+        return NULL;
+    }
+    case KIND_ABOUT: {
+        fu_about a;
+        if (fu_control_about_parse(text, &a) != 0)
+            return "expected upright or hanging";
+        *out = (long)a;
         return NULL;
     }
     default:
@@ -399,6 +444,31 @@ static const char *parse_columns(loader *ld, const char *text)
     return NULL;
 }
 
+/* "l_phi, l_phidot, l_theta, l_thetadot": four strict reals. */
+static const char *parse_gains(loader *ld, const char *text)
+{
+    char buf[512];
+    if (strlen(text) >= sizeof buf)
+        return "too long for four numbers";
+    strcpy(buf, text);
+    double g[4];
+    char *p = buf;
+    for (int i = 0; i < 4; i++) {
+        char *comma = strchr(p, ',');
+        if ((comma == NULL) != (i == 3))
+            return "expected four numbers l_phi, l_phidot, l_theta, "
+                   "l_thetadot separated by commas";
+        if (comma)
+            *comma = '\0';
+        const char *why = fu_ini_parse_real(fu_ini_trim(p), &g[i]);
+        if (why != NULL)
+            return why;
+        p = comma ? comma + 1 : p;
+    }
+    memcpy(ld->gains, g, sizeof g);
+    return NULL;
+}
+
 /* Parses text as the value of key k into ld->val[k] (or ld->cols);
  * returns NULL or why not. */
 static const char *parse_value(loader *ld, key_id k, const char *text)
@@ -424,6 +494,8 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
     }
     case KIND_COLUMNS:
         return parse_columns(ld, text);
+    case KIND_GAINS:
+        return parse_gains(ld, text);
     case KIND_PATH:
         return parse_path(text, v);
     default:
@@ -456,7 +528,7 @@ static int store_value(loader *ld, section sec, const char *name,
 static int unknown_section(loader *ld, const char *name, const where *w)
 {
     return fail(ld, w, "unknown section [%s] (known: [model], [friction], "
-                "[initial], [input], [solver], [output])", name);
+                "[initial], [input], [motor], [solver], [output])", name);
 }
 
 /* The lexer's callback: one header or one key = value line of the file. */
@@ -746,6 +818,87 @@ static int finish_input(loader *ld, fu_scenario *sc)
     return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
 }
 
+static const key_id design_keys[] = {
+    KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
+};
+#define N_DESIGN_KEYS 4
+
+/* The balancing law of feedback and swingup: gains given, or designed from
+ * the poles by eq. (40)/(41). */
+static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
+                        const char *type)
+{
+    const int design = given_at_end(ld, design_keys, N_DESIGN_KEYS, 0);
+    if (is_given(ld, KEY_GAINS) && design >= 0) {
+        const key_id later = ld->given[KEY_GAINS].seq > ld->given[design].seq
+                                 ? KEY_GAINS : (key_id)design;
+        return fail(ld, &ld->given[later], "[input] give either gains or "
+                    "omega1 zeta1 omega2 zeta2 (poles for eq. (40)/(41)), "
+                    "not both");
+    }
+    if (is_given(ld, KEY_GAINS)) {
+        memcpy(c->L, ld->gains, sizeof c->L);
+        return 0;
+    }
+    char missing[128];
+    if (list_missing(ld, design_keys, N_DESIGN_KEYS, missing,
+                     sizeof missing) > 0) {
+        const where *w = design >= 0 ? &ld->given[design] : &ld->given[KEY_TYPE];
+        return fail(ld, w, "[input] type = %s needs gains = l_phi, l_phidot, "
+                    "l_theta, l_thetadot or the poles omega1 zeta1 omega2 "
+                    "zeta2: missing %s", type,
+                    design >= 0 ? missing : "gains");
+    }
+    c->designed = 1;
+    c->w1 = ld->val[KEY_OMEGA1].real;
+    c->zeta1 = ld->val[KEY_ZETA1].real;
+    c->w2 = ld->val[KEY_OMEGA2].real;
+    c->zeta2 = ld->val[KEY_ZETA2].real;
+    fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
+    return 0;
+}
+
+/* The controller of a closed-loop input type (after finish_model). */
+static int finish_control(loader *ld, fu_scenario *sc)
+{
+    fu_control *c = &sc->ctl;
+    const fu_input_type type = sc->in.type;
+    if (type != FU_INPUT_FEEDBACK && type != FU_INPUT_SWINGUP) {
+        c->law = FU_LAW_OPEN;
+        return 0;
+    }
+    c->law = type == FU_INPUT_FEEDBACK ? FU_LAW_FEEDBACK : FU_LAW_SWINGUP;
+    /* a swing-up hands over to balancing about upright */
+    c->about = (fu_about)integer_or(ld, KEY_ABOUT, FU_ABOUT_UPRIGHT);
+    c->period = real_or(ld, KEY_PERIOD, 0.0);
+    c->limit = real_or(ld, KEY_LIMIT, 0.0);
+    c->gain = real_or(ld, KEY_GAIN, 0.0);
+    c->catch_angle = real_or(ld, KEY_CATCH_ANGLE, 0.3);
+    c->b_theta = sc->b_theta;
+    return finish_gains(ld, c, &sc->p, fu_input_type_name(type));
+}
+
+static const key_id motor_keys[] = { KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX };
+#define N_MOTOR_REQUIRED 3
+
+static int finish_motor(loader *ld, fu_scenario *sc)
+{
+    if (given_at_end(ld, motor_keys, N_MOTOR_REQUIRED + 1, 1) < 0)
+        return 0;
+    char missing[128];
+    if (list_missing(ld, motor_keys, N_MOTOR_REQUIRED, missing,
+                     sizeof missing) > 0) {
+        const where w = section_where(ld, SEC_MOTOR);
+        return fail(ld, &w, "[motor] incomplete: missing %s (a DC motor "
+                    "needs R_m, k_t and k_m)", missing);
+    }
+    sc->ctl.R_m = ld->val[KEY_R_M].real;
+    sc->ctl.k_t = ld->val[KEY_K_T].real;
+    sc->ctl.k_m = ld->val[KEY_K_M].real;
+    sc->ctl.u_max = real_or(ld, KEY_U_MAX, 0.0);
+    return 0;
+}
+
 static int finish_solver(loader *ld, fu_scenario *sc)
 {
     if (!is_given(ld, KEY_T_END)) {
@@ -766,9 +919,10 @@ static int finish_solver(loader *ld, fu_scenario *sc)
 static int finish_output(loader *ld, fu_scenario *sc)
 {
     const char *why;
+    const char *dflt = sc->ctl.R_m > 0 ? FU_CSV_MOTOR_COLUMNS
+                                         : FU_CSV_DEFAULT_COLUMNS;
     if (!is_given(ld, KEY_COLUMNS)
-        && fu_csv_parse_columns(FU_CSV_DEFAULT_COLUMNS, ld->cols, &ld->ncols,
-                                &why) != 0)
+        && fu_csv_parse_columns(dflt, ld->cols, &ld->ncols, &why) != 0)
         return fu_error_set(ld->err, "internal error: default columns: %s",
                             why);
     sc->dt = real_or(ld, KEY_DT, 0.001);
@@ -783,6 +937,7 @@ static int finish(loader *ld, fu_scenario *sc)
 {
     if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
+        || finish_control(ld, sc) != 0 || finish_motor(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0)
         return -1;
     return 0;
@@ -790,31 +945,18 @@ static int finish(loader *ld, fu_scenario *sc)
 
 /* ---- load -------------------------------------------------------------- */
 
-static int read_scenario(loader *ld, const char *path)
+int fu_scenario_load_stream(FILE *in, const char *name,
+                            const char *const *sets, int nsets,
+                            fu_scenario *sc, fu_error *err)
 {
-    if (strcmp(path, "-") == 0)
-        return fu_ini_parse(stdin, ld->name, on_line, ld, ld->err);
-    FILE *in = fopen(path, "r");
-    if (in == NULL)
-        return fu_error_at(ld->err, path, 0, "cannot open: %s",
-                           strerror(errno));
-    const int rc = fu_ini_parse(in, ld->name, on_line, ld, ld->err);
-    fclose(in);
-    return rc;
-}
-
-int fu_scenario_load(const char *path, const char *const *sets, int nsets,
-                     fu_scenario *sc, fu_error *err)
-{
-    const int from_stdin = strcmp(path, "-") == 0;
     loader ld = { 0 };
-    ld.name = from_stdin ? "<stdin>" : path;
-    ld.table_base = from_stdin ? NULL : path;
+    ld.name = name;
+    ld.table_base = name;   /* "<stdin>" has no '/': the working directory */
     ld.err = err;
     int rc = -1;
     memset(sc, 0, sizeof *sc);
 
-    if (read_scenario(&ld, path) != 0)
+    if (fu_ini_parse(in, ld.name, on_line, &ld, ld.err) != 0)
         goto cleanup;
     for (int i = 0; i < nsets; i++) {
         if (apply_set(&ld, sets[i]) != 0)
@@ -830,6 +972,22 @@ cleanup:
         fu_scenario_free(sc);
         memset(sc, 0, sizeof *sc);
     }
+    return rc;
+}
+
+int fu_scenario_load(const char *path, const char *const *sets, int nsets,
+                     fu_scenario *sc, fu_error *err)
+{
+    if (strcmp(path, "-") == 0)
+        return fu_scenario_load_stream(stdin, "<stdin>", sets, nsets, sc,
+                                       err);
+    FILE *in = fopen(path, "r");
+    if (in == NULL) {
+        memset(sc, 0, sizeof *sc);
+        return fu_error_at(err, path, 0, "cannot open: %s", strerror(errno));
+    }
+    const int rc = fu_scenario_load_stream(in, path, sets, nsets, sc, err);
+    fclose(in);
     return rc;
 }
 
@@ -862,6 +1020,14 @@ static double variant_value(const fu_scenario *sc, key_id k)
     case KEY_FREQUENCY: return sc->in.frequency;
     case KEY_PHASE: return sc->in.phase;
     case KEY_OFFSET: return sc->in.offset;
+    case KEY_OMEGA1: return sc->ctl.w1;
+    case KEY_ZETA1: return sc->ctl.zeta1;
+    case KEY_OMEGA2: return sc->ctl.w2;
+    case KEY_ZETA2: return sc->ctl.zeta2;
+    case KEY_PERIOD: return sc->ctl.period;
+    case KEY_LIMIT: return sc->ctl.limit;
+    case KEY_GAIN: return sc->ctl.gain;
+    case KEY_CATCH_ANGLE: return sc->ctl.catch_angle;
     default: return 0.0;
     }
 }
@@ -872,11 +1038,20 @@ static void put_variant_keys(FILE *out, const fu_scenario *sc,
                              const key_id *ks, const unsigned char *uses,
                              size_t n)
 {
+    const fu_control *c = &sc->ctl;
     for (size_t i = 0; i < n; i++) {
-        if (uses[i] == UNUSED)
+        const int design = ks[i] == KEY_OMEGA1 || ks[i] == KEY_ZETA1
+                           || ks[i] == KEY_OMEGA2 || ks[i] == KEY_ZETA2;
+        if (uses[i] == UNUSED || (design && !c->designed)
+            || (ks[i] == KEY_GAINS && c->designed))
             continue;
         if (ks[i] == KEY_FILE)
             fprintf(out, "file = %s\n", sc->in.file ? sc->in.file : "");
+        else if (ks[i] == KEY_ABOUT)
+            fprintf(out, "about = %s\n", fu_control_about_name(c->about));
+        else if (ks[i] == KEY_GAINS)
+            fprintf(out, "gains = %.17g, %.17g, %.17g, %.17g\n", c->L[0],
+                    c->L[1], c->L[2], c->L[3]);
         else
             put_real(out, keys[ks[i]].name, variant_value(sc, ks[i]));
     }
@@ -931,6 +1106,17 @@ static void describe_input(FILE *out, const fu_scenario *sc)
                      N_INPUT_KEYS);
 }
 
+static void describe_motor(FILE *out, const fu_scenario *sc)
+{
+    if (!(sc->ctl.R_m > 0))
+        return;
+    fputs("\n[motor]\n", out);
+    put_real(out, "R_m", sc->ctl.R_m);
+    put_real(out, "k_t", sc->ctl.k_t);
+    put_real(out, "k_m", sc->ctl.k_m);
+    put_real(out, "u_max", sc->ctl.u_max);
+}
+
 static void describe_solver(FILE *out, const fu_scenario *sc)
 {
     fputs("\n[solver]\n", out);
@@ -962,6 +1148,7 @@ int fu_scenario_describe(FILE *out, const fu_scenario *sc)
     describe_friction(out, sc);
     describe_initial(out, sc);
     describe_input(out, sc);
+    describe_motor(out, sc);
     describe_solver(out, sc);
     describe_output(out, sc);
     return ferror(out) ? -1 : 0;

@@ -346,12 +346,16 @@ static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
 }
 
 /* tau_u may have jumped at t (input discontinuity, sample, controller
- * switch): the friction mode is decided afresh, then a new segment. */
-static int on_jump(driver *d, double t)
+ * switch): the friction mode is decided afresh, then a new segment. After
+ * a jump of the open-loop input the saturation is decided afresh too
+ * (`resaturate`); a controller switch has decided it already, and must not
+ * be second-guessed where u_raw sits on the limit to the last bit. */
+static int on_jump(driver *d, double t, int resaturate)
 {
     double *y = N_VGetArrayPointer(d->y);
-    fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t),
-                          y);
+    if (resaturate)
+        fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p,
+                              open_input(d, t), y);
     const fu_forces f = actuate(d, t, y, NULL);
     fu_cause cause;
     const fu_mode next = fu_friction_restart(&f, d->mode, y, &cause);
@@ -378,18 +382,46 @@ static double next_sample_time(const driver *d)
     return fu_control_sample_time(&d->sc->ctl, d->next_sample);
 }
 
+/* Controller root `which` at (t, y), the friction roots' count first. */
+static double control_root(const driver *d, double t, const double y[4],
+                           int which)
+{
+    double g[FU_CONTROL_MAX_ROOTS];
+    fu_control_roots(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t), y, g);
+    return g[which];
+}
+
+/* d/dt of controller root `which` along the solution at (t, y), by a
+ * central difference along the right-hand side: only its sign matters,
+ * to tell a crossing from a touch. */
+static double control_root_rate(const driver *d, double t, const double y[4],
+                                int which)
+{
+    const fu_forces f = actuate(d, t, y, NULL);
+    double ydot[4], lo[4], hi[4];
+    fu_friction_rhs(&f, d->mode, y, ydot);
+    const double h = 1e-7 * sqrt(d->sc->p.beta / d->sc->p.delta);
+    for (int i = 0; i < 4; i++) {
+        lo[i] = y[i] - h * ydot[i];
+        hi[i] = y[i] + h * ydot[i];
+    }
+    return (control_root(d, t + h, hi, which)
+            - control_root(d, t - h, lo, which)) / (2.0 * h);
+}
+
 /* A root of the controller fired at t. */
 static int on_control_root(driver *d, double t, int which)
 {
     const double *y = N_VGetArrayPointer(d->y);
+    const double rate = control_root_rate(d, t, y, which);
     const fu_ctl_cause cause = fu_control_switch(&d->sc->ctl, &d->ctl,
                                                  &d->sc->p, which,
-                                                 open_input(d, t), y);
+                                                 open_input(d, t), y, rate);
     d->next_sample = sample_after(d, t);
     if (cause != FU_CTL_NONE
         && record_event(d, t, d->mode, fu_control_cause_name(cause)) != 0)
         return -1;
-    return on_jump(d, t);
+    return on_jump(d, t, 0);
 }
 
 /* A root of the current modes fired at t. */
@@ -438,7 +470,7 @@ static int on_stop(driver *d, double t)
         jump = 1;
     }
     /* a turning point only: the solver goes on */
-    return jump ? on_jump(d, t) : 0;
+    return jump ? on_jump(d, t, 1) : 0;
 }
 
 static int setup_solver(driver *d)

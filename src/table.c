@@ -123,19 +123,14 @@ cleanup:
     return rc;
 }
 
-int fu_input_load_table(fu_input *in, const char *path, fu_error *err)
+int fu_input_load_table_stream(fu_input *in, FILE *fp, const char *name,
+                               fu_error *err)
 {
-    reader rd = { path, err, 0, 0 };
+    reader rd = { name, err, 0, 0 };
     table tb = { 0, 0, NULL, NULL };
-    FILE *f = NULL;
     int rc = -1;
 
-    f = fopen(path, "r");
-    if (f == NULL) {
-        fu_error_at(err, path, 0, "cannot open: %s", strerror(errno));
-        goto cleanup;
-    }
-    if (read_rows(&rd, &tb, f) != 0)
+    if (read_rows(&rd, &tb, fp) != 0)
         goto cleanup;
     free(in->t);
     free(in->u);
@@ -146,9 +141,17 @@ int fu_input_load_table(fu_input *in, const char *path, fu_error *err)
     rc = 0;
 
 cleanup:
-    if (f != NULL)
-        fclose(f);
     free(tb.u);
     free(tb.t);
+    return rc;
+}
+
+int fu_input_load_table(fu_input *in, const char *path, fu_error *err)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL)
+        return fu_error_at(err, path, 0, "cannot open: %s", strerror(errno));
+    const int rc = fu_input_load_table_stream(in, f, path, err);
+    fclose(f);
     return rc;
 }

@@ -9,8 +9,8 @@
  * tau_u = k_t (u - k_m phidot) / R_m.
  *
  * Like the friction modes, a controller is hybrid: its discontinuities
- * (saturation corners, the wrap of the angle error at +-pi, the sign switch
- * of the swing-up law, the catch) are root functions located by the
+ * (saturation corners, the wrap of the angle error at +-pi, the catch) are
+ * root functions located by the
  * integrator, and a sampled controller changes u only at its sampling
  * instants, where the driver stops. This module is pure: no solver. */
 #ifndef FURUTA_CONTROL_H
@@ -24,7 +24,7 @@ typedef enum fu_about { FU_ABOUT_UPRIGHT, FU_ABOUT_HANGING } fu_about;
 typedef enum fu_law {
     FU_LAW_OPEN,       /* u = the open-loop input */
     FU_LAW_FEEDBACK,   /* u = -L (x - x0) */
-    FU_LAW_SWINGUP     /* u = k E_p sgn(gamma thetadot cos theta), then catch */
+    FU_LAW_SWINGUP     /* u = k E_p w / w_ref (control.c), then catch */
 } fu_law;
 
 typedef struct fu_control {
@@ -32,13 +32,19 @@ typedef struct fu_control {
     /* feedback (and the balancing law a swing-up hands over to) */
     fu_about about;
     double L[4];          /* l_phi, l_phidot, l_theta, l_thetadot */
+    int designed;         /* 1: L from the poles below by eq. (40)/(41) */
+    double w1, zeta1, w2, zeta2;
     double period;        /* 0: continuous; > 0: sampled, zero-order hold */
-    double limit;         /* |u| <= limit; 0: none */
+    double limit;         /* |u| <= limit; 0: none (u_max also applies) */
     /* swing-up */
-    double gain;          /* k, u per joule of pendulum energy error */
+    double gain;          /* k [rad/s^2 per J]: arm acceleration per joule
+                           * of pendulum energy error (control.c) */
+    double b_theta;       /* the model's pendulum damping, which the
+                           * swing-up law's torque accounts for */
     double catch_angle;   /* hand over when |theta| (wrapped) < catch_angle */
     /* motor: present when R_m > 0 */
     double R_m, k_t, k_m;
+    double u_max;         /* the motor's voltage limit; 0: none */
 } fu_control;
 
 /* The controller's hybrid state. */
@@ -46,14 +52,13 @@ typedef struct fu_ctl_state {
     fu_law law;           /* the law acting now (a swing-up becomes FEEDBACK) */
     int sat;              /* continuous saturation: -1, 0, +1 */
     long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
-    int sign;             /* swing-up: sgn(gamma thetadot cos theta), +-1 */
     double held;          /* sampled feedback: u held since the last sample */
     long sample;          /* index of the last sample taken */
 } fu_ctl_state;
 
 /* Why the controller's state changed (for --events). */
 typedef enum fu_ctl_cause {
-    FU_CTL_NONE,          /* a switch not worth reporting (wrap, sign) */
+    FU_CTL_NONE,          /* a switch not worth reporting (a wrap) */
     FU_CTL_SATURATE,
     FU_CTL_DESATURATE,
     FU_CTL_CATCH
@@ -84,10 +89,14 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
 void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
                           int *dir);
 
-/* Root `which` fired at y: updates st and tells why. */
+/* Root `which` fired at y: updates st and tells why. `rate` is the time
+ * derivative of that root function there: where it runs against the
+ * root's direction, the function only touched zero and turns back (a
+ * tangency, which the solver's interpolant may show as a crossing), and
+ * nothing changes. */
 fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
                                const fu_params *p, int which, double u_open,
-                               const double y[4]);
+                               const double y[4], double rate);
 
 /* The time of sampling instant k (k * period), and taking the sample k at
  * y: u held from now on. Only for a sampled feedback law. */
@@ -101,9 +110,15 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const fu_params *p, double u_open,
                            const double y[4]);
 
-/* The pendulum's energy relative to upright at rest:
- * beta thetadot^2 / 2 + delta (cos theta - 1). */
+/* The pendulum's energy seen from the arm, relative to upright at rest:
+ * beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2 theta phidot^2/2. */
 double fu_control_pendulum_energy(const fu_params *p, const double y[4]);
+
+/* The gains of eqs. (40) (upright) and (41) (hanging) that place the
+ * closed-loop poles of the linearisation at the roots of
+ * (s^2 + 2 zeta1 w1 s + w1^2)(s^2 + 2 zeta2 w2 s + w2^2). */
+void fu_control_design(const fu_params *p, fu_about about, double w1,
+                       double zeta1, double w2, double zeta2, double L[4]);
 
 /* "upright", "hanging"; and back (-1 for an unknown name). */
 const char *fu_control_about_name(fu_about a);

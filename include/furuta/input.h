@@ -10,6 +10,7 @@
 #define FURUTA_INPUT_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "furuta/error.h"
 
 typedef enum fu_input_type {
@@ -18,7 +19,11 @@ typedef enum fu_input_type {
     FU_INPUT_STEP,      /* 0 before time, value from time on */
     FU_INPUT_RAMP,      /* 0 before start, slope*(t - start) after */
     FU_INPUT_SINE,      /* offset + amplitude sin(2 pi frequency t + phase) */
-    FU_INPUT_TABLE      /* linear interpolation of (t, u), held outside */
+    FU_INPUT_TABLE,     /* linear interpolation of (t, u), held outside */
+    /* closed loop (furuta/control.h): no open-loop signal, tau_u from the
+     * state */
+    FU_INPUT_FEEDBACK,
+    FU_INPUT_SWINGUP
 } fu_input_type;
 
 typedef struct fu_input {
@@ -37,6 +42,12 @@ typedef struct fu_input {
  * t strictly increasing; at least one row. `path` is opened; errors are
  * reported as "path:LINE: message". On failure in is unchanged. */
 int fu_input_load_table(fu_input *in, const char *path, fu_error *err);
+
+/* fu_input_load_table for a table already open as `fp` (read to its end,
+ * not closed), named `name` in messages ("name:LINE: message"). On failure
+ * in is unchanged. */
+int fu_input_load_table_stream(fu_input *in, FILE *fp, const char *name,
+                               fu_error *err);
 
 /* Frees what in owns and sets the pointers to NULL. */
 void fu_input_free(fu_input *in);
