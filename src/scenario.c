@@ -855,6 +855,13 @@ static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
     c->w2 = ld->val[KEY_OMEGA2].real;
     c->zeta2 = ld->val[KEY_ZETA2].real;
     fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
+    if (c->R_m > 0) {
+        /* torque gains to volts: u = (R_m / k_t) tau + k_m phidot gives the
+         * designed torque, back-EMF compensated */
+        for (int i = 0; i < 4; i++)
+            c->L[i] *= c->R_m / c->k_t;
+        c->L[1] -= c->k_m;
+    }
     return 0;
 }
 
@@ -937,7 +944,7 @@ static int finish(loader *ld, fu_scenario *sc)
 {
     if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
-        || finish_control(ld, sc) != 0 || finish_motor(ld, sc) != 0
+        || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0)
         return -1;
     return 0;

@@ -6,3 +6,10 @@ foreach name : ['invariants', 'block']
     dependencies : furuta_dep, include_directories : test_inc)
   test(name, exe, suite : 'analytic', timeout : 300)
 endforeach
+
+# controllers and the spinning equilibrium; reads the shipped swing-up
+# scenarios
+exe = executable('analytic_control', 'test_control.c',
+  dependencies : furuta_dep, include_directories : test_inc)
+test('control', exe, args : [meson.project_source_root() / 'scenarios'],
+  suite : 'analytic', timeout : 300)
