@@ -86,7 +86,7 @@ int fu_csv_write_header(FILE *out, const fu_column *cols, int ncols)
     return 0;
 }
 
-static double column_value(fu_column c, const fu_params *p, const fu_sample *s)
+double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
 {
     switch (c) {
     case FU_COL_T: return s->t;
@@ -115,7 +115,7 @@ int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
             rc = fprintf(out, "%d%c", s->mode, sep);
         else
             rc = fprintf(out, "%.*g%c", precision,
-                         column_value(cols[i], p, s), sep);
+                         fu_csv_value(cols[i], p, s), sep);
         if (rc < 0)
             return -1;
     }

@@ -15,6 +15,7 @@
 
 #include "furuta/csv.h"
 #include "furuta/error.h"
+#include "furuta/npy.h"
 #include "furuta/scenario.h"
 #include "furuta/sim.h"
 
@@ -48,6 +49,8 @@ static const char *const usage_text =
     "                           when the run succeeds)\n"
     "  --events FILE            write every mode switch to FILE as CSV\n"
     "                           t,from_mode,to_mode,cause\n"
+    "  --format csv|npy         the trajectory's format (default: npy when\n"
+    "                           FILE of -o ends in .npy, else csv)\n"
     "  --stats                  print solver statistics on stderr\n"
     "  --max-rows N             refuse a run of more than N output rows\n"
     "                           (default 1e9; 0 for no limit)\n"
@@ -66,6 +69,7 @@ typedef struct options {
     const char *events_path;
     int stats;
     double max_rows;
+    int npy;              /* -1: by the name of -o FILE; 0 csv; 1 npy */
 } options;
 
 static int usage_error(const char *fmt, const char *arg)
@@ -108,6 +112,13 @@ static int parse_args(int argc, char **argv, options *o)
                 return usage_error("--max-rows needs a number >= 0, not '%s'",
                                    next ? next : "");
             i++;
+        } else if (strcmp(a, "--format") == 0 && !o->describe) {
+            if (next == NULL || (strcmp(next, "csv") != 0
+                                 && strcmp(next, "npy") != 0))
+                return usage_error("--format needs csv or npy, not '%s'",
+                                   next ? next : "");
+            o->npy = strcmp(next, "npy") == 0;
+            i++;
         } else if (strcmp(a, "--set") == 0 || strcmp(a, "-o") == 0
                    || strcmp(a, "--events") == 0) {
             if (next == NULL)
@@ -131,6 +142,10 @@ static int parse_args(int argc, char **argv, options *o)
     }
     if (o->scenario == NULL)
         return usage_error("%sno scenario given", "");
+    if (o->npy < 0) {
+        const char *dot = o->out_path ? strrchr(o->out_path, '.') : NULL;
+        o->npy = dot != NULL && strcmp(dot, ".npy") == 0;
+    }
     return -1;
 }
 
@@ -239,13 +254,35 @@ typedef struct sinks {
     const fu_scenario *sc;
     FILE *out;
     FILE *events;   /* NULL: no events file */
+    int npy;        /* the trajectory as .npy, else CSV */
+    long rows;      /* rows written */
 } sinks;
 
 static int write_row(void *ctx, const fu_sample *s)
 {
-    const sinks *k = ctx;
+    sinks *k = ctx;
+    k->rows++;
+    if (k->npy)
+        return fu_npy_write_row(k->out, k->sc->cols, k->sc->ncols, &k->sc->p,
+                                s);
     return fu_csv_write_row(k->out, k->sc->cols, k->sc->ncols,
                             k->sc->precision, &k->sc->p, s);
+}
+
+/* The header before the rows (CSV), or the .npy header to be completed
+ * by finish_trajectory. */
+static int begin_trajectory(sinks *k)
+{
+    if (!k->npy)
+        return fu_csv_write_header(k->out, k->sc->cols, k->sc->ncols);
+    return fu_npy_begin(k->out, k->sc->cols, k->sc->ncols);
+}
+
+static int finish_trajectory(sinks *k)
+{
+    if (!k->npy)
+        return 0;
+    return fu_npy_finish(k->out, k->sc->cols, k->sc->ncols, k->rows);
 }
 
 static int write_event(void *ctx, double t, int from, int to,
@@ -294,7 +331,7 @@ static void catch_stop_signals(void)
 static int run(const options *o, const fu_scenario *sc)
 {
     atomic_file out_file = {0}, events_file = {0};
-    sinks k = { sc, stdout, NULL };
+    sinks k = { sc, stdout, NULL, o->npy, 0 };
     int status = EXIT_OUTPUT;
     outcome what = OUTCOME_DROP;
 
@@ -310,7 +347,13 @@ static int run(const options *o, const fu_scenario *sc)
         if (fputs("t,from_mode,to_mode,cause\n", k.events) == EOF)
             goto cleanup;
     }
-    if (fu_csv_write_header(k.out, sc->cols, sc->ncols) != 0) {
+    /* .npy: the row count goes into the header at the end */
+    if (k.npy && fseek(k.out, 0, SEEK_CUR) != 0) {
+        fputs("furuta-sim: npy output needs a file it can seek in: give "
+              "-o FILE.npy\n", stderr);
+        goto cleanup;
+    }
+    if (begin_trajectory(&k) != 0) {
         fputs("furuta-sim: writing output failed\n", stderr);
         goto cleanup;
     }
@@ -343,6 +386,11 @@ static int run(const options *o, const fu_scenario *sc)
         fprintf(stderr, "furuta-sim: %s\n", err.msg);
         break;
     }
+    if (what != OUTCOME_DROP && finish_trajectory(&k) != 0) {
+        fputs("furuta-sim: writing output failed\n", stderr);
+        status = EXIT_OUTPUT;
+        what = OUTCOME_DROP;
+    }
 
 cleanup:
     if (atomic_close(&events_file, what) != 0 && status == EXIT_OK)
@@ -356,6 +404,7 @@ int main(int argc, char **argv)
 {
     options o = {0};
     o.max_rows = DEFAULT_MAX_ROWS;
+    o.npy = -1;
     int status = parse_args(argc, argv, &o);
     if (status >= 0) {
         free(o.sets);

@@ -6,6 +6,7 @@ lib_sources = files(
   'ini.c',
   'input.c',
   'model.c',
+  'npy.c',
   'scenario.c',
   'sim.c',
   'table.c',

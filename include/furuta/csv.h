@@ -34,6 +34,10 @@ int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
 
 const char *fu_csv_column_name(fu_column c);
 
+/* The value of column c for sample s (energy and p_phi from p; the mode as
+ * a number). */
+double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s);
+
 /* Writes "t,phi,...\n". Returns 0, or -1 when the stream reports an error. */
 int fu_csv_write_header(FILE *out, const fu_column *cols, int ncols);
 

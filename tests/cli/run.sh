@@ -125,5 +125,29 @@ run missing 2 "$tmp/nonexistent.ini"
 empty missing.out
 has missing.err "nonexistent.ini"
 
+# .npy output: a structured array with the CSV's columns, bit for bit
+run npy 0 -o "$tmp/o.npy" "$sc"
+empty npy.out
+[ "$(head -c 6 "$tmp/o.npy" | od -An -c | tr -d ' ')" = '223NUMPY' ] || fail "o.npy lacks the NumPy magic"
+run npyfmt 0 --format npy "$sc" >/dev/null
+run npybad 2 --format xml "$sc"
+"$bin" --format npy "$sc" 2>"$tmp/npypipe.err" | cat >/dev/null
+has npypipe.err "npy output needs a file it can seek in"
+if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
+    /usr/bin/python3 - "$tmp/o.npy" "$tmp/plain.out" <<'PY' || fail "numpy.load round trip"
+import sys, numpy
+a = numpy.load(sys.argv[1])
+lines = open(sys.argv[2]).read().splitlines()
+names = lines[0].split(",")
+assert a.dtype.names == tuple(names), (a.dtype.names, names)
+assert a.shape == (len(lines) - 1,), a.shape
+for i, line in enumerate(lines[1:]):
+    for name, text in zip(names, line.split(",")):
+        assert a[name][i] == float(text), (i, name, a[name][i], text)
+PY
+else
+    echo "SKIP: numpy round trip (python3-numpy not installed; tools/test installs it)"
+fi
+
 [ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
 echo "all command-line checks passed"
