@@ -37,14 +37,18 @@ int fu_error_at(fu_error *err, const char *file, int line, const char *fmt, ...)
 {
     if (err == NULL || err->set)
         return -1;
-    char prefix[512];
-    if (line > 0)
-        snprintf(prefix, sizeof prefix, "%s:%d: ", file, line);
-    else
-        snprintf(prefix, sizeof prefix, "%s: ", file);
-    va_list ap;
-    va_start(ap, fmt);
-    fu_error_vset(err, prefix, fmt, ap);
-    va_end(ap);
+    /* the prefix goes straight into msg: a path of any legal length keeps
+     * its ":LINE: " */
+    int n = line > 0 ? snprintf(err->msg, sizeof err->msg, "%s:%d: ", file, line)
+                     : snprintf(err->msg, sizeof err->msg, "%s: ", file);
+    if (n < 0)
+        n = 0;
+    if ((size_t)n < sizeof err->msg) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err->msg + n, sizeof err->msg - (size_t)n, fmt, ap);
+        va_end(ap);
+    }
+    err->set = 1;
     return -1;
 }

@@ -5,7 +5,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/types.h>
 
 typedef struct lexer {
     const char *name;        /* the input's name in messages */
@@ -30,6 +29,74 @@ char *fu_ini_trim(char *s)
     while (end > s && is_blank(end[-1]))
         *--end = '\0';
     return s;
+}
+
+const char *fu_ini_quote(const char *s, char *out)
+{
+    static const char hex[] = "0123456789abcdef";
+    size_t n = 0, i = 0;
+    for (; s[i] != '\0' && i < FU_INI_QUOTE_BYTES; i++) {
+        const unsigned char c = (unsigned char)s[i];
+        if (c == '\r' || c == '\t' || c == '\n') {
+            out[n++] = '\\';
+            out[n++] = c == '\r' ? 'r' : c == '\t' ? 't' : 'n';
+        } else if (c < 0x20 || c == 0x7f) {
+            out[n++] = '\\';
+            out[n++] = 'x';
+            out[n++] = hex[c >> 4];
+            out[n++] = hex[c & 15];
+        } else {
+            out[n++] = (char)c;
+        }
+    }
+    if (s[i] != '\0') {
+        /* do not end inside a UTF-8 sequence */
+        while (n > 0 && ((unsigned char)out[n - 1] & 0xC0) == 0x80)
+            n--;
+        if (n > 0 && ((unsigned char)out[n - 1] & 0xC0) == 0xC0)
+            n--;
+        memcpy(out + n, "...", 3);
+        n += 3;
+    }
+    out[n] = '\0';
+    return out;
+}
+
+int fu_ini_read_line(FILE *in, char **buf, size_t *cap, const char *name,
+                     int line, fu_error *err)
+{
+    size_t len = 0;
+    int c;
+    errno = 0;
+    while ((c = getc(in)) != EOF) {
+        if (c == '\0')
+            return fu_error_at(err, name, line,
+                               "NUL byte in line (not a text file?)");
+        if (len + 2 > *cap) {
+            if (*cap >= FU_INI_MAX_LINE)
+                return fu_error_at(err, name, line, "line longer than %d "
+                                   "MiB", FU_INI_MAX_LINE / (1024 * 1024));
+            const size_t grown = *cap ? 2 * *cap : 256;
+            char *p = realloc(*buf, grown);
+            if (p == NULL)
+                return fu_error_at(err, name, line, "out of memory");
+            *buf = p;
+            *cap = grown;
+        }
+        (*buf)[len++] = (char)c;
+        if (c == '\n')
+            break;
+        if (len >= 2 && (*buf)[len - 2] == '\r')
+            return fu_error_at(err, name, line, "carriage return inside the "
+                               "line (CR-only line ends are not supported)");
+    }
+    if (c == EOF && ferror(in))
+        return fu_error_at(err, name, 0, "cannot read: %s",
+                           strerror(errno ? errno : EIO));
+    if (len == 0)
+        return 0;
+    (*buf)[len] = '\0';
+    return 1;
 }
 
 static int is_comment_char(char c)
@@ -58,9 +125,11 @@ static int lex_section(lexer *lx, char *s)
                            "section header without closing ']'");
     *close = '\0';
     const char *rest = fu_ini_trim(close + 1);
+    char q[FU_INI_QUOTE_MAX];
     if (*rest != '\0' && !is_comment_char(*rest))
         return fu_error_at(lx->err, lx->name, lx->line,
-                           "unexpected text '%s' after section header", rest);
+                           "unexpected text '%s' after section header",
+                           fu_ini_quote(rest, q));
     const char *name = fu_ini_trim(s + 1);
     if (*name == '\0')
         return fu_error_at(lx->err, lx->name, lx->line, "empty section name");
@@ -76,10 +145,11 @@ static int lex_section(lexer *lx, char *s)
 static int lex_pair(lexer *lx, char *s)
 {
     char *eq = strchr(s, '=');
+    char q[FU_INI_QUOTE_MAX];
     if (eq == NULL)
         return fu_error_at(lx->err, lx->name, lx->line,
                            "expected 'key = value', '[section]' or a comment, "
-                           "got '%s'", s);
+                           "got '%s'", fu_ini_quote(s, q));
     *eq = '\0';
     const char *key = fu_ini_trim(s);
     char *value = eq + 1;
@@ -91,7 +161,7 @@ static int lex_pair(lexer *lx, char *s)
     if (lx->section == NULL)
         return fu_error_at(lx->err, lx->name, lx->line,
                            "key '%s' outside any section (a [section] header "
-                           "must come first)", key);
+                           "must come first)", fu_ini_quote(key, q));
     return lx->handler(lx->user, lx->section, key, value, lx->line);
 }
 
@@ -120,17 +190,14 @@ int fu_ini_parse(FILE *in, const char *name, fu_ini_handler handler,
     int rc = 0;
 
     for (;;) {
-        errno = 0;
-        const ssize_t len = getline(&buf, &cap, in);
-        if (len < 0)
+        const int got = fu_ini_read_line(in, &buf, &cap, name, lx.line + 1,
+                                         err);
+        if (got <= 0) {
+            rc = got;
             break;
+        }
         lx.line++;
         char *s = buf;
-        if (strlen(s) != (size_t)len) {
-            rc = fu_error_at(err, name, lx.line,
-                             "NUL byte in line (not a text file?)");
-            goto cleanup;
-        }
         if (lx.line == 1)
             skip_utf8_bom(&s);
         if (lex_line(&lx, s) != 0) {
@@ -138,9 +205,6 @@ int fu_ini_parse(FILE *in, const char *name, fu_ini_handler handler,
             goto cleanup;
         }
     }
-    if (ferror(in) || errno == ENOMEM)
-        rc = fu_error_at(err, name, 0, "cannot read: %s",
-                         strerror(errno ? errno : EIO));
 
 cleanup:
     free(lx.section);

@@ -422,8 +422,18 @@ int main(int argc, char **argv)
         free(o.sets);
         return EXIT_USAGE;
     }
-    if (o.describe) {
+    const char *why = o.describe ? fu_scenario_describable(&sc) : NULL;
+    if (why != NULL) {
+        fprintf(stderr, "furuta-sim: describe %s: %s\n", o.scenario, why);
+        status = EXIT_USAGE;
+    } else if (o.describe) {
         status = fu_scenario_describe(stdout, &sc) == 0 ? EXIT_OK : EXIT_OUTPUT;
+    } else if (!(fu_sim_rows(&sc) <= FU_SIM_MAX_ROWS)) {
+        fprintf(stderr, "furuta-sim: %s: the run would write %.3g rows "
+                "([solver] t_end = %.17g, [output] dt = %.17g), more than the "
+                "2^53 whose times k*dt are distinct doubles\n", o.scenario,
+                fu_sim_rows(&sc), sc.t_end, sc.dt);
+        status = EXIT_USAGE;
     } else if (o.max_rows > 0 && fu_sim_rows(&sc) > o.max_rows) {
         fprintf(stderr, "furuta-sim: %s: the run would write %.17g rows "
                 "([solver] t_end = %.17g, [output] dt = %.17g), more than "

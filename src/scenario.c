@@ -246,8 +246,10 @@ static int fail(loader *ld, const where *w, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
+    char q[FU_INI_QUOTE_MAX];
     if (w->set != NULL)
-        return fu_error_set(ld->err, "--set %s: %s", w->set, msg);
+        return fu_error_set(ld->err, "--set %s: %s", fu_ini_quote(w->set, q),
+                            msg);
     return fu_error_at(ld->err, ld->name, w->line, "%s", msg);
 }
 
@@ -345,9 +347,11 @@ static int bad_value(loader *ld, key_id k, const char *text, const where *w,
                      const char *why)
 {
     const char *sec = section_names[keys[k].sec];
+    char q[FU_INI_QUOTE_MAX];
     if (*text == '\0')
         return fail(ld, w, "[%s] %s: %s", sec, keys[k].name, why);
-    return fail(ld, w, "[%s] %s = %s: %s", sec, keys[k].name, text, why);
+    return fail(ld, w, "[%s] %s = %s: %s", sec, keys[k].name,
+                fu_ini_quote(text, q), why);
 }
 
 static const char *range_why(range r, double x)
@@ -512,8 +516,9 @@ static int store_value(loader *ld, section sec, const char *name,
     if (k < 0) {
         char known[256];
         list_section_keys(sec, known, sizeof known);
+        char q[FU_INI_QUOTE_MAX];
         return fail(ld, w, "[%s] unknown key '%s' (known: %s)",
-                    section_names[sec], name, known);
+                    section_names[sec], fu_ini_quote(name, q), known);
     }
     if (is_given(ld, (key_id)k) && w->set == NULL)
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
@@ -527,8 +532,10 @@ static int store_value(loader *ld, section sec, const char *name,
 
 static int unknown_section(loader *ld, const char *name, const where *w)
 {
+    char q[FU_INI_QUOTE_MAX];
     return fail(ld, w, "unknown section [%s] (known: [model], [friction], "
-                "[initial], [input], [motor], [solver], [output])", name);
+                "[initial], [input], [motor], [solver], [output])",
+                fu_ini_quote(name, q));
 }
 
 /* The lexer's callback: one header or one key = value line of the file. */
@@ -782,7 +789,9 @@ static int load_table(loader *ld, fu_input *in)
     }
     resolved = realpath(path, NULL);
     if (resolved == NULL) {
-        fail(ld, w, "[input] file = %s: cannot open %s: %s", file, path,
+        char q[FU_INI_QUOTE_MAX];
+        fail(ld, w, "[input] file = %s: cannot open %s: %s",
+             fu_ini_quote(file, q), path,
              strerror(errno));
         goto cleanup;
     }
@@ -940,12 +949,39 @@ static int finish_output(loader *ld, fu_scenario *sc)
     return 0;
 }
 
+/* Bounds that keep a run finite and within what CVODE can resolve: the
+ * solver stops at every sine extremum and every sampling instant, and a
+ * span below ~1e-154 s squares to zero in CVODE's stop-time test. */
+#define MIN_T_END 1e-9
+#define MAX_STOPS 1e9
+
+static int finish_limits(loader *ld, fu_scenario *sc)
+{
+    char a[32], b[32];
+    if (sc->t_end < MIN_T_END)
+        return fail(ld, &ld->given[KEY_T_END], "[solver] t_end = %s is below "
+                    "%g s", real_text(sc->t_end, a), MIN_T_END);
+    if (sc->in.type == FU_INPUT_SINE
+        && 2.0 * sc->in.frequency * sc->t_end > MAX_STOPS)
+        return fail(ld, &ld->given[KEY_FREQUENCY], "[input] frequency = %s "
+                    "with t_end = %s: more than %g half periods, each a "
+                    "solver stop", real_text(sc->in.frequency, a),
+                    real_text(sc->t_end, b), MAX_STOPS);
+    if (sc->ctl.period > 0 && sc->t_end / sc->ctl.period > MAX_STOPS)
+        return fail(ld, &ld->given[KEY_PERIOD], "[input] period = %s with "
+                    "t_end = %s: more than %g sampling instants, each a "
+                    "solver stop", real_text(sc->ctl.period, a),
+                    real_text(sc->t_end, b), MAX_STOPS);
+    return 0;
+}
+
 static int finish(loader *ld, fu_scenario *sc)
 {
     if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
-        || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0)
+        || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
+        || finish_limits(ld, sc) != 0)
         return -1;
     return 0;
 }
@@ -1145,6 +1181,30 @@ static void describe_output(FILE *out, const fu_scenario *sc)
         fprintf(out, "%s%s", i ? "," : "", fu_csv_column_name(sc->cols[i]));
     fprintf(out, "\nprecision = %d\nevents = %s\n", sc->precision,
             sc->events ? "true" : "false");
+}
+
+const char *fu_scenario_describable(const fu_scenario *sc)
+{
+    const char *f = sc->in.type == FU_INPUT_TABLE ? sc->in.file : NULL;
+    if (f == NULL)
+        return NULL;
+    const size_t n = strlen(f);
+    if (n > 0 && (f[0] == ' ' || f[0] == '\t' || f[n - 1] == ' '
+                  || f[n - 1] == '\t'))
+        return "the table's path begins or ends with a blank, which a "
+               "scenario cannot hold (values are trimmed)";
+    for (size_t i = 0; i < n; i++) {
+        const unsigned char c = (unsigned char)f[i];
+        if ((c < 0x20 && c != '\t') || c == 0x7f)
+            return "the table's path holds a control character, which a "
+                   "scenario cannot hold";
+        if ((c == '#' || c == ';') && i > 0 && (f[i - 1] == ' '
+                                                || f[i - 1] == '\t'))
+            return "the table's path holds a blank before '#' or ';', which "
+                   "starts a comment in a scenario; move or link the table "
+                   "to a path without one";
+    }
+    return NULL;
 }
 
 int fu_scenario_describe(FILE *out, const fu_scenario *sc)

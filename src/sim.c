@@ -15,6 +15,7 @@
  * costs no extra solver call. */
 #include "furuta/sim.h"
 
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -58,6 +59,7 @@ typedef struct driver {
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
     schedule out;
     long steps_since_row;
+    long stops_in_place;     /* stops taken in a row without a step */
     double last_event;       /* time of the last mode switch */
     long chatter;            /* switches in a row, each close to the last */
     fu_sim_status failure;   /* what a non-zero return means */
@@ -195,9 +197,9 @@ static void schedule_init(schedule *s, double dt, double t_end)
 
 double fu_sim_rows(const fu_scenario *sc)
 {
-    schedule s;
-    schedule_init(&s, sc->dt, sc->t_end);
-    return (double)s.n_grid + 1.0 + s.extra_end;
+    /* in double: t_end / dt may exceed any integer type (dt = 1e-300) */
+    const double n = floor(sc->t_end / sc->dt * (1.0 + 1e-12));
+    return n + 1.0 + (n * sc->dt < sc->t_end * (1.0 - 1e-12));
 }
 
 static int schedule_done(const schedule *s)
@@ -456,21 +458,51 @@ static void next_piece(driver *d, double t)
 
 /* The integration reached a stop at t: the end of an input piece, a
  * sampling instant, or both. */
-static int on_stop(driver *d, double t)
+static int on_stop(driver *d, double t, double t_stop)
 {
     int jump = 0;
-    if (t >= d->piece_end) {
+    if (t_stop >= d->piece_end) {
         jump = d->piece_restart;
-        next_piece(d, t);
+        next_piece(d, t_stop);
     }
-    if (t >= next_sample_time(d)) {
+    if (t_stop >= next_sample_time(d)) {
         fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample,
                           N_VGetArrayPointer(d->y));
-        d->next_sample = sample_after(d, t);
+        d->next_sample = sample_after(d, t_stop);
         jump = 1;
     }
     /* a turning point only: the solver goes on */
     return jump ? on_jump(d, t, 1) : 0;
+}
+
+/* The next time the solver must stop at. */
+static double next_stop(const driver *d)
+{
+    return fmin(fmin(d->piece_end, next_sample_time(d)), d->out.t_end);
+}
+
+/* Stops closer together than this are one instant: no integration can
+ * span a few ulps (CVODE: CV_TOO_CLOSE), as when k * period falls an ulp
+ * short of t_end, or a root lies next to a piece end. */
+static int same_instant(double t, double t_stop)
+{
+    return t_stop - t <= 64 * DBL_EPSILON * fmax(fabs(t), fabs(t_stop));
+}
+
+/* Takes the stop at t_stop, a few ulps ahead of the solver's t, where it
+ * stands: the state is the same there to rounding. */
+static int take_stop_here(driver *d, double *t, double t_stop)
+{
+    /* pieces shorter than the time resolution would never end */
+    if (++d->stops_in_place > 1000)
+        return fu_error_set(d->err,
+            "t = %.17g: more than 1000 input pieces or sampling instants "
+            "within a few rounding errors of each other", *t);
+    if (t_stop >= d->out.t_end)
+        *t = d->out.t_end;
+    else if (on_stop(d, *t, t_stop) != 0)
+        return -1;
+    return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
 }
 
 static int setup_solver(driver *d)
@@ -547,8 +579,10 @@ static int advance(driver *d, double *t)
         d->failure = FU_SIM_INTERRUPTED;
         return fu_error_set(d->err, "interrupted at t = %.17g", *t);
     }
-    const double tstop = fmin(fmin(d->piece_end, next_sample_time(d)),
-                              d->out.t_end);
+    const double tstop = next_stop(d);
+    if (same_instant(*t, tstop))
+        return take_stop_here(d, t, tstop);
+    d->stops_in_place = 0;
     CHECK_FLAG(d, CVodeSetStopTime(d->cvode, tstop), "CVodeSetStopTime", *t);
     const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
     if (flag < 0)
@@ -564,7 +598,7 @@ static int advance(driver *d, double *t)
         if (on_root(d, *t) != 0)
             return -1;
     } else if (flag == CV_TSTOP_RETURN && *t < d->out.t_end) {
-        if (on_stop(d, *t) != 0)
+        if (on_stop(d, *t, *t) != 0)
             return -1;
     }
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
@@ -583,6 +617,12 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
     d.err = err;
     d.failure = FU_SIM_SOLVER;
     d.last_event = -INFINITY;
+    if (!(fu_sim_rows(sc) <= FU_SIM_MAX_ROWS)) {
+        fu_error_set(err, "t_end / dt = %.3g: more rows than the %.0f whose "
+                     "times k*dt are distinct", sc->t_end / sc->dt,
+                     FU_SIM_MAX_ROWS);
+        return FU_SIM_SOLVER;
+    }
     schedule_init(&d.out, sc->dt, sc->t_end);
 
     double t = 0.0;

@@ -51,8 +51,9 @@ static int parse_field(reader *rd, const char *name, const char *text,
         return 0;
     if (*text == '\0')
         return fu_error_at(rd->err, rd->path, rd->line, "%s: %s", name, why);
-    return fu_error_at(rd->err, rd->path, rd->line, "%s = %s: %s", name, text,
-                       why);
+    char q[FU_INI_QUOTE_MAX];
+    return fu_error_at(rd->err, rd->path, rd->line, "%s = %s: %s", name,
+                       fu_ini_quote(text, q), why);
 }
 
 /* One line that is not blank and not a comment: the header (only as the
@@ -60,10 +61,11 @@ static int parse_field(reader *rd, const char *name, const char *text,
 static int read_content(reader *rd, table *tb, char *s)
 {
     char *comma = strchr(s, ',');
+    char q[FU_INI_QUOTE_MAX];
     if (comma == NULL || strchr(comma + 1, ',') != NULL)
         return fu_error_at(rd->err, rd->path, rd->line,
                            "expected two comma-separated numbers t,tau_u, "
-                           "got '%s'", s);
+                           "got '%s'", fu_ini_quote(s, q));
     *comma = '\0';
     const char *ts = fu_ini_trim(s), *us = fu_ini_trim(comma + 1);
     if (++rd->content_lines == 1 && strcmp(ts, "t") == 0
@@ -75,18 +77,15 @@ static int read_content(reader *rd, table *tb, char *s)
     if (tb->n > 0 && !(t > tb->t[tb->n - 1]))
         return fu_error_at(rd->err, rd->path, rd->line,
                            "t = %s is not after the previous row's t = %.17g "
-                           "(times must increase strictly)", ts,
+                           "(times must increase strictly)", fu_ini_quote(ts, q),
                            tb->t[tb->n - 1]);
     if (table_push(tb, t, u) != 0)
         return fu_error_at(rd->err, rd->path, rd->line, "out of memory");
     return 0;
 }
 
-static int read_line(reader *rd, table *tb, char *s, size_t len)
+static int read_line(reader *rd, table *tb, char *s)
 {
-    if (strlen(s) != len)
-        return fu_error_at(rd->err, rd->path, rd->line,
-                           "NUL byte in line (not a text file?)");
     if (rd->line == 1 && strncmp(s, "\xEF\xBB\xBF", 3) == 0)
         s += 3;
     s = fu_ini_trim(s);
@@ -101,20 +100,21 @@ static int read_rows(reader *rd, table *tb, FILE *in)
     size_t cap = 0;
     int rc = 0;
     for (;;) {
-        errno = 0;
-        const ssize_t len = getline(&buf, &cap, in);
-        if (len < 0)
+        const int got = fu_ini_read_line(in, &buf, &cap, rd->path,
+                                         rd->line + 1, rd->err);
+        if (got < 0) {
+            rc = -1;
+            goto cleanup;
+        }
+        if (got == 0)
             break;
         rd->line++;
-        if (read_line(rd, tb, buf, (size_t)len) != 0) {
+        if (read_line(rd, tb, buf) != 0) {
             rc = -1;
             goto cleanup;
         }
     }
-    if (ferror(in) || errno == ENOMEM)
-        rc = fu_error_at(rd->err, rd->path, 0, "cannot read: %s",
-                         strerror(errno ? errno : EIO));
-    else if (tb->n == 0)
+    if (tb->n == 0)
         rc = fu_error_at(rd->err, rd->path, 0,
                          "no data rows (expected lines t,tau_u)");
 

@@ -9,7 +9,8 @@
 
 #include <stdarg.h>
 
-#define FU_ERROR_MAX 1024
+/* room for a PATH_MAX file name and a message */
+#define FU_ERROR_MAX 6144
 
 typedef struct fu_error {
     int set;                 /* 0 until the first error is recorded */

@@ -28,6 +28,27 @@ typedef int (*fu_ini_handler)(void *user, const char *section,
 int fu_ini_parse(FILE *in, const char *name, fu_ini_handler handler,
                  void *user, fu_error *err);
 
+/* The longest line the readers accept: longer ones (an endless stream such
+ * as /dev/zero) are an error rather than a buffer that grows until memory
+ * runs out. */
+#define FU_INI_MAX_LINE (64 * 1024 * 1024)
+
+/* Reads the next line of `in` into *buf (grown as needed; free it after
+ * the last call), its line end kept. Returns 1 for a line, 0 at the end of
+ * the input, -1 on an error recorded in err as "name:LINE: message" (or
+ * "name: message" for a read error): a NUL byte, a line longer than
+ * FU_INI_MAX_LINE, a carriage return inside a line (CR-only line ends). */
+int fu_ini_read_line(FILE *in, char **buf, size_t *cap, const char *name,
+                     int line, fu_error *err);
+
+/* Quoting input text in a message: at most FU_INI_QUOTE_BYTES bytes of s
+ * ("..." after a cut), control characters escaped (\r, \t, \xNN), so
+ * that neither a 1 MiB value hides the reason nor an escape sequence
+ * reaches the terminal. out must hold FU_INI_QUOTE_MAX bytes; returns out. */
+#define FU_INI_QUOTE_BYTES 60
+#define FU_INI_QUOTE_MAX (4 * FU_INI_QUOTE_BYTES + 4)
+const char *fu_ini_quote(const char *s, char *out);
+
 /* Strips blanks (space, tab, CR, LF, FF, VT) from both ends of s in place;
  * returns the first non-blank character (s itself when there is none). */
 char *fu_ini_trim(char *s);

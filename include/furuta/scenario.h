@@ -67,6 +67,12 @@ int fu_scenario_load_stream(FILE *in, const char *name,
 /* Frees what sc owns. */
 void fu_scenario_free(fu_scenario *sc);
 
+/* NULL when fu_scenario_describe can write sc so that it reads back,
+ * else a static reason: a table path with a blank before '#' or ';' (a
+ * comment there), blanks at either end (trimmed) or a control character
+ * cannot be spelt in a scenario. */
+const char *fu_scenario_describable(const fu_scenario *sc);
+
 /* Writes the fully resolved scenario as an INI document that
  * fu_scenario_load accepts and that gives the identical run: every key,
  * defaults filled, numbers with 17 significant digits, the table's path

@@ -50,8 +50,12 @@ typedef enum fu_sim_status {
 } fu_sim_status;
 
 /* The number of rows a run of sc writes on its k*dt grid (without the rows
- * [output] events adds). */
+ * [output] events adds), as a double: it may be absurdly large. */
 double fu_sim_rows(const fu_scenario *sc);
+
+/* No run has more rows than 2^53: beyond, the times k*dt are not distinct
+ * doubles (and the count no longer fits every integer type). */
+#define FU_SIM_MAX_ROWS 9007199254740992.0
 
 /* Runs the scenario from t = 0 to sc->t_end. On FU_SIM_SOLVER err says at
  * which time, in which mode and why (CVODE's flag and message, max_steps,

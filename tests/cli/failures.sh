@@ -117,8 +117,11 @@ rss() {
         --set solver.rtol=1e-8 "$dir/../../scenarios/free-swing.ini" 2>&1 >/dev/null \
         | sed -n 's/^peak_rss_kib = //p'
 }
-small_rss=$(rss 0.1)     # 10 thousand rows
-big_rss=$(rss 100)       # 10 million rows
+# the least of three runs each: a single run's peak varies by ~100 KiB
+# (where the loader and stdio happen to land), whatever the row count
+least() { printf '%s\n' "$@" | sort -n | head -n 1; }
+small_rss=$(least "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)")     # 10 thousand rows
+big_rss=$(least "$(rss 100)" "$(rss 100)" "$(rss 100)")       # 10 million rows
 if [ -z "$small_rss" ] || [ -z "$big_rss" ]; then
     fail "no peak_rss_kib in --stats"
 else
