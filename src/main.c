@@ -13,6 +13,7 @@
 
 #include <sundials/sundials_config.h>
 
+#include "furuta/cli_analysis.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
 #include "furuta/npy.h"
@@ -40,6 +41,9 @@ static const char *const usage_text =
     "Usage: furuta-sim [OPTIONS] SCENARIO        simulate, CSV to stdout\n"
     "       furuta-sim describe [--set ...] SCENARIO\n"
     "                                            print the resolved scenario\n"
+    "       furuta-sim equilibria|linearize|gains [OPTIONS] SCENARIO\n"
+    "                                            analysis (eqs. 25-41); see\n"
+    "                                            furuta-sim COMMAND --help\n"
     "\n"
     "SCENARIO is an INI file; - reads it from standard input.\n"
     "\n"
@@ -402,6 +406,10 @@ cleanup:
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && (strcmp(argv[1], "equilibria") == 0
+                     || strcmp(argv[1], "linearize") == 0
+                     || strcmp(argv[1], "gains") == 0))
+        return fu_cli_analysis(argc - 1, argv + 1);
     options o = {0};
     o.max_rows = DEFAULT_MAX_ROWS;
     o.npy = -1;

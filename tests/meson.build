@@ -8,4 +8,5 @@ subdir('analytic')
 subdir('bad')
 subdir('regression')
 subdir('cli')
+subdir('analysis')   # equilibria, linearisation, gains; linalg
 subdir('reliability')

@@ -1,0 +1,544 @@
+/* furuta-sim equilibria | linearize | gains: the analysis subcommands.
+ *
+ * Each parses its options strictly, loads the scenario exactly as the
+ * simulator does (only its [model] is used), computes everything, and only
+ * then prints, so that a failure leaves stdout empty. Output formats are
+ * described in the README ("Analysis"): CSV, or INI with numbers printed
+ * with 17 significant digits; extra results of `gains` are "# name = value"
+ * comment lines so that its [input] section can be pasted into a scenario.
+ * A data line is "KEY = VALUE" or "# KEY = VALUE" with KEY made of
+ * letters, digits, '_' and '.'; other comment lines are prose. */
+#include "furuta/cli_analysis.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "furuta/analysis.h"
+#include "furuta/error.h"
+#include "furuta/ini.h"
+#include "furuta/linalg.h"
+#include "furuta/scenario.h"
+
+enum { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 4 };
+
+typedef enum command { CMD_EQUILIBRIA, CMD_LINEARIZE, CMD_GAINS } command;
+
+static const char *const usage_equilibria =
+    "Usage: furuta-sim equilibria [--phidot W] [--format csv|ini]\n"
+    "                             [--set SECTION.KEY=VALUE ...] SCENARIO\n"
+    "\n"
+    "The equilibria of eq. (26) for the scenario's parameters with the arm\n"
+    "spinning steadily at W rad/s (default 0): hanging (theta = pi),\n"
+    "upright (theta = 0) and, when |W| >= sqrt(delta/beta), the spinning\n"
+    "pair +-theta0, theta0 = pi - arccos(delta / (beta W^2)).\n"
+    "CSV (default): phidot,theta,kind. INI: one section per equilibrium.\n";
+
+static const char *const usage_linearize =
+    "Usage: furuta-sim linearize [--about upright|hanging] [--format ini|csv]\n"
+    "                            [--set SECTION.KEY=VALUE ...] SCENARIO\n"
+    "\n"
+    "A (4x4) and B (4x2, columns tau_phi, tau_theta) of the linearisation\n"
+    "about upright (default) or hanging, and their eigenvalues, from the\n"
+    "closed forms (31)/(33) and from a numerical Jacobian of eq. (24), with\n"
+    "their largest differences. Friction and b_theta are not part of the\n"
+    "linear model. INI (default): sections [linearization], [closed_form],\n"
+    "[jacobian], [check]. CSV: source,quantity,row,col,value.\n";
+
+static const char *const usage_gains =
+    "Usage: furuta-sim gains --about upright|hanging --omega1 W1 --zeta1 Z1\n"
+    "                        --omega2 W2 --zeta2 Z2 [--period H]\n"
+    "                        [--set SECTION.KEY=VALUE ...] SCENARIO\n"
+    "\n"
+    "State-feedback gains L of eq. (40) (upright) or (41) (hanging) placing\n"
+    "the closed-loop poles at the roots of\n"
+    "(s^2 + 2 Z1 W1 s + W1^2)(s^2 + 2 Z2 W2 s + W2^2), W > 0, Z >= 0,\n"
+    "printed as an [input] section to paste into a scenario. With --period H\n"
+    "(> 0, seconds) the section holds the zero-order-hold discrete design\n"
+    "(poles z = e^{s H}) and period = H. Checks follow as '# name = value'\n"
+    "comment lines: the gains by numerical pole placement, the closed-loop\n"
+    "eigenvalues of A - B L (and of Phi - Gamma L) next to the requested\n"
+    "poles, and each discrete gain's relative difference.\n";
+
+static const char *const usage_common =
+    "\n"
+    "SCENARIO is a scenario file (- reads standard input); only its [model]\n"
+    "is used.\n"
+    "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
+    "  -h, --help               print this help and exit\n"
+    "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
+    "scenario, 4 output failure.\n";
+
+typedef struct number_option {
+    const char *name;
+    unsigned commands;   /* bit per command */
+    int positive;        /* 1: > 0, 2: >= 0, 0: any finite */
+} number_option;
+
+#define BIT(c) (1u << (c))
+
+/* Indices into args.num. */
+enum { OPT_PHIDOT, OPT_OMEGA1, OPT_ZETA1, OPT_OMEGA2, OPT_ZETA2, OPT_PERIOD,
+       OPT_COUNT };
+
+static const number_option number_options[OPT_COUNT] = {
+    [OPT_PHIDOT] = { "--phidot", BIT(CMD_EQUILIBRIA), 0 },
+    [OPT_OMEGA1] = { "--omega1", BIT(CMD_GAINS), 1 },
+    [OPT_ZETA1] = { "--zeta1", BIT(CMD_GAINS), 2 },
+    [OPT_OMEGA2] = { "--omega2", BIT(CMD_GAINS), 1 },
+    [OPT_ZETA2] = { "--zeta2", BIT(CMD_GAINS), 2 },
+    [OPT_PERIOD] = { "--period", BIT(CMD_GAINS), 1 },
+};
+
+typedef struct args {
+    command cmd;
+    const char *name;           /* the subcommand, for messages */
+    const char *scenario;
+    const char **sets;
+    int nsets;
+    int csv, format_given;
+    fu_about about;
+    int about_given;
+    double num[OPT_COUNT];
+    int num_given[OPT_COUNT];
+} args;
+
+static int usage_error(const args *a, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* "furuta-sim CMD: message" and the hint on stderr; the usage status.
+ * The message quotes the user's arguments: control characters in them are
+ * written as \xNN, so that they cannot move the terminal's cursor. */
+static int usage_error(const args *a, const char *fmt, ...)
+{
+    char msg[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "furuta-sim %s: ", a->name);
+    for (const unsigned char *c = (const unsigned char *)msg; *c; c++) {
+        if (*c < 0x20 || *c == 0x7f)
+            fprintf(stderr, "\\x%02x", *c);
+        else
+            fputc(*c, stderr);
+    }
+    fprintf(stderr, "\nTry 'furuta-sim %s --help'.\n", a->name);
+    return EXIT_USAGE;
+}
+
+static int print_help(command cmd)
+{
+    fputs(cmd == CMD_EQUILIBRIA ? usage_equilibria
+          : cmd == CMD_LINEARIZE ? usage_linearize : usage_gains, stdout);
+    fputs(usage_common, stdout);
+    return fflush(stdout) == 0 && !ferror(stdout) ? EXIT_OK : EXIT_OUTPUT;
+}
+
+/* A number option's value; returns -1 to go on, else the exit status. */
+static int parse_number(args *a, int which, const char *value)
+{
+    const number_option *o = &number_options[which];
+    double x;
+    if (a->num_given[which])
+        return usage_error(a, "option '%s' given twice", o->name);
+    const char *why = fu_ini_parse_real(value, &x);
+    if (why != NULL)
+        return usage_error(a, "%s '%s': %s", o->name, value, why);
+    if ((o->positive == 1 && !(x > 0.0)) || (o->positive == 2 && !(x >= 0.0)))
+        return usage_error(a, "%s needs a number %s, not '%s'", o->name,
+                           o->positive == 1 ? "> 0" : ">= 0", value);
+    a->num[which] = x;
+    a->num_given[which] = 1;
+    return -1;
+}
+
+/* Returns -1 to go on, else the exit status to end with. */
+static int parse_args(int argc, char **argv, args *a)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
+        int which = -1;
+        for (int k = 0; k < OPT_COUNT; k++)
+            if (strcmp(s, number_options[k].name) == 0
+                && (number_options[k].commands & BIT(a->cmd)))
+                which = k;
+        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0)
+            return print_help(a->cmd);
+        const int takes_value = which >= 0 || strcmp(s, "--set") == 0
+            || (strcmp(s, "--format") == 0 && a->cmd != CMD_GAINS)
+            || (strcmp(s, "--about") == 0 && a->cmd != CMD_EQUILIBRIA);
+        if (takes_value && next == NULL)
+            return usage_error(a, "option '%s' needs an argument", s);
+        if (which >= 0) {
+            const int rc = parse_number(a, which, next);
+            if (rc >= 0)
+                return rc;
+            i++;
+        } else if (strcmp(s, "--set") == 0) {
+            a->sets[a->nsets++] = next;
+            i++;
+        } else if (takes_value && strcmp(s, "--format") == 0) {
+            if (a->format_given)
+                return usage_error(a, "option '%s' given twice", s);
+            if (strcmp(next, "csv") != 0 && strcmp(next, "ini") != 0)
+                return usage_error(a, "--format must be csv or ini, not "
+                                   "'%s'", next);
+            a->csv = strcmp(next, "csv") == 0;
+            a->format_given = 1;
+            i++;
+        } else if (takes_value && strcmp(s, "--about") == 0) {
+            if (a->about_given)
+                return usage_error(a, "option '%s' given twice", s);
+            if (fu_control_about_parse(next, &a->about) != 0)
+                return usage_error(a, "--about must be upright or hanging, "
+                                   "not '%s'", next);
+            a->about_given = 1;
+            i++;
+        } else if (s[0] == '-' && s[1] != '\0') {
+            return usage_error(a, "unknown option '%s'", s);
+        } else if (a->scenario != NULL) {
+            return usage_error(a, "more than one scenario given ('%s')",
+                               s);
+        } else {
+            a->scenario = s;
+        }
+    }
+    if (a->scenario == NULL)
+        return usage_error(a, "no scenario given");
+    if (a->cmd == CMD_GAINS) {
+        if (!a->about_given)
+            return usage_error(a, "--about upright|hanging is required");
+        for (int k = OPT_OMEGA1; k <= OPT_ZETA2; k++)
+            if (!a->num_given[k])
+                return usage_error(a, "%s is required",
+                                   number_options[k].name);
+    }
+    return -1;
+}
+
+/* ---- printing ------------------------------------------------------------ */
+
+/* "key = v0, v1, ..." with 17 significant digits; prefix "" or "# ". */
+static void put_list(const char *prefix, const char *key, const double *v,
+                     int n, int stride)
+{
+    printf("%s%s = ", prefix, key);
+    for (int i = 0; i < n; i++)
+        printf(i ? ", %.17g" : "%.17g", v[i * stride]);
+    putchar('\n');
+}
+
+static void put_value(const char *prefix, const char *key, double v)
+{
+    printf("%s%s = %.17g\n", prefix, key, v);
+}
+
+static void put_ignored_note(const fu_scenario *sc)
+{
+    if (sc->fr.model != FU_FRICTION_NONE || sc->b_theta != 0.0)
+        puts("# note: the scenario's friction and b_theta are not part of "
+             "the linear model (as in the report)");
+}
+
+static int run_equilibria(const args *a, const fu_scenario *sc)
+{
+    fu_equilibrium eq[4];
+    const double w = a->num[OPT_PHIDOT];
+    const int n = fu_analysis_equilibria(&sc->p, w, eq);
+    if (a->csv || !a->format_given) {
+        puts("phidot,theta,kind");
+        for (int i = 0; i < n; i++)
+            printf("%.17g,%.17g,%s\n", eq[i].phidot, eq[i].theta,
+                   fu_analysis_eq_kind_name(eq[i].kind));
+        return 0;
+    }
+    printf("# furuta-sim equilibria of eq. (26): %s\n", a->scenario);
+    puts("[equilibria]");
+    put_value("", "phidot", w);
+    put_value("", "spin_threshold", fu_analysis_spin_threshold(&sc->p));
+    printf("count = %d\n", n);
+    for (int i = 0; i < n; i++) {
+        printf("\n[equilibrium%d]\n", i + 1);
+        printf("kind = %s\n", fu_analysis_eq_kind_name(eq[i].kind));
+        put_value("", "phidot", eq[i].phidot);
+        put_value("", "theta", eq[i].theta);
+        put_value("", "residual",
+                  fu_analysis_eq25_residual(&sc->p, eq[i].phidot,
+                                            eq[i].theta));
+    }
+    return 0;
+}
+
+/* One linear model with its eigenvalues. */
+typedef struct linear_result {
+    fu_linear lin;
+    double re[4], im[4];
+} linear_result;
+
+typedef struct linear_check {
+    double abs_a, rel_a, abs_b, rel_b, abs_all, rel_all;
+    double eig_abs;           /* closed form vs Jacobian, paired */
+    double eig_analytic_abs;  /* closed form vs {0, 0, +-omega (i)} */
+} linear_check;
+
+static double max_abs(const double *v, int n)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        m = fmax(m, fabs(v[i]));
+    return m;
+}
+
+static double max_abs_diff(const double *x, const double *y, int n)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        m = fmax(m, fabs(x[i] - y[i]));
+    return m;
+}
+
+/* The largest |got_k - want_(perm k)| with the pairing of
+ * fu_linalg_match_roots. */
+static double roots_abs_diff(const double *wre, const double *wim,
+                             const double *gre, const double *gim)
+{
+    int perm[4];
+    double m = 0.0;
+    fu_linalg_match_roots(4, wre, wim, gre, gim, perm);
+    for (int k = 0; k < 4; k++)
+        m = fmax(m, hypot(gre[perm[k]] - wre[k], gim[perm[k]] - wim[k]));
+    return m;
+}
+
+static void check_linear(const fu_params *p, fu_about about,
+                         const linear_result *cf, const linear_result *jac,
+                         linear_check *ck)
+{
+    ck->abs_a = max_abs_diff(cf->lin.a, jac->lin.a, 16);
+    ck->abs_b = max_abs_diff(cf->lin.b, jac->lin.b, 8);
+    ck->rel_a = ck->abs_a / max_abs(cf->lin.a, 16);
+    ck->rel_b = ck->abs_b / max_abs(cf->lin.b, 8);
+    ck->abs_all = fmax(ck->abs_a, ck->abs_b);
+    ck->rel_all = fmax(ck->rel_a, ck->rel_b);
+    ck->eig_abs = roots_abs_diff(cf->re, cf->im, jac->re, jac->im);
+    const double w = fu_analysis_omega(p);
+    const int up = about == FU_ABOUT_UPRIGHT;
+    const double are[4] = { 0.0, 0.0, up ? w : 0.0, up ? -w : 0.0 };
+    const double aim[4] = { 0.0, 0.0, up ? 0.0 : w, up ? 0.0 : -w };
+    ck->eig_analytic_abs = roots_abs_diff(are, aim, cf->re, cf->im);
+}
+
+static void put_linear_ini(const char *section, const linear_result *r)
+{
+    char key[32];
+    printf("\n[%s]\n", section);
+    for (int i = 0; i < 4; i++) {
+        snprintf(key, sizeof key, "A.row%d", i + 1);
+        put_list("", key, r->lin.a + 4 * i, 4, 1);
+    }
+    for (int i = 0; i < 4; i++) {
+        snprintf(key, sizeof key, "B.row%d", i + 1);
+        put_list("", key, r->lin.b + 2 * i, 2, 1);
+    }
+    for (int k = 0; k < 4; k++) {
+        const double z[2] = { r->re[k], r->im[k] };
+        snprintf(key, sizeof key, "eig%d", k + 1);
+        put_list("", key, z, 2, 1);
+    }
+}
+
+static void put_linear_csv(const char *source, const linear_result *r)
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            printf("%s,A,%d,%d,%.17g\n", source, i + 1, j + 1,
+                   r->lin.a[4 * i + j]);
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 2; j++)
+            printf("%s,B,%d,%d,%.17g\n", source, i + 1, j + 1,
+                   r->lin.b[2 * i + j]);
+    for (int k = 0; k < 4; k++) {
+        printf("%s,eig,%d,1,%.17g\n", source, k + 1, r->re[k]);
+        printf("%s,eig,%d,2,%.17g\n", source, k + 1, r->im[k]);
+    }
+}
+
+static int run_linearize(const args *a, const fu_scenario *sc)
+{
+    const fu_about about = a->about_given ? a->about : FU_ABOUT_UPRIGHT;
+    linear_result cf, jac;
+    linear_check ck;
+    double x0[4];
+    const double u0[2] = { 0.0, 0.0 };
+    fu_analysis_x0(about, x0);
+    fu_analysis_linearize(&sc->p, about, &cf.lin);
+    fu_analysis_jacobian(&sc->p, x0, u0, &jac.lin);
+    if (fu_linalg_eig(4, cf.lin.a, cf.re, cf.im) != 0
+        || fu_linalg_eig(4, jac.lin.a, jac.re, jac.im) != 0) {
+        fprintf(stderr, "furuta-sim linearize: %s: the eigenvalues of A did "
+                "not converge\n", a->scenario);
+        return EXIT_USAGE;
+    }
+    check_linear(&sc->p, about, &cf, &jac, &ck);
+    const struct { const char *key; double v; } checks[] = {
+        { "max_abs_difference_A", ck.abs_a },
+        { "max_rel_difference_A", ck.rel_a },
+        { "max_abs_difference_B", ck.abs_b },
+        { "max_rel_difference_B", ck.rel_b },
+        { "max_abs_difference", ck.abs_all },
+        { "max_rel_difference", ck.rel_all },
+        { "eig_max_abs_difference", ck.eig_abs },
+        { "eig_analytic_max_abs_difference", ck.eig_analytic_abs },
+    };
+    const int nchecks = (int)(sizeof checks / sizeof checks[0]);
+    const double k = sc->p.alpha * sc->p.beta - sc->p.gamma * sc->p.gamma;
+    if (a->csv) {
+        puts("source,quantity,row,col,value");
+        put_linear_csv("closed_form", &cf);
+        put_linear_csv("jacobian", &jac);
+        for (int i = 0; i < nchecks; i++)
+            printf("check,%s,0,0,%.17g\n", checks[i].key, checks[i].v);
+        return 0;
+    }
+    printf("# furuta-sim linearize: %s\n", a->scenario);
+    puts("# the linear model: d(x - x0)/dt = A (x - x0) + B u, "
+         "x = (phi, phidot, theta, thetadot), u = (tau_phi, tau_theta)");
+    put_ignored_note(sc);
+    puts("[linearization]");
+    printf("about = %s\n", fu_control_about_name(about));
+    put_list("", "x0", x0, 4, 1);
+    put_value("", "k", k);
+    put_value("", "omega", fu_analysis_omega(&sc->p));
+    put_linear_ini("closed_form", &cf);
+    put_linear_ini("jacobian", &jac);
+    puts("method = central differences with Richardson extrapolation");
+    puts("\n[check]");
+    for (int i = 0; i < nchecks; i++)
+        put_value("", checks[i].key, checks[i].v);
+    return 0;
+}
+
+/* "# prefix.key1 = re, im" for four roots. */
+static void put_roots(const char *prefix, const char *key, const double *re,
+                      const double *im)
+{
+    char name[64];
+    for (int k = 0; k < 4; k++) {
+        const double z[2] = { re[k], im[k] };
+        snprintf(name, sizeof name, "%s.%s%d", prefix, key, k + 1);
+        put_list("# ", name, z, 2, 1);
+    }
+}
+
+static int run_gains(const args *a, const fu_scenario *sc)
+{
+    const fu_pole_spec ps = { a->num[OPT_OMEGA1], a->num[OPT_ZETA1],
+                              a->num[OPT_OMEGA2], a->num[OPT_ZETA2] };
+    const double h = a->num_given[OPT_PERIOD] ? a->num[OPT_PERIOD] : 0.0;
+    fu_design d;
+    fu_error err;
+    fu_error_clear(&err);
+    if (fu_analysis_design(&sc->p, a->about, &ps, h, &d, &err) != 0) {
+        fprintf(stderr, "furuta-sim gains: %s: %s\n", a->scenario, err.msg);
+        return EXIT_USAGE;
+    }
+    const char *about = fu_control_about_name(a->about);
+    printf("# furuta-sim gains: %s, about %s, eq. (%s)%s\n", a->scenario,
+           about, a->about == FU_ABOUT_UPRIGHT ? "40" : "41",
+           h > 0.0 ? ", sampled with a zero-order hold" : "");
+    put_ignored_note(sc);
+    put_value("# ", "design.omega1", ps.omega1);
+    put_value("# ", "design.zeta1", ps.zeta1);
+    put_value("# ", "design.omega2", ps.omega2);
+    put_value("# ", "design.zeta2", ps.zeta2);
+    puts("[input]");
+    puts("type = feedback");
+    printf("about = %s\n", about);
+    put_list("", "gains", h > 0.0 ? d.ld : d.l, 4, 1);
+    put_value("", "period", h);
+    puts("# the gains are l_phi, l_phidot, l_theta, l_thetadot of "
+         "tau_u = -L (x - x0)");
+    put_list("# ", "continuous.gains", d.l, 4, 1);
+    put_list("# ", "continuous.placed_gains", d.l_placed, 4, 1);
+    put_value("# ", "continuous.placed_max_rel_difference",
+              d.placed_rel_diff);
+    put_roots("continuous", "pole", d.s_re, d.s_im);
+    put_roots("continuous", "eig", d.cl_re, d.cl_im);
+    put_value("# ", "continuous.eig_max_rel_error", d.cl_err);
+    put_value("# ", "continuous.charpoly_max_error", d.cl_poly_err);
+    if (h > 0.0) {
+        put_value("# ", "discrete.period", h);
+        put_list("# ", "discrete.gains", d.ld, 4, 1);
+        put_list("# ", "discrete.rel_difference", d.rel_diff, 4, 1);
+        put_value("# ", "discrete.max_rel_difference", d.max_rel_diff);
+        printf("# discrete.below_1_percent = %s\n",
+               d.max_rel_diff < 0.01 ? "yes" : "no");
+        put_roots("discrete", "pole", d.z_re, d.z_im);
+        put_roots("discrete", "eig", d.zcl_re, d.zcl_im);
+        put_value("# ", "discrete.eig_max_rel_error", d.zcl_err);
+        put_value("# ", "discrete.charpoly_max_error", d.zcl_poly_err);
+    }
+    return 0;
+}
+
+/* ---- entry ----------------------------------------------------------------- */
+
+int fu_cli_analysis(int argc, char **argv)
+{
+    args a;
+    memset(&a, 0, sizeof a);
+    a.name = argv[0];
+    if (strcmp(argv[0], "equilibria") == 0)
+        a.cmd = CMD_EQUILIBRIA;
+    else if (strcmp(argv[0], "linearize") == 0)
+        a.cmd = CMD_LINEARIZE;
+    else if (strcmp(argv[0], "gains") == 0)
+        a.cmd = CMD_GAINS;
+    else
+        return usage_error(&a, "not an analysis command");
+    a.sets = calloc((size_t)argc, sizeof *a.sets);
+    if (a.sets == NULL)
+        return EXIT_INTERNAL;
+    int status = parse_args(argc, argv, &a);
+    if (status >= 0) {
+        free(a.sets);
+        return status;
+    }
+
+    /* everything is printed after the last possible failure; the buffer
+     * holds it all, so a failure cannot leave partial output either */
+    static char outbuf[1 << 16];
+    setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
+
+    fu_scenario sc;
+    fu_error err;
+    fu_error_clear(&err);
+    if (fu_scenario_load(a.scenario, a.sets, a.nsets, &sc, &err) != 0) {
+        fprintf(stderr, "%s\n", err.msg);
+        free(a.sets);
+        return EXIT_USAGE;
+    }
+    switch (a.cmd) {
+    case CMD_EQUILIBRIA:
+        status = run_equilibria(&a, &sc);
+        break;
+    case CMD_LINEARIZE:
+        status = run_linearize(&a, &sc);
+        break;
+    case CMD_GAINS:
+        status = run_gains(&a, &sc);
+        break;
+    }
+    fu_scenario_free(&sc);
+    free(a.sets);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fputs("furuta-sim: writing output failed\n", stderr);
+        if (status == EXIT_OK)
+            status = EXIT_OUTPUT;
+    }
+    return status;
+}
