@@ -35,4 +35,14 @@ add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
 inc = include_directories('include')
 subdir('src')
 subdir('tools')
+
+# The shipped scenarios (with their data/) and the bash completion. The
+# completion is named after the command, as bash-completion's on-demand
+# loading expects.
+install_subdir('scenarios',
+  install_dir : get_option('datadir') / 'furuta-sim')
+install_data('tools/completion/furuta-sim.bash',
+  rename : 'furuta-sim',
+  install_dir : get_option('datadir') / 'bash-completion' / 'completions')
+
 subdir('tests')

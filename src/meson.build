@@ -26,3 +26,26 @@ furuta_exe = executable('furuta-sim', 'main.c', 'cli_analysis.c',
   c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
   dependencies : furuta_dep,
   install : true)
+
+# The man page furuta-sim(1): scdoc source, the version and the data
+# directory filled in, turned into roff at build time and installed. scdoc
+# is a build requirement (tools/lib/setup.sh installs it like the compiler).
+scdoc = find_program('scdoc', required : false)
+if not scdoc.found()
+  error('scdoc not found: it turns the man page src/furuta-sim.1.scd ' +
+        'into roff. Install it with: apt-get install scdoc')
+endif
+man_scd = configure_file(input : 'furuta-sim.1.scd',
+  output : 'furuta-sim.1.scd',
+  configuration : {
+    'VERSION' : meson.project_version(),
+    'DATADIR' : get_option('prefix') / get_option('datadir'),
+  })
+furuta_man = custom_target('furuta-sim.1',
+  input : man_scd,
+  output : 'furuta-sim.1',
+  command : [scdoc],
+  feed : true,
+  capture : true,
+  install : true,
+  install_dir : get_option('mandir') / 'man1')

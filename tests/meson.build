@@ -9,4 +9,5 @@ subdir('bad')
 subdir('regression')
 subdir('cli')
 subdir('analysis')   # equilibria, linearisation, gains; linalg
+subdir('install')  # install, man page, completion; tools/plot, tools/sweep
 subdir('reliability')

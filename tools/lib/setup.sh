@@ -36,6 +36,7 @@ FU_REQUIREMENTS=(
     "meson|meson"
     "ninja-build|ninja"
     "libsundials-dev|/usr/include/cvode/cvode.h"
+    "scdoc|scdoc"
 )
 
 fu_say() {

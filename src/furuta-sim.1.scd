@@ -1,0 +1,596 @@
+furuta-sim(1) "furuta-sim @VERSION@" "furuta-sim manual"
+
+; scdoc source of the furuta-sim(1) man page; the build turns it into roff
+; (src/meson.build) and `meson install` installs it. It follows README.md,
+; the user's manual: a change there (an option, a key, a column, an event
+; cause, an exit status) belongs here too. tests/install/install.sh checks
+; that the installed page names every option of `furuta-sim --help` and of
+; the subcommands' --help, every scenario key and every column.
+
+# NAME
+
+furuta-sim - simulate the Furuta (rotary inverted) pendulum with exact
+stick-slip friction
+
+# SYNOPSIS
+
+*furuta-sim* [_OPTIONS_] _SCENARIO_
+
+*furuta-sim describe* [*--set* _SECTION.KEY_=_VALUE_]... _SCENARIO_
+
+*furuta-sim equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
+
+*furuta-sim linearize* [*--about* upright|hanging] [*--format* ini|csv] [*--set* ...] _SCENARIO_
+
+*furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
+*--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+
+# DESCRIPTION
+
+*furuta-sim* integrates the equations of motion of the Furuta pendulum
+(Gäfvert, _Modelling the Furuta Pendulum_, Lund, TFRT-7574, 1998, eq. 24)
+with SUNDIALS CVODE and writes the trajectory as CSV on standard output.
+Coulomb friction with stiction on the arm joint is handled exactly: the
+arm's friction modes (slipping forward, slipping backward, stuck) switch at
+events located by CVODE's root-finding, never by smoothing or tiny steps.
+Inputs are open-loop torques (constant, step, ramp, sine, table) or
+controllers (state feedback, energy swing-up), optionally through a DC motor.
+
+_SCENARIO_ is an INI file (see *SCENARIO FILES*); *-* reads it from standard
+input, and a *table* input's file is then relative to the working directory.
+
+Output is deterministic: the same scenario gives byte-identical CSV. Across
+SUNDIALS versions, compare with a tolerance. *furuta-sim x.ini | head* ends
+quietly: the simulator is ended by SIGPIPE, as the shell expects.
+
+# OPTIONS
+
+*--set* _SECTION.KEY_=_VALUE_
+	Override or add a scenario key, e.g. *--set friction.tau_s=0.02*.
+	Repeatable; the last one wins. Validated exactly like the file; errors
+	name the *--set*. Also accepted by every subcommand.
+
+*-o* _FILE_
+	Write the trajectory to _FILE_ instead of standard output. It is written
+	under a temporary name in the same directory and renamed into place only
+	when the run succeeds: a failed run leaves an existing _FILE_ untouched
+	and never a truncated one. A run that stops early (solver failure or
+	signal) leaves its complete rows in _FILE_*.partial*; an output failure
+	leaves nothing.
+
+*--events* _FILE_
+	Write every mode switch to _FILE_ as CSV *t,from_mode,to_mode,cause*
+	(see *EVENTS*), with the same all-or-nothing rule as *-o*.
+
+*--format* csv|npy
+	The trajectory's format. Default: *npy* when the _FILE_ of *-o* ends in
+	*.npy*, else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
+	a structured array with one float64 field per column, named like the
+	CSV columns (the mode as a float), which *numpy.load* reads with no
+	parsing (*a = numpy.load("out.npy"); a["theta"]*). Its header holds the
+	row count, rewritten at the end, so npy output needs a regular file:
+	give *-o* _FILE_*.npy*.
+
+*--stats*
+	Print solver statistics on standard error as *name = value* lines:
+	*steps*, *rhs_evals*, *root_evals*, *err_test_fails*,
+	*nonlin_conv_fails*, *events*, *restarts*, *rows*, *t_reached* and the
+	peak memory *peak_rss_kib*.
+
+*--max-rows* _N_
+	Refuse (exit status 2, before writing anything) a run that would write
+	more than _N_ rows. Default 1e9; 0 for no limit. A typo in *dt* or
+	*t_end* does not fill the disk.
+
+*-h*, *--help*
+	Print the usage on standard output and exit with status 0.
+
+*--version*
+	Print the version and the SUNDIALS version it was built with.
+
+# COMMANDS
+
+Without a command, *furuta-sim* simulates. The first argument may instead
+name one of these commands; each has its own *--help*.
+
+*describe* [*--set* ...] _SCENARIO_
+	Print the fully resolved scenario: every key with its value (defaults
+	filled in, numbers with 17 significant digits, a table's path made
+	absolute) and, for a physical parameter set, the derived *alpha*,
+	*beta*, *gamma* and *delta* as comments. The document is itself a
+	scenario that gives the identical run: *furuta-sim describe x.ini |
+	furuta-sim -* writes the same bytes as *furuta-sim x.ini*. The options
+	*-o*, *--events*, *--format*, *--stats* and *--max-rows* do not go with
+	*describe*.
+
+*equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
+	The equilibria of eq. (26) for the scenario's parameters with the arm
+	spinning steadily at _W_ rad/s (default 0): hanging (theta = pi),
+	upright (theta = 0) and, when |_W_| >= sqrt(delta/beta), the spinning
+	pair ±theta0, theta0 = pi - arccos(delta / (beta _W_^2)). CSV (the
+	default) has the columns *phidot,theta,kind*; INI has one section per
+	equilibrium.
+
+*linearize* [*--about* upright|hanging] [*--format* ini|csv] [*--set* ...] _SCENARIO_
+	The matrices A (4x4) and B (4x2, columns tau_phi, tau_theta) of the
+	linearisation about upright (the default) or hanging, and their
+	eigenvalues, from the closed forms (31)/(33) and from a numerical
+	Jacobian of eq. (24), with their largest differences. Friction and
+	*b_theta* are not part of the linear model. INI (the default) has the
+	sections *[linearization]*, *[closed_form]*, *[jacobian]* and
+	*[check]*; CSV has the columns *source,quantity,row,col,value*.
+
+*gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_ *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+	State-feedback gains L of eq. (40) (upright) or (41) (hanging) that
+	place the closed-loop poles at the roots of (s^2 + 2 _Z1_ _W1_ s +
+	_W1_^2)(s^2 + 2 _Z2_ _W2_ s + _W2_^2), with _W_ > 0 and _Z_ >= 0,
+	printed as an *[input]* section to paste into a scenario. With
+	*--period* _H_ (> 0, seconds) the section holds the zero-order-hold
+	discrete design (poles z = e^(s _H_)) and *period* = _H_. Checks follow
+	as *# name = value* comment lines: the gains by numerical pole
+	placement, the closed-loop eigenvalues next to the requested poles, and
+	each discrete gain's relative difference.
+
+The analysis commands use only the scenario's *[model]* (and *--set*);
+their output is complete or absent: a failure leaves standard output empty.
+Their options:
+
+*--phidot* _W_
+	(equilibria) the arm's steady speed [rad/s], any finite number;
+	default 0.
+
+*--format* csv|ini
+	(equilibria, linearize) the output format.
+
+*--about* upright|hanging
+	(linearize, gains) the equilibrium linearised about; required by
+	*gains*.
+
+*--omega1* _W1_, *--zeta1* _Z1_, *--omega2* _W2_, *--zeta2* _Z2_
+	(gains, all required) the natural frequencies [rad/s] (> 0) and damping
+	ratios (>= 0) of the two closed-loop pole pairs.
+
+*--period* _H_
+	(gains) the sampling period [s] (> 0) of a discrete design.
+
+# SCENARIO FILES
+
+INI: *[section]* headers and *key = value* lines. *#* and *;* start
+comments, on a line of their own or after a value (there only after a
+blank, so *file = a#1.csv* names a file). Keys are case-sensitive. CRLF line
+ends, tabs and a missing final newline are accepted.
+
+Every unknown section or key, a key not used by the chosen model or input
+type, a duplicate key, a malformed or non-finite number, a value out of
+range and a missing required key is an error *FILE:LINE: message*, and
+nothing is written to standard output.
+
+Numbers are plain decimal floating point (*1e-3*, *-0.5*); *0x10*, *1.5.2*,
+*nan*, *inf*, *1e400*, values that underflow (*1e-400*, and subnormals such
+as *1e-310*) and empty values are errors. Integer keys take plain decimal
+integers. Units are SI (kg, m, s, rad, N m); angles are in radians.
+
+The sections and their keys follow. The unit is in square brackets, then
+the default (or "required") and the range.
+
+## [model]
+
+Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
+*l_a*, *M*, *J*, optionally *g*) or the lumped one (*alpha*, *beta*,
+*gamma*, *delta*). Both, neither, or a partial set is an error.
+
+*m_p*
+	Pendulum rod mass (Table 1) [kg]. Required (physical set); >= 0.
+
+*l_p*
+	Pendulum rod length [m]. Required (physical set); > 0.
+
+*m_a*
+	Arm mass [kg]. Required (physical set); >= 0.
+
+*l_a*
+	Arm length [m]. Required (physical set); > 0.
+
+*M*
+	Point mass at the pendulum's end [kg]. Required (physical set); >= 0.
+
+*J*
+	Pillar inertia [kg m^2]. Required (physical set); >= 0.
+
+*g*
+	Gravity [m/s^2]. Default 9.81 (physical set only); > 0.
+
+*alpha*, *beta*, *gamma*, *delta*
+	The lumped parameters of eq. (17) [kg m^2; delta in kg m^2/s^2].
+	Required (lumped set); alpha, beta, delta > 0, gamma any, and
+	alpha\*beta - gamma^2 > 0: otherwise the mass matrix D(theta) is
+	singular at theta = 0 (the report's remark that alpha = beta = gamma =
+	delta = 1 "leads to instability" is this case).
+
+*b_theta*
+	Viscous damping of the pendulum joint [N m s/rad]:
+	tau_theta = -b_theta\*thetadot. Default 0; >= 0.
+
+## [friction]
+
+Friction on the arm joint. A key that the chosen model does not use is an
+error (so is *tau_s* with *coulomb*, which breaks away at *tau_c*).
+
+*model*
+	*none*, *viscous*, *coulomb*, *stiction* or *karnopp*. Default *none*.
+
+*tau_c*
+	Coulomb level [N m]. >= 0; required by *coulomb*, *stiction* and
+	*karnopp*.
+
+*tau_s*
+	Breakaway (static) level [N m]. >= *tau_c*; required by *stiction* and
+	*karnopp*.
+
+*tau_v*
+	Viscous coefficient [N m s/rad]. >= 0; required by *viscous*, optional
+	(default 0) for *coulomb*, *stiction* and *karnopp*.
+
+*phidot_eps*
+	Half-width of karnopp's zero-velocity band [rad/s]. > 0; required by
+	*karnopp*.
+
+The models:
+
+- *viscous*: tau_F = tau_v\*phidot.
+- *stiction*: the exact hybrid model with three modes: slipping forward
+  (tau_F = tau_c + tau_v\*phidot), slipping backward (-tau_c +
+  tau_v\*phidot) and stuck. While stuck, phidot = phiddot = 0 exactly (the
+  arm stays at the same phi, bit for bit) and the friction is the
+  constraint torque tau_stick = tau_u - gamma cos(theta) thetaddot + gamma
+  sin(theta) thetadot^2, not tau_u: the swinging pendulum pushes on the arm.
+  A slipping arm whose phidot reaches 0 sticks if |tau_stick| <= tau_s, and
+  otherwise slips on the way tau_stick pushes (*reversal*); a stuck arm
+  breaks away when |tau_stick| reaches tau_s. All these instants are roots
+  located by CVODE.
+- *coulomb*: eq. (42) with the same exact switching, breaking away at tau_c
+  (a stuck arm stays stuck while |tau_stick| <= tau_c).
+- *karnopp*: eq. (43): outside the band |phidot| < phidot_eps, tau_F =
+  ±tau_c + tau_v\*phidot; inside it, friction cancels the applied torque,
+  tau_F = tau_u, while |tau_u| < tau_s, and is tau_s\*sgn(tau_u)
+  otherwise. The band edges and the |tau_u| = tau_s crossings are located
+  by root-finding. The arm creeps inside the band. Where eq. (43) has no
+  classical solution (the arm inside the band is pushed out and outside is
+  pushed back in), furuta-sim follows its Filippov solution, which slides
+  along the edge phidot = ±phidot_eps (a *slide* event, ended by
+  *band_enter* or *slide_end*).
+
+## [initial]
+
+*phi*, *phidot*, *theta*, *thetadot*
+	The initial state [rad, rad/s]. Default 0; any finite value. theta = 0
+	is upright, theta = pi hanging.
+
+## [input]
+
+The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
+
+*type*
+	*none* (the default: 0), *constant*, *step*, *ramp*, *sine*, *table*,
+	*feedback* or *swingup*. Each type takes only its own keys:
+
+	- *constant*: *value*.
+	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
+	- *ramp*: *start*, *slope*: 0 before *start*, slope\*(t - start) after.
+	- *sine*: *amplitude*, *frequency*, *phase*, *offset*: offset +
+	  amplitude\*sin(2 pi frequency t + phase).
+	- *table*: *file*.
+	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
+	  *zeta2*; *about*, *period*, *limit*.
+	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
+	  *gains* or poles and *period*.
+
+*value*
+	The constant or step level [N m, or V with a motor]. Required by
+	*constant* and *step*; any finite value.
+
+*time*
+	The step time [s]. Required by *step*; any finite value.
+
+*start*
+	The ramp's start [s]. Required by *ramp*; any finite value.
+
+*slope*
+	The ramp's slope [N m/s, or V/s]. Required by *ramp*; any finite value.
+
+*amplitude*
+	The sine's amplitude [N m, or V]. Required by *sine*; any finite value.
+
+*frequency*
+	The sine's frequency [Hz]. Required by *sine*; > 0.
+
+*phase*
+	The sine's phase [rad]. Default 0; any finite value.
+
+*offset*
+	The sine's offset [N m, or V]. Default 0; any finite value.
+
+*file*
+	A CSV of *t,tau_u* rows (header optional, t strictly increasing),
+	linearly interpolated and held constant outside it; the path is relative
+	to the scenario file. Required by *table*.
+
+*about*
+	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
+	*feedback* acts about. Default *upright*. The state error is x - x0
+	with the theta error wrapped to (-pi, pi].
+
+*gains*
+	*l_phi, l_phidot, l_theta, l_thetadot*: u = -L (x - x0) (voltage gains
+	with a motor). Either *gains* or all four poles are required by
+	*feedback* and *swingup*.
+
+*omega1*, *zeta1*, *omega2*, *zeta2*
+	The closed-loop poles for eq. (40) (upright) or (41) (hanging):
+	frequencies [rad/s] > 0, damping ratios >= 0. Gains designed from poles
+	are turned into volts with the back-EMF compensated when there is a
+	motor, so the closed loop has the designed poles.
+
+*period*
+	The sampling period [s]. Default 0: continuous; > 0: the controller reads
+	the state at every k\*period and holds u until the next sample
+	(zero-order hold); >= 0.
+
+*limit*
+	The saturation of u at ±limit [N m, or V]. *feedback*: default 0 (none),
+	>= 0; *swingup*: required, > 0.
+
+*gain*
+	The swing-up gain [rad/s^2 per J]. Required by *swingup*; > 0.
+
+*catch_angle*
+	Where the swing-up hands over to the balancing law: when |theta|
+	(wrapped) falls to it (a *catch* event) [rad]. Default 0.3; in (0, pi).
+
+Continuous feedback's saturation corners and the wrap of the angle error at
+±pi are roots located by CVODE (*saturate*, *desaturate* events). The
+swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
+at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
+arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2(theta)
+phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta
+sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
+saturated at *limit*. Hanging exactly at rest there is no direction to push
+in: start with a small *thetadot*. Every controller works with every
+friction model.
+
+The integrator never steps across a discontinuity of the input: at a step
+time, a ramp's start and every table breakpoint it stops exactly there and
+restarts. A sine is also cut at its extrema, so that within one solver step
+tau_u is monotonic.
+
+## [motor]
+
+Optional: a DC motor drives the arm. Every input and controller then
+produces a voltage u, and tau_u = k_t (u - k_m phidot) / R_m; the default
+columns gain *u*.
+
+*R_m*
+	Armature resistance [ohm]. Required; > 0.
+
+*k_t*
+	Torque constant [N m/A]. Required; > 0.
+
+*k_m*
+	Back-EMF constant [V s/rad]. Required; >= 0.
+
+*u_max*
+	Voltage limit [V], 0 for none. Default 0; >= 0. With a controller's
+	*limit* the tighter one applies; its corners are located like the
+	controller's.
+
+## [solver]
+
+*t_end*
+	End time [s]. Required; > 0.
+
+*method*
+	*adams* (fixed-point iteration) or *bdf* (Newton with a dense linear
+	solver; for stiff cases such as large viscous friction). Default
+	*adams*.
+
+*rtol*
+	CVODE's relative tolerance. Default 1e-10; in (0, 1).
+
+*atol*
+	CVODE's absolute tolerance. Default 1e-12; > 0.
+
+*max_step*
+	Bound on the solver's step [s], 0 for none. Default 0; >= 0.
+
+*max_steps*
+	Solver steps allowed between two output rows before the run fails.
+	Default 10000; integer >= 1.
+
+*max_events*
+	Mode switches allowed in the whole run; exceeding it is a solver failure
+	that says the modes chatter, not a hang. Default 10000; integer >= 1.
+
+## [output]
+
+*dt*
+	Output interval [s]: rows at k\*dt (computed as k\*dt, not by
+	accumulation) up to t_end, and a last row at t_end when it is not on
+	that grid. Default 0.001; > 0.
+
+*columns*
+	Comma list of the columns (see *COLUMNS*). Default
+	*t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy* (with a motor,
+	*u* too).
+
+*precision*
+	Significant digits. Default 17 (which round-trips every double);
+	integer 1 to 17.
+
+*events*
+	*true* adds a row at each switching instant (the state and mode after
+	the switch). Default *false*.
+
+# COLUMNS
+
+The CSV has a header line naming its columns, then one row per output time.
+
+*t*
+	Time [s].
+
+*phi*, *phidot*
+	The arm's angle [rad] and rate [rad/s].
+
+*theta*, *thetadot*
+	The pendulum's angle (not wrapped; 0 upright) [rad] and rate [rad/s].
+
+*u*
+	The actuator signal: the motor's voltage [V], or tau_u without a motor.
+
+*tau_u*
+	The driving torque on the arm [N m].
+
+*tau_f*
+	The friction torque acting on the arm [N m]; while stuck, the
+	constraint torque.
+
+*mode*
+	The friction mode: *1* slipping forward, *-1* slipping backward, *0*
+	stuck or inside karnopp's band; on karnopp's band edges ±1; for *none*
+	and *viscous*, the sign of phidot.
+
+*energy*
+	The energy E: kinetic energy plus delta\*cos(theta) [J].
+
+*p_phi*
+	The arm's angular momentum (alpha + beta sin^2 theta) phidot + gamma
+	cos(theta) thetadot [kg m^2/s].
+
+# EVENTS
+
+*--events* _FILE_ writes the header *t,from_mode,to_mode,cause* and one line
+per switch, with the mode codes of *COLUMNS*. The causes:
+
+*stick*
+	A slipping arm's phidot reached 0 and it sticks.
+
+*breakaway*
+	A stuck arm breaks away.
+
+*reversal*
+	phidot reached 0 and the arm slips on backwards.
+
+*band_enter*, *band_exit*
+	The arm enters or leaves karnopp's band.
+
+*band_push*, *band_hold*
+	Inside karnopp's band, |tau_u| rose to tau_s, or fell back.
+
+*slide*, *slide_end*
+	Karnopp's edge sliding (the Filippov solution) starts or ends.
+
+*saturate*, *desaturate*
+	A controller's output (or the motor's voltage) reaches or leaves its
+	limit; the mode codes are the friction modes at that instant.
+
+*catch*
+	The swing-up hands over to the balancing law.
+
+A run stops (exit status 3, "chattering") once 100 mode switches in a row
+each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno
+behaviour, which no finite run resolves), and once more than
+*[solver] max_events* switches happen in all.
+
+# EXIT STATUS
+
+*0*
+	Success.
+
+*1*
+	Internal error (out of memory).
+
+*2*
+	Bad command line or scenario: a message on standard error (*FILE:LINE:
+	message* for scenario errors), nothing on standard output.
+
+*3*
+	Solver failure: standard error says at which time, in which friction
+	mode and why (CVODE's flag and message, a NaN met in the right-hand side
+	or a root function, the *max_steps* or *max_events* bound, or
+	chattering); the rows already written stay on standard output (with
+	*-o*, in _FILE_*.partial*).
+
+*4*
+	Output failure: an output file cannot be created, or writing standard
+	output or a file failed (disk full, standard output closed); a message
+	says which.
+
+*5*
+	Interrupted by SIGINT or SIGTERM: the run stops at the next solver step,
+	writes out what it has and says the time reached.
+
+# FILES
+
+@DATADIR@/furuta-sim/scenarios/
+	The shipped scenarios, e.g. *lund-release.ini* (the Lund rig released
+	from horizontal with stiction), *free-swing.ini*, *lund-karnopp.ini*,
+	*ramp-breakaway.ini*, *sine-stickslip.ini*, *lumped-table2.ini*,
+	*table-input.ini* (with *data/torque.csv*), *lund-balance.ini*,
+	*lund-balance-sampled.ini*, *lund-balance-stiction.ini*,
+	*lund-swingup.ini*, *lund-spinning.ini*, *qube-servo2.ini* (the Quanser
+	QUBE-Servo 2 driven by its motor) and *viscous-spin.ini*. Each file's
+	comments say what it shows. Copy one to start a scenario of your own
+	(a *table* input's *file* is relative to the scenario file).
+
+@DATADIR@/bash-completion/completions/furuta-sim
+	Bash completion of the commands, options, *--set* keys and files.
+
+# EXAMPLES
+
+Simulate the Lund rig released from horizontal, with its events:
+
+```
+furuta-sim --events events.csv -o release.csv \\
+    @DATADIR@/furuta-sim/scenarios/lund-release.ini
+```
+
+The same with a larger breakaway level and a finer output grid:
+
+```
+furuta-sim --set friction.tau_s=0.02 --set output.dt=1e-4 \\
+    lund-release.ini > release.csv
+```
+
+Print the resolved scenario, then run it from standard input:
+
+```
+furuta-sim describe lund-release.ini | furuta-sim - > same.csv
+```
+
+Design balancing gains and paste them into a scenario:
+
+```
+furuta-sim gains --about upright --omega1 10 --zeta1 0.7 \\
+    --omega2 5 --zeta2 0.9 lund-release.ini
+```
+
+Solver statistics, with the trajectory discarded:
+
+```
+furuta-sim --stats lund-release.ini > /dev/null
+```
+
+# SEE ALSO
+
+The project's README.md (the user's manual, with the model's equations,
+the report's errata, the tests and the tools *tools/plot* and
+*tools/sweep*).
+
+K. Gäfvert, _Modelling the Furuta Pendulum_, Department of Automatic
+Control, Lund Institute of Technology, TFRT-7574, 1998.
+
+K. J. Åström and K. Furuta, _Swinging up a pendulum by energy control_,
+Automatica 36 (2000), 287-295.
+
+# LICENSE
+
+MIT.

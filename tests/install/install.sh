@@ -1,0 +1,260 @@
+#!/usr/bin/env bash
+# Test 'install' (suite install): `meson install` into a DESTDIR, then
+#  - every installed file is where the layout says (bin/furuta-sim,
+#    man1/furuta-sim.1, share/furuta-sim/scenarios/ with data/, the bash
+#    completion);
+#  - the installed binary runs the installed scenarios (one with a table
+#    file, found through data/) and writes the same bytes as the built one;
+#  - `man -l` formats the installed page without a warning, and the page
+#    names every option of every command's --help, every scenario key the
+#    binary prints (`describe` of every shipped scenario) or the completion
+#    knows, every column the binary knows, every event cause (the sources),
+#    exit status (README.md) and shipped scenario;
+#  - the installed completion is sourceable and completes options, commands,
+#    --set keys and values and scenario files.
+# man-db is installed when missing (tools/lib/setup.sh); only when it cannot
+# be, the man checks are skipped and the test reports SKIP (77) at the end.
+#
+# Usage: install.sh MESON BUILD_DIR SOURCE_DIR FURUTA_SIM
+set -euo pipefail
+
+meson=$1 build=$2 src=$3 exe=$4
+
+fail=0
+say() { printf '%s\n' "$*" >&2; }
+bad() { say "FAIL: $*"; fail=1; }
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/furuta-install.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+dest=$tmp/dest
+
+# --- meson install into DESTDIR -------------------------------------------
+if ! "$meson" install -C "$build" --no-rebuild --destdir "$dest" \
+        >"$tmp/install.log" 2>&1; then
+    cat "$tmp/install.log" >&2
+    say "FAIL: meson install --destdir failed"
+    exit 1
+fi
+
+# The configured directories (absolute, or relative to the prefix).
+dirs=$("$meson" introspect "$build" --buildoptions | python3 -c '
+import json, sys
+opts = {o["name"]: o["value"] for o in json.load(sys.stdin)}
+prefix = opts["prefix"]
+for name in ("bindir", "mandir", "datadir"):
+    d = opts[name]
+    print(d if d.startswith("/") else prefix.rstrip("/") + "/" + d)
+')
+{ read -r bindir; read -r mandir; read -r datadir; } <<<"$dirs"
+
+bin=$dest$bindir/furuta-sim
+page=$dest$mandir/man1/furuta-sim.1
+share=$dest$datadir/furuta-sim/scenarios
+completion=$dest$datadir/bash-completion/completions/furuta-sim
+
+for f in "$bin" "$page" "$share/lund-release.ini" "$share/data/torque.csv" \
+         "$completion"; do
+    [ -f "$f" ] || bad "not installed: ${f#"$dest"}"
+done
+[ -x "$bin" ] || bad "installed furuta-sim is not executable"
+for f in "$src"/scenarios/*.ini "$src"/scenarios/data/*; do
+    rel=${f#"$src"/scenarios/}
+    cmp -s "$f" "$share/$rel" || bad "scenario not installed as is: $rel"
+done
+[ "$fail" -eq 0 ] || exit 1
+
+# --- the installed binary on installed scenarios --------------------------
+"$bin" --version >"$tmp/version" || bad "installed furuta-sim --version failed"
+grep -q '^furuta-sim ' "$tmp/version" || bad "--version says: $(cat "$tmp/version")"
+for name in lund-release table-input; do
+    status=0
+    "$bin" "$share/$name.ini" >"$tmp/$name.installed.csv" 2>"$tmp/err" ||
+        status=$?
+    if [ "$status" -ne 0 ]; then
+        bad "installed furuta-sim on installed $name.ini: status $status: $(cat "$tmp/err")"
+        continue
+    fi
+    "$exe" "$src/scenarios/$name.ini" >"$tmp/$name.built.csv"
+    cmp -s "$tmp/$name.installed.csv" "$tmp/$name.built.csv" ||
+        bad "$name: the installed binary and scenario give other bytes than the built ones"
+    [ "$(wc -l <"$tmp/$name.installed.csv")" -gt 100 ] ||
+        bad "$name: too few rows from the installed binary"
+done
+
+# --- the man page ---------------------------------------------------------
+# shellcheck source=tools/lib/setup.sh
+. "$src/tools/lib/setup.sh"
+FU_REQUIREMENTS=()   # not the build's packages: only what this test adds
+fu_require "man-db|man" "groff-base|groff"
+man_skip=
+if ! (fu_with_lock fu_install_missing); then
+    man_skip="man-db could not be installed (see above): man -l not tested"
+fi
+
+# The options each command's --help names.
+help_options() {
+    grep -oE -- '(^|[[ ,])--?[a-z][a-z0-9-]*' | sed 's/^[[ ,]//' | sort -u
+}
+
+if [ -z "$man_skip" ]; then
+    LC_ALL=C.UTF-8 MANWIDTH=80 man --nh --nj --warnings -l "$page" \
+        >"$tmp/man.txt" \
+        2>"$tmp/man.err" || bad "man -l $page failed: $(cat "$tmp/man.err")"
+    [ -s "$tmp/man.err" ] && bad "man -l warns: $(cat "$tmp/man.err")"
+    grep -q 'furuta-sim - simulate the Furuta' "$tmp/man.txt" ||
+        bad "man -l: no NAME line"
+    [ "$(wc -l <"$tmp/man.txt")" -gt 300 ] || bad "man -l: the page is short"
+
+    # Definition-list terms (7 spaces in, the text below 11 spaces in),
+    # each tagged with the section and subsection it is in: "SECTION|sub|term".
+    awk '
+        /^[A-Z][A-Z ]*$/ { sec = $0; sub_ = ""; next }
+        /^   [^ ]/ { sub_ = substr($0, 4); next }
+        # a term may wrap: its first line counts
+        term != "" && /^           [^ ]/ { print sec "|" sub_ "|" term }
+        # (not a list item: "•   text", or "o   text" in the C locale)
+        /^       [^ ]/ && !/^       (•|o |·)/ {
+            if (term == "") term = substr($0, 8)
+            next
+        }
+        { term = "" }
+    ' "$tmp/man.txt" >"$tmp/terms"
+    # has_term SECTION SUB WORD: WORD is one of the comma-separated names of
+    # a term there (a name is its first blank-separated word).
+    has_term() {
+        awk -F'|' -v sec="$1" -v sub_="$2" -v w="$3" '
+            $1 == sec && (sub_ == "*" || $2 == sub_) {
+                n = split($3, names, /, /)
+                for (i = 1; i <= n; i++) {
+                    split(names[i], first, / /)
+                    if (first[1] == w) found = 1
+                }
+            }
+            END { exit !found }' "$tmp/terms"
+    }
+
+    # Options: the simulator's in OPTIONS, the subcommands' in COMMANDS.
+    for opt in $("$exe" --help | sed -n '/^Options:/,$p' | help_options); do
+        has_term OPTIONS '' "$opt" || bad "man page: no entry for option $opt"
+    done
+    for cmd in describe equilibria linearize gains; do
+        has_term COMMANDS '' "$cmd" || bad "man page: no entry for command $cmd"
+    done
+    for cmd in equilibria linearize gains; do
+        for opt in $("$exe" "$cmd" --help | help_options); do
+            case $opt in --set|-h|--help) continue ;; esac
+            has_term COMMANDS '' "$opt" ||
+                bad "man page: no entry for option $opt of $cmd"
+        done
+    done
+
+    # Scenario keys: those `describe` prints for the shipped scenarios
+    # (the binary's own list) and those the completion offers.
+    for f in "$src"/scenarios/*.ini; do
+        "$exe" describe "$f" | awk '
+            /^\[/ { sec = $0; next }
+            /^[A-Za-z_0-9]+ = / { print sec "." $1 }'
+    done >"$tmp/keys"
+    # shellcheck disable=SC1090,SC2086,SC2154  # the completion's key list
+    (. "$completion" && printf '%s\n' $_furuta_sim_keys) |
+        sed 's/^\([a-z]*\)\./[\1]./' >>"$tmp/keys"
+    sort -u "$tmp/keys" -o "$tmp/keys"
+    [ "$(wc -l <"$tmp/keys")" -ge 50 ] || bad "only $(wc -l <"$tmp/keys") keys found"
+    while IFS= read -r k; do
+        has_term 'SCENARIO FILES' "${k%%.*}" "${k#*.}" ||
+            bad "man page: no entry for key ${k#*.} in ${k%%.*}"
+    done <"$tmp/keys"
+    # ... and the other way round: every key the page describes completes.
+    awk -F'|' '$1 == "SCENARIO FILES" && $2 ~ /^\[/ {
+            n = split($3, names, /, /)
+            for (i = 1; i <= n; i++) print $2 "." names[i] }' "$tmp/terms" |
+        sort -u >"$tmp/page-keys"
+    comm -23 "$tmp/page-keys" "$tmp/keys" >"$tmp/extra"
+    [ -s "$tmp/extra" ] &&
+        bad "keys in the man page but not in the completion: $(tr '\n' ' ' <"$tmp/extra")"
+
+    # Columns: the list the binary gives for an unknown one.
+    "$exe" --set output.columns=nope "$src/scenarios/lund-release.ini" \
+        >/dev/null 2>"$tmp/columns.err" || true
+    cols=$(sed -n 's/.*(known: \(.*\)).*/\1/p' "$tmp/columns.err" | tr -d ,)
+    [ -n "$cols" ] || bad "no column list from furuta-sim"
+    for c in $cols; do
+        has_term COLUMNS '' "$c" || bad "man page: no entry for column $c"
+    done
+
+    # Every shipped scenario is named (unwrapped lines: no hyphen breaks).
+    LC_ALL=C.UTF-8 MANWIDTH=1000 man --nh --nj -l "$page" >"$tmp/man-wide.txt" 2>/dev/null
+    for f in "$src"/scenarios/*.ini; do
+        grep -qF "${f##*/}" "$tmp/man-wide.txt" ||
+            bad "man page: the shipped scenario ${f##*/} is not named"
+    done
+
+    # Event causes, as the sources name them (friction, controllers).
+    causes=$(sed -n '/cause_names\[\] = {/,/^};/s/.*= "\([a-z_]*\)",.*/\1/p' \
+        "$src/src/friction.c" "$src/src/control.c" | grep -vx none)
+    [ "$(wc -w <<<"$causes")" -ge 12 ] || bad "few event causes in the sources"
+    for c in $causes; do
+        has_term EVENTS '' "$c" || bad "man page: no entry for event cause $c"
+    done
+    # Exit statuses, as README.md lists them.
+    statuses=$(sed -n '/^### Exit status/,/^#/p' "$src/README.md" |
+        sed -n 's/^| \([0-9]\) |.*/\1/p')
+    [ "$(wc -w <<<"$statuses")" -ge 6 ] || bad "few exit statuses in README.md"
+    for s in $statuses; do
+        has_term 'EXIT STATUS' '' "$s" || bad "man page: no entry for exit status $s"
+    done
+fi
+
+# --- the bash completion --------------------------------------------------
+# complete LINE: the candidates bash would offer at the end of LINE, one a
+# line (run in the installed scenarios' directory, with nounset on, as
+# some users have it).
+complete_line() {
+    (cd "$share" && bash -uc '
+        . "$1" || exit 1
+        complete -p furuta-sim >/dev/null || exit 1
+        COMP_LINE=$2 COMP_POINT=${#2}
+        _furuta_sim
+        printf "%s\n" "${COMPREPLY[@]}"' _ "$completion" "$1")
+}
+# expect_completion LINE WORD...: each WORD is among the candidates.
+expect_completion() {
+    local line=$1 w got
+    shift
+    got=$(complete_line "$line" 2>&1) || { bad "completion of '$line' failed: $got"; return; }
+    for w in "$@"; do
+        grep -qxF -- "$w" <<<"$got" ||
+            bad "completion of '$line' lacks '$w' (got: $(tr '\n' ' ' <<<"$got"))"
+    done
+}
+bash -n "$completion" || bad "the completion does not parse"
+[ "$(complete_line 'furuta-sim --se')" = "--set" ] ||
+    bad "'furuta-sim --se' does not complete to --set alone: $(complete_line 'furuta-sim --se')"
+expect_completion 'furuta-sim ' describe equilibria linearize gains lund-release.ini data
+expect_completion 'furuta-sim lund-rel' lund-release.ini
+expect_completion 'furuta-sim --set fric' friction.model= friction.tau_s=
+expect_completion 'furuta-sim --set friction.model=st' stiction
+expect_completion 'furuta-sim --set friction.model=' none viscous coulomb stiction karnopp
+expect_completion 'furuta-sim --set input.type=' table feedback swingup
+expect_completion 'furuta-sim --set output.columns=t,the' t,theta t,thetadot
+expect_completion 'furuta-sim --set input.file=da' data
+expect_completion 'furuta-sim -o ' data lund-release.ini
+expect_completion 'furuta-sim --format ' csv npy
+expect_completion 'furuta-sim linearize --about ' upright hanging
+expect_completion 'furuta-sim linearize --format ' csv ini
+# every option of every command's --help
+for opt in $("$exe" --help | sed -n '/^Options:/,$p' | help_options); do
+    expect_completion 'furuta-sim -' "$opt"
+done
+for cmd in equilibria linearize gains; do
+    for opt in $("$exe" "$cmd" --help | help_options); do
+        expect_completion "furuta-sim $cmd -" "$opt"
+    done
+done
+
+[ "$fail" -eq 0 ] || exit 1
+if [ -n "$man_skip" ]; then
+    say "SKIP: $man_skip (everything else passed)"
+    exit 77
+fi
+echo "install: furuta-sim, its man page, scenarios and completion installed and working"

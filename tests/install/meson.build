@@ -1,0 +1,31 @@
+# Suite 'install': `meson install` into a DESTDIR, then the installed
+# binary on an installed scenario, `man -l` on the installed page and the
+# bash completion. Suite 'tools': tools/plot and tools/sweep on the built
+# binary. The scripts install what they lack (man-db, gnuplot-nox,
+# parallel) through tools/lib/setup.sh; FURUTA_BUILD points its lock at
+# this build directory, so that concurrent tests do not run apt-get at once.
+bash = find_program('bash')
+meson_prog = find_program('meson')
+tools_env = {'FURUTA_BUILD' : meson.project_build_root(),
+             'FURUTA_SIM' : furuta_exe.full_path()}
+
+test('install', bash,
+  args : [files('install.sh'), meson_prog.full_path(),
+          meson.project_build_root(), meson.project_source_root(),
+          furuta_exe],
+  depends : [furuta_man],
+  env : tools_env,
+  suite : 'install',
+  timeout : 300)
+
+test('plot', bash,
+  args : [files('plot.sh'), meson.project_source_root(), furuta_exe],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
+
+test('sweep', bash,
+  args : [files('sweep.sh'), meson.project_source_root(), furuta_exe],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
