@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -299,7 +300,16 @@ static int write_event(void *ctx, double t, int from, int to,
            ? -1 : 0;
 }
 
-static void print_stats(const fu_sim_stats *st)
+/* CPU seconds this process has used so far. */
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return NAN;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void print_stats(const fu_sim_stats *st, double cpu_run)
 {
     fprintf(stderr,
             "steps = %ld\nrhs_evals = %ld\nroot_evals = %ld\n"
@@ -308,6 +318,12 @@ static void print_stats(const fu_sim_stats *st)
             st->steps, st->rhs_evals, st->root_evals, st->err_test_fails,
             st->nonlin_fails, st->events, st->restarts, st->rows,
             st->t_reached);
+    /* the run alone, without starting the process and loading the
+     * scenario: what the solver (and the output) cost */
+    fprintf(stderr, "cpu_run_s = %.6f\n", cpu_run);
+    if (st->rhs_evals > 0)
+        fprintf(stderr, "cpu_per_rhs_us = %.4f\n",
+                1e6 * cpu_run / (double)st->rhs_evals);
     struct rusage ru;
     if (getrusage(RUSAGE_SELF, &ru) == 0)
         fprintf(stderr, "peak_rss_kib = %ld\n", ru.ru_maxrss);
@@ -367,9 +383,11 @@ static int run(const options *o, const fu_scenario *sc)
     fu_sim_stats stats;
     fu_error err;
     fu_error_clear(&err);
+    const double cpu0 = cpu_seconds();
     const fu_sim_status rc = fu_sim_run(sc, &sink, &stats, &err);
+    const double cpu_run = cpu_seconds() - cpu0;
     if (o->stats)
-        print_stats(&stats);
+        print_stats(&stats, cpu_run);
     switch (rc) {
     case FU_SIM_OK:
         status = EXIT_OK;
