@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "furuta/fmt.h"
+
 static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_T] = "t",
     [FU_COL_PHI] = "phi",
@@ -108,16 +110,17 @@ double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
 int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
                      int precision, const fu_params *p, const fu_sample *s)
 {
+    /* the row in one buffer, one fwrite: fu_fmt_g writes exactly what
+     * "%.*g" would, several times faster (src/fmt.c) */
+    char row[FU_COL_COUNT * (FU_FMT_BUF + 1)];
+    size_t n = 0;
     for (int i = 0; i < ncols; i++) {
-        const char sep = i + 1 < ncols ? ',' : '\n';
-        int rc;
         if (cols[i] == FU_COL_MODE)
-            rc = fprintf(out, "%d%c", s->mode, sep);
+            n += (size_t)snprintf(row + n, FU_FMT_BUF, "%d", s->mode);
         else
-            rc = fprintf(out, "%.*g%c", precision,
-                         fu_csv_value(cols[i], p, s), sep);
-        if (rc < 0)
-            return -1;
+            n += (size_t)fu_fmt_g(row + n, fu_csv_value(cols[i], p, s),
+                                  precision);
+        row[n++] = i + 1 < ncols ? ',' : '\n';
     }
-    return 0;
+    return fwrite(row, 1, n, out) == n ? 0 : -1;
 }

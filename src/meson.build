@@ -3,6 +3,7 @@ lib_sources = files(
   'control.c',
   'csv.c',
   'error.c',
+  'fmt.c',
   'friction.c',
   'ini.c',
   'input.c',

@@ -3,6 +3,7 @@
 # regression (stored references, via the binary), cli (the binary's options).
 test_inc = include_directories('.')
 subdir('unit')
+subdir('fmt')      # the number formatter
 subdir('scenario')
 subdir('analytic')
 subdir('bad')
