@@ -107,6 +107,19 @@ double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
     return 0.0;
 }
 
+/* The mode column, -1, 0 or 1 (snprintf's "%d" costs as much as a whole
+ * number from fu_fmt_g). */
+static size_t put_mode(char *buf, int mode)
+{
+    if (mode < -1 || mode > 1)
+        return (size_t)snprintf(buf, FU_FMT_BUF, "%d", mode);
+    size_t n = 0;
+    if (mode < 0)
+        buf[n++] = '-';
+    buf[n++] = mode ? '1' : '0';
+    return n;
+}
+
 int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
                      int precision, const fu_params *p, const fu_sample *s)
 {
@@ -116,7 +129,7 @@ int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
     size_t n = 0;
     for (int i = 0; i < ncols; i++) {
         if (cols[i] == FU_COL_MODE)
-            n += (size_t)snprintf(row + n, FU_FMT_BUF, "%d", s->mode);
+            n += put_mode(row + n, s->mode);
         else
             n += (size_t)fu_fmt_g(row + n, fu_csv_value(cols[i], p, s),
                                   precision);
