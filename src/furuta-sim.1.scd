@@ -25,6 +25,8 @@ stick-slip friction
 *furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
 *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
 
+*furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+
 # DESCRIPTION
 
 *furuta-sim* integrates the equations of motion of the Furuta pendulum
@@ -130,6 +132,26 @@ name one of these commands; each has its own *--help*.
 	as *# name = value* comment lines: the gains by numerical pole
 	placement, the closed-loop eigenvalues next to the requested poles, and
 	each discrete gain's relative difference.
+
+*identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+	Fit alpha, beta, gamma, delta (eq. 17), tau_c and tau_v (Coulomb +
+	viscous friction on the arm, eq. 42) to a recording by least squares
+	on the regressor form of eqs. (44)-(46), and print them as the
+	*[model]* and *[friction]* sections of a scenario, with standard
+	errors, the expected bias from the noise, the condition number and the
+	residual RMS as *# name = value* comments. _DATA_ is a CSV (- reads
+	standard input) whose header names at least *t*, *phi*, *theta* and
+	*tau_u*; time stamps need not be uniform. Velocities and
+	accelerations come from local degree-6 polynomial fits over
+	±1.3735/_HZ_ s (*--cutoff*, default 15); every regressor column and
+	tau_u are then low-passed alike at *--eq-cutoff* (default _HZ_/5).
+	The arm's equation is not used within one window of a sample where
+	the arm speed |phidot| < *--min-speed* (default 0.05 rad/s) or phidot changes
+	sign. *--weight-theta* weights the pendulum's equation (default 1);
+	*--trim-start*, *--trim-end* drop seconds at either end. Exit status
+	3 when the data do not determine the parameters (the arm never moves,
+	no torque, the noise dominates); warnings go to standard error and
+	into the output.
 
 The analysis commands use only the scenario's *[model]* (and *--set*);
 their output is complete or absent: a failure leaves standard output empty.
@@ -271,14 +293,21 @@ The models:
 The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *type*
-	*none* (the default: 0), *constant*, *step*, *ramp*, *sine*, *table*,
-	*feedback* or *swingup*. Each type takes only its own keys:
+	*none* (the default: 0), *constant*, *step*, *ramp*, *sine*, *chirp*,
+	*multisine*, *table*, *feedback* or *swingup*. Each type takes only
+	its own keys:
 
 	- *constant*: *value*.
 	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
 	- *ramp*: *start*, *slope*: 0 before *start*, slope\*(t - start) after.
 	- *sine*: *amplitude*, *frequency*, *phase*, *offset*: offset +
 	  amplitude\*sin(2 pi frequency t + phase).
+	- *chirp*: *f0*, *f1*, *amplitude*, *duration*, *offset*: offset +
+	  amplitude\*sin(2 pi (f0 t + (f1 - f0) t^2 / (2 duration))), then
+	  frequency f1 with a continuous phase.
+	- *multisine*: *frequencies*, *amplitude*, *offset*: offset +
+	  amplitude\*sum sin(2 pi f_k t + phi_k), Schroeder's phases
+	  phi_k = -pi k (k - 1) / N.
 	- *table*: *file*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
 	  *zeta2*; *about*, *period*, *limit*.
@@ -299,7 +328,8 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	The ramp's slope [N m/s, or V/s]. Required by *ramp*; any finite value.
 
 *amplitude*
-	The sine's amplitude [N m, or V]. Required by *sine*; any finite value.
+	The sine's, chirp's or multisine's (each component's) amplitude [N m,
+	or V]. Required by *sine*, *chirp* and *multisine*; any finite value.
 
 *frequency*
 	The sine's frequency [Hz]. Required by *sine*; > 0.
@@ -308,7 +338,19 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	The sine's phase [rad]. Default 0; any finite value.
 
 *offset*
-	The sine's offset [N m, or V]. Default 0; any finite value.
+	The sine's, chirp's or multisine's offset [N m, or V]. Default 0; any
+	finite value.
+
+*f0*, *f1*
+	The chirp's start and end frequencies [Hz]. Required by *chirp*; > 0.
+
+*duration*
+	The chirp's sweep time [s]: f0 at t = 0, f1 at t = duration, f1 after.
+	Default *[solver] t_end*; > 0.
+
+*frequencies*
+	The multisine's frequencies [Hz], a comma list of 1 to 32 increasing
+	numbers > 0. Required by *multisine*.
 
 *file*
 	A CSV of *t,tau_u* rows (header optional, t strictly increasing),
@@ -430,6 +472,21 @@ columns gain *u*.
 	*true* adds a row at each switching instant (the state and mode after
 	the switch). Default *false*.
 
+*encoder_counts*
+	Counts per revolution: phi and theta are rounded to the nearest
+	multiple of 2 pi / encoder_counts in the output rows. Default 0 (not
+	quantised); integer >= 0.
+
+*noise_std*
+	Standard deviation [rad] of Gaussian noise added to phi and theta in
+	the output rows, before quantising. Default 0; >= 0.
+
+*seed*
+	The noise's seed: the same seed, the same noise (xoshiro256**,
+	Marsaglia's polar method). Default 1; integer >= 0.
+
+The integration is exact; only the rows are measured.
+
 # COLUMNS
 
 The CSV has a header line naming its columns, then one row per output time.
@@ -537,7 +594,9 @@ behaviour, which no finite run resolves), and once more than
 	*table-input.ini* (with *data/torque.csv*), *lund-balance.ini*,
 	*lund-balance-sampled.ini*, *lund-balance-stiction.ini*,
 	*lund-swingup.ini*, *lund-spinning.ini*, *qube-servo2.ini* (the Quanser
-	QUBE-Servo 2 driven by its motor) and *viscous-spin.ini*. Each file's
+	QUBE-Servo 2 driven by its motor), *identification.ini* (recording
+	data for *identify*: a chirp, encoders and noise) and
+	*viscous-spin.ini*. Each file's
 	comments say what it shows. Copy one to start a scenario of your own
 	(a *table* input's *file* is relative to the scenario file).
 

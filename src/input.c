@@ -2,6 +2,7 @@
  * Reading a table file is in table.c. */
 #include "furuta/input.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,19 +17,264 @@ static double sine_half_periods(const fu_input *in, double t)
     return 2.0 * in->frequency * t + in->phase / pi - 0.5;
 }
 
-/* Table: piece 0 lies before t[0], piece k (1 <= k < n) is [t[k-1], t[k]),
- * piece n from t[n-1] on; so the piece index is the count of t[j] <= t. */
-static long table_piece(const fu_input *in, double t)
+/* Count of x[j] <= t in the increasing array x[0..n-1] (binary search). */
+static long count_at_or_before(const double *x, size_t n, double t)
 {
-    size_t lo = 0, hi = in->n;
+    size_t lo = 0, hi = n;
     while (lo < hi) {
         const size_t mid = lo + (hi - lo) / 2;
-        if (in->t[mid] <= t)
+        if (x[mid] <= t)
             lo = mid + 1;
         else
             hi = mid;
     }
     return (long)lo;
+}
+
+/* Table: piece 0 lies before t[0], piece k (1 <= k < n) is [t[k-1], t[k]),
+ * piece n from t[n-1] on; so the piece index is the count of t[j] <= t. */
+static long table_piece(const fu_input *in, double t)
+{
+    return count_at_or_before(in->t, in->n, t);
+}
+
+/* ---- chirp ---------------------------------------------------------------
+ * Cycles c(t) = phase(t) / 2 pi; the extremum j (j >= 0) of sin(phase) is at
+ * c_j = (2 j + 1) / 4. Pieces: piece k < J ends at extremum k, where J is
+ * the number of extrema before duration; piece J ends at duration (a
+ * restart); piece k > J ends at the k-th boundary after it, the extrema
+ * after duration (one that falls exactly on duration is that boundary). */
+
+static double chirp_rate(const fu_input *in)
+{
+    return (in->f1 - in->f0) / in->duration;
+}
+
+/* c(duration) = (f0 + f1) duration / 2 */
+static double chirp_cycles_at_end(const fu_input *in)
+{
+    return 0.5 * (in->f0 + in->f1) * in->duration;
+}
+
+/* c(t) by the sweep's formula (swept) or the constant-f1 one after it. */
+static double chirp_cycles(const fu_input *in, double t, int swept)
+{
+    if (swept)
+        return t * (in->f0 + 0.5 * chirp_rate(in) * t);
+    return chirp_cycles_at_end(in) + in->f1 * (t - in->duration);
+}
+
+double fu_input_chirp_half_periods(const fu_input *in, double t)
+{
+    return 2.0 * chirp_cycles(in, t, t <= in->duration);
+}
+
+static double extremum_cycles(long j)
+{
+    return (2.0 * (double)j + 1.0) / 4.0;
+}
+
+/* The number of extrema strictly before duration: the first j with
+ * c_j >= c(duration). */
+static long chirp_extrema_before_end(const fu_input *in)
+{
+    const double ce = chirp_cycles_at_end(in);
+    long j = (long)fmax(0.0, ceil(2.0 * ce - 0.5));
+    while (j > 0 && extremum_cycles(j - 1) >= ce)
+        j--;
+    while (extremum_cycles(j) < ce)
+        j++;
+    return j;
+}
+
+/* The time at which the sweep reaches c cycles (0 <= c <= c(duration)):
+ * the root of f0 t + rate t^2 / 2 = c, in the form without cancellation.
+ * f0^2 + 2 rate c >= min(f0, f1)^2 > 0 on the sweep. */
+static double chirp_time_of_cycles(const fu_input *in, double c)
+{
+    const double f0 = in->f0;
+    return 2.0 * c / (f0 + sqrt(f0 * f0 + 2.0 * chirp_rate(in) * c));
+}
+
+static double chirp_piece_end(const fu_input *in, long k, int *restart)
+{
+    const long before = chirp_extrema_before_end(in);
+    *restart = k == before;
+    if (k < 0)
+        return -INFINITY;
+    if (k < before)
+        return fmin(chirp_time_of_cycles(in, extremum_cycles(k)),
+                    in->duration);
+    if (k == before)
+        return in->duration;
+    const double ce = chirp_cycles_at_end(in);
+    long j = k - 1;
+    if (extremum_cycles(before) == ce)
+        j++;   /* that extremum is duration itself */
+    return in->duration + (extremum_cycles(j) - ce) / in->f1;
+}
+
+static long chirp_piece(const fu_input *in, double t)
+{
+    const int swept = t <= in->duration;
+    long k = (long)fmax(0.0, floor(2.0 * chirp_cycles(in, t, swept) - 0.5)
+                                 + (swept ? 1.0 : 2.0));
+    int restart;
+    while (chirp_piece_end(in, k, &restart) <= t)
+        k++;
+    while (k > 0 && chirp_piece_end(in, k - 1, &restart) > t)
+        k--;
+    return k;
+}
+
+static double chirp_eval(const fu_input *in, long k, double t)
+{
+    const int swept = k <= chirp_extrema_before_end(in);
+    return in->offset
+           + in->amplitude * sin(2.0 * pi * chirp_cycles(in, t, swept));
+}
+
+/* ---- multisine ----------------------------------------------------------- */
+
+double fu_input_schroeder_phase(int k, int n)
+{
+    return -pi * (double)(k + 1) * (double)k / (double)n;
+}
+
+/* The sum g of the unit components (derivative 0), or g' (1) or g'' (2). */
+static double multisine_sum(const fu_input *in, double t, int derivative)
+{
+    double s = 0.0;
+    for (int k = 0; k < in->nsines; k++) {
+        const double w = 2.0 * pi * in->freqs[k];
+        const double arg = w * t + fu_input_schroeder_phase(k, in->nsines);
+        switch (derivative) {
+        case 0: s += sin(arg); break;
+        case 1: s += w * cos(arg); break;
+        default: s -= w * w * sin(arg); break;
+        }
+    }
+    return s;
+}
+
+/* Finding every zero of g' (the extrema of the sum g) on [0, t_end] with a
+ * guarantee: on a cell [a, b] of half-width h about m, the bounds
+ * M2 >= |g''| and M3 >= |g'''| (sums of w^2 and w^3) limit how far g' and
+ * g'' can move from their values at m. If |g'(m)| > M2 h, g' has no zero in
+ * the cell; if |g''(m)| > M3 h, g' is monotonic there and has a zero
+ * exactly when it changes sign between the ends (then found by bisection);
+ * otherwise the cell is halved. A zero where g' only touches 0 without
+ * changing sign is not an extremum (tau_u stays monotonic) and is skipped.
+ * A sign is "> 0" or "<= 0", so a zero on a cell boundary counts once. */
+typedef struct extrema_search {
+    const fu_input *in;
+    double m2, m3;           /* bounds of |g''| and |g'''| */
+    double tol1, tol2;       /* rounding allowances of g' and g'' */
+    double *x;
+    size_t n, cap;
+    int failed;              /* out of memory */
+} extrema_search;
+
+static void push_extremum(extrema_search *es, double t)
+{
+    if (es->failed)
+        return;
+    if (es->n == es->cap) {
+        const size_t cap = es->cap ? 2 * es->cap : 256;
+        double *x = realloc(es->x, cap * sizeof *x);
+        if (x == NULL) {
+            es->failed = 1;
+            return;
+        }
+        es->x = x;
+        es->cap = cap;
+    }
+    es->x[es->n++] = t;
+}
+
+/* The point in (a, b] where g' changes sign (pos: g'(a) > 0), to the last
+ * bit. */
+static double bisect_sign_change(const fu_input *in, double a, double b,
+                                 int pos)
+{
+    for (int i = 0; i < 200; i++) {
+        const double m = 0.5 * (a + b);
+        if (m <= a || m >= b)
+            break;
+        if ((multisine_sum(in, m, 1) > 0.0) == pos)
+            a = m;
+        else
+            b = m;
+    }
+    return b;
+}
+
+static void isolate_extrema(extrema_search *es, double a, double b,
+                            double da, double db, int depth)
+{
+    const double m = 0.5 * (a + b), h = 0.5 * (b - a);
+    const double dm = multisine_sum(es->in, m, 1);
+    const int change = (da > 0.0) != (db > 0.0);
+    if (fabs(dm) > es->m2 * h + es->tol1)
+        return;
+    if (fabs(multisine_sum(es->in, m, 2)) > es->m3 * h + es->tol2) {
+        if (change)
+            push_extremum(es, bisect_sign_change(es->in, a, b, da > 0.0));
+        return;
+    }
+    if (depth >= 60 || m <= a || m >= b) {
+        if (change)
+            push_extremum(es, m);
+        return;
+    }
+    isolate_extrema(es, a, m, da, dm, depth + 1);
+    isolate_extrema(es, m, b, dm, db, depth + 1);
+}
+
+static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
+{
+    extrema_search es = { in, 0, 0, 0, 0, NULL, 0, 0, 0 };
+    double m1 = 0.0;
+    const double w_max = 2.0 * pi * in->freqs[in->nsines - 1];
+    for (int k = 0; k < in->nsines; k++) {
+        const double w = 2.0 * pi * in->freqs[k];
+        m1 += w * (1.0 + w * t_end);
+        es.m2 += w * w;
+        es.m3 += w * w * w;
+    }
+    /* sin and cos of arguments up to w t_end are off by a few ulps of the
+     * argument: allow 64 of them */
+    es.tol1 = 64.0 * DBL_EPSILON * m1;
+    es.tol2 = es.tol1 * w_max;
+    if (in->amplitude != 0.0) {
+        /* cells of an eighth of the shortest period */
+        const double cell = 0.125 / in->freqs[in->nsines - 1];
+        const double cells = ceil(t_end / cell);
+        double a = 0.0, da = multisine_sum(in, 0.0, 1);
+        for (double i = 1; i <= cells && !es.failed; i++) {
+            const double b = i == cells ? t_end : i * cell;
+            const double db = multisine_sum(in, b, 1);
+            isolate_extrema(&es, a, b, da, db, 0);
+            a = b;
+            da = db;
+        }
+    }
+    if (es.failed) {
+        free(es.x);
+        return fu_error_set(err, "out of memory (the extrema of the "
+                            "multisine)");
+    }
+    free(in->extrema);
+    in->extrema = es.x;
+    in->nextrema = es.n;
+    return 0;
+}
+
+int fu_input_prepare(fu_input *in, double t_end, fu_error *err)
+{
+    if (in->type == FU_INPUT_MULTISINE && in->nsines > 0)
+        return multisine_prepare(in, t_end, err);
+    return 0;
 }
 
 static long sine_piece(const fu_input *in, double t)
@@ -55,6 +301,10 @@ long fu_input_piece(const fu_input *in, double t)
         return sine_piece(in, t);
     case FU_INPUT_TABLE:
         return table_piece(in, t);
+    case FU_INPUT_CHIRP:
+        return chirp_piece(in, t);
+    case FU_INPUT_MULTISINE:
+        return count_at_or_before(in->extrema, in->nextrema, t);
     default:
         return 0;
     }
@@ -86,6 +336,10 @@ double fu_input_eval(const fu_input *in, long k, double t)
         const double u0 = in->u[k - 1], u1 = in->u[k];
         return u0 + (u1 - u0) * ((t - t0) / (t1 - t0));
     }
+    case FU_INPUT_CHIRP:
+        return chirp_eval(in, k, t);
+    case FU_INPUT_MULTISINE:
+        return in->offset + in->amplitude * multisine_sum(in, t, 0);
     }
     return 0.0;
 }
@@ -103,6 +357,12 @@ double fu_input_piece_end(const fu_input *in, long k, int *restart)
         return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
     case FU_INPUT_TABLE:
         return (size_t)k < in->n ? in->t[k] : INFINITY;
+    case FU_INPUT_CHIRP:
+        return chirp_piece_end(in, k, restart);
+    case FU_INPUT_MULTISINE:
+        *restart = 0;
+        return k < 0 ? -INFINITY
+               : (size_t)k < in->nextrema ? in->extrema[k] : INFINITY;
     default:
         return INFINITY;
     }
@@ -113,9 +373,12 @@ void fu_input_free(fu_input *in)
     free(in->t);
     free(in->u);
     free(in->file);
+    free(in->extrema);
     in->t = in->u = NULL;
     in->file = NULL;
+    in->extrema = NULL;
     in->n = 0;
+    in->nextrema = 0;
 }
 
 static const char *const type_names[] = {
@@ -125,6 +388,8 @@ static const char *const type_names[] = {
     [FU_INPUT_RAMP] = "ramp",
     [FU_INPUT_SINE] = "sine",
     [FU_INPUT_TABLE] = "table",
+    [FU_INPUT_CHIRP] = "chirp",
+    [FU_INPUT_MULTISINE] = "multisine",
     [FU_INPUT_FEEDBACK] = "feedback",
     [FU_INPUT_SWINGUP] = "swingup",
 };

@@ -15,8 +15,10 @@
 #include <sundials/sundials_config.h>
 
 #include "furuta/cli_analysis.h"
+#include "furuta/cli_ident.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
+#include "furuta/measure.h"
 #include "furuta/npy.h"
 #include "furuta/scenario.h"
 #include "furuta/sim.h"
@@ -45,6 +47,7 @@ static const char *const usage_text =
     "       furuta-sim equilibria|linearize|gains [OPTIONS] SCENARIO\n"
     "                                            analysis (eqs. 25-41); see\n"
     "                                            furuta-sim COMMAND --help\n"
+    "       furuta-sim identify [OPTIONS] DATA   fit the model to a recording\n"
     "\n"
     "SCENARIO is an INI file; - reads it from standard input.\n"
     "\n"
@@ -261,12 +264,19 @@ typedef struct sinks {
     FILE *events;   /* NULL: no events file */
     int npy;        /* the trajectory as .npy, else CSV */
     long rows;      /* rows written */
+    fu_measure_state meas;   /* [output] encoder_counts, noise_std, seed */
 } sinks;
 
 static int write_row(void *ctx, const fu_sample *s)
 {
     sinks *k = ctx;
+    fu_sample measured;
     k->rows++;
+    if (fu_measure_active(&k->sc->meas)) {   /* the rows only, not the run */
+        measured = *s;
+        fu_measure_apply(&k->meas, &measured.y[0], &measured.y[2]);
+        s = &measured;
+    }
     if (k->npy)
         return fu_npy_write_row(k->out, k->sc->cols, k->sc->ncols, &k->sc->p,
                                 s);
@@ -351,7 +361,8 @@ static void catch_stop_signals(void)
 static int run(const options *o, const fu_scenario *sc)
 {
     atomic_file out_file = {0}, events_file = {0};
-    sinks k = { sc, stdout, NULL, o->npy, 0 };
+    sinks k = { sc, stdout, NULL, o->npy, 0, { { 0 }, 0, 0 } };
+    fu_measure_init(&k.meas, &sc->meas);
     int status = EXIT_OUTPUT;
     outcome what = OUTCOME_DROP;
 
@@ -428,6 +439,8 @@ int main(int argc, char **argv)
                      || strcmp(argv[1], "linearize") == 0
                      || strcmp(argv[1], "gains") == 0))
         return fu_cli_analysis(argc - 1, argv + 1);
+    if (argc > 1 && strcmp(argv[1], "identify") == 0)
+        return fu_cli_ident(argc - 1, argv + 1);
     options o = {0};
     o.max_rows = DEFAULT_MAX_ROWS;
     o.npy = -1;

@@ -5,9 +5,12 @@ lib_sources = files(
   'error.c',
   'fmt.c',
   'friction.c',
+  'ident.c',
   'ini.c',
   'input.c',
   'linalg.c',
+  'lsq.c',
+  'measure.c',
   'model.c',
   'npy.c',
   'scenario.c',
@@ -23,7 +26,7 @@ furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
 
-furuta_exe = executable('furuta-sim', 'main.c', 'cli_analysis.c',
+furuta_exe = executable('furuta-sim', 'main.c', 'cli_analysis.c', 'cli_ident.c',
   c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
   dependencies : furuta_dep,
   install : true)

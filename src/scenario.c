@@ -40,10 +40,12 @@ typedef enum key_id {
     KEY_AMPLITUDE, KEY_FREQUENCY, KEY_PHASE, KEY_OFFSET, KEY_FILE,
     KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
     KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
+    KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
     KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX,
     KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
     KEY_MAX_EVENTS,
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
+    KEY_ENCODER_COUNTS, KEY_NOISE_STD, KEY_SEED,
     KEY_COUNT
 } key_id;
 
@@ -57,6 +59,7 @@ typedef enum kind {
     KIND_COLUMNS,    /* fu_csv_parse_columns */
     KIND_ABOUT,      /* fu_control_about_parse */
     KIND_GAINS,      /* four strict reals, comma-separated */
+    KIND_FREQS,      /* 1..FU_INPUT_MAX_SINES increasing reals > 0 */
     KIND_PATH        /* non-empty text */
 } kind;
 
@@ -117,6 +120,10 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_LIMIT] = { SEC_INPUT, "limit", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_GAIN] = { SEC_INPUT, "gain", KIND_REAL, RANGE_POSITIVE },
     [KEY_CATCH_ANGLE] = { SEC_INPUT, "catch_angle", KIND_REAL, RANGE_ANGLE },
+    [KEY_F0] = { SEC_INPUT, "f0", KIND_REAL, RANGE_POSITIVE },
+    [KEY_F1] = { SEC_INPUT, "f1", KIND_REAL, RANGE_POSITIVE },
+    [KEY_DURATION] = { SEC_INPUT, "duration", KIND_REAL, RANGE_POSITIVE },
+    [KEY_FREQUENCIES] = { SEC_INPUT, "frequencies", KIND_FREQS, RANGE_ANY },
     [KEY_R_M] = { SEC_MOTOR, "R_m", KIND_REAL, RANGE_POSITIVE },
     [KEY_K_T] = { SEC_MOTOR, "k_t", KIND_REAL, RANGE_POSITIVE },
     [KEY_K_M] = { SEC_MOTOR, "k_m", KIND_REAL, RANGE_NONNEGATIVE },
@@ -133,6 +140,11 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_COLUMNS] = { SEC_OUTPUT, "columns", KIND_COLUMNS, RANGE_ANY },
     [KEY_PRECISION] = { SEC_OUTPUT, "precision", KIND_LONG, RANGE_PRECISION },
     [KEY_EVENTS] = { SEC_OUTPUT, "events", KIND_BOOL, RANGE_ANY },
+    [KEY_ENCODER_COUNTS] = { SEC_OUTPUT, "encoder_counts", KIND_LONG,
+                             RANGE_NONNEGATIVE },
+    [KEY_NOISE_STD] = { SEC_OUTPUT, "noise_std", KIND_REAL,
+                        RANGE_NONNEGATIVE },
+    [KEY_SEED] = { SEC_OUTPUT, "seed", KIND_LONG, RANGE_NONNEGATIVE },
 };
 
 /* The physical set (g last: it is optional) and the lumped set. */
@@ -169,8 +181,9 @@ static const key_id input_keys[] = {
     KEY_PHASE, KEY_OFFSET, KEY_FILE,
     KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
     KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
+    KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
 };
-#define N_INPUT_KEYS 19
+#define N_INPUT_KEYS 23
 #define R REQUIRED
 #define O OPTIONAL
 #define U UNUSED
@@ -178,23 +191,29 @@ static const key_id input_keys[] = {
  * omega1 zeta1 omega2 zeta2 (finish_control checks that rule). */
 static const unsigned char input_uses[][N_INPUT_KEYS] = {
     /*      value time start slope ampl freq phase off file
-     *      about gains w1 z1 w2 z2 period limit gain catch */
-    [FU_INPUT_NONE]     = { U, U, U, U, U, U, U, U, U,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_CONSTANT] = { R, U, U, U, U, U, U, U, U,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_STEP]     = { R, R, U, U, U, U, U, U, U,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_RAMP]     = { U, U, R, R, U, U, U, U, U,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_SINE]     = { U, U, U, U, R, R, O, O, U,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_TABLE]    = { U, U, U, U, U, U, U, U, R,
-                            U, U, U, U, U, U, U, U, U, U },
-    [FU_INPUT_FEEDBACK] = { U, U, U, U, U, U, U, U, U,
-                            O, O, O, O, O, O, O, O, U, U },
-    [FU_INPUT_SWINGUP]  = { U, U, U, U, U, U, U, U, U,
-                            U, O, O, O, O, O, O, R, R, O },
+     *      about gains w1 z1 w2 z2 period limit gain catch
+     *      f0 f1 duration frequencies */
+    [FU_INPUT_NONE]      = { U, U, U, U, U, U, U, U, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    [FU_INPUT_CONSTANT]  = { R, U, U, U, U, U, U, U, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    [FU_INPUT_STEP]      = { R, R, U, U, U, U, U, U, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    [FU_INPUT_RAMP]      = { U, U, R, R, U, U, U, U, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    [FU_INPUT_SINE]      = { U, U, U, U, R, R, O, O, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    [FU_INPUT_TABLE]     = { U, U, U, U, U, U, U, U, R,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+    /* duration defaults to [solver] t_end */
+    [FU_INPUT_CHIRP]     = { U, U, U, U, R, U, U, O, U,
+                             U, U, U, U, U, U, U, U, U, U,  R, R, O, U },
+    [FU_INPUT_MULTISINE] = { U, U, U, U, R, U, U, O, U,
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, R },
+    [FU_INPUT_FEEDBACK]  = { U, U, U, U, U, U, U, U, U,
+                             O, O, O, O, O, O, O, O, U, U,  U, U, U, U },
+    [FU_INPUT_SWINGUP]   = { U, U, U, U, U, U, U, U, U,
+                             U, O, O, O, O, O, O, R, R, O,  U, U, U, U },
 };
 #undef R
 #undef O
@@ -232,6 +251,8 @@ typedef struct loader {
     fu_column cols[FU_COL_COUNT];  /* KEY_COLUMNS */
     int ncols;
     double gains[4];               /* KEY_GAINS */
+    double freqs[FU_INPUT_MAX_SINES];   /* KEY_FREQUENCIES */
+    int nfreqs;
 } loader;
 
 /* ---- errors ---------------------------------------------------------- */
@@ -407,7 +428,7 @@ static const char *parse_name(kind kd, const char *text, long *out)
         fu_input_type t;
         if (fu_input_type_parse(text, &t) != 0)
             return "unknown input type (known: none, constant, step, ramp, "
-                   "sine, table, feedback, swingup)";
+                   "sine, table, chirp, multisine, feedback, swingup)";
         *out = (long)t;
         return NULL;
     }
@@ -473,6 +494,40 @@ static const char *parse_gains(loader *ld, const char *text)
     return NULL;
 }
 
+/* "f1, f2, ...": 1 to FU_INPUT_MAX_SINES strict reals, each > 0 and
+ * greater than the one before. */
+static const char *parse_freqs(loader *ld, const char *text)
+{
+    char buf[4096];
+    if (strlen(text) >= sizeof buf)
+        return "too long for a list of frequencies";
+    strcpy(buf, text);
+    double f[FU_INPUT_MAX_SINES];
+    int n = 0;
+    for (char *p = buf;; n++) {
+        char *comma = strchr(p, ',');
+        if (comma)
+            *comma = '\0';
+        if (n == FU_INPUT_MAX_SINES)
+            return "more than 32 frequencies";
+        const char *why = fu_ini_parse_real(fu_ini_trim(p), &f[n]);
+        if (why != NULL)
+            return *fu_ini_trim(p) == '\0'
+                   ? "expected frequencies f1, f2, ... [Hz] separated by "
+                     "commas" : why;
+        if (!(f[n] > 0))
+            return "every frequency must be > 0";
+        if (n > 0 && !(f[n] > f[n - 1]))
+            return "frequencies must increase strictly";
+        if (comma == NULL)
+            break;
+        p = comma + 1;
+    }
+    memcpy(ld->freqs, f, sizeof f);
+    ld->nfreqs = n + 1;
+    return NULL;
+}
+
 /* Parses text as the value of key k into ld->val[k] (or ld->cols);
  * returns NULL or why not. */
 static const char *parse_value(loader *ld, key_id k, const char *text)
@@ -500,6 +555,8 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
         return parse_columns(ld, text);
     case KIND_GAINS:
         return parse_gains(ld, text);
+    case KIND_FREQS:
+        return parse_freqs(ld, text);
     case KIND_PATH:
         return parse_path(text, v);
     default:
@@ -824,6 +881,14 @@ static int finish_input(loader *ld, fu_scenario *sc)
     in->frequency = real_or(ld, KEY_FREQUENCY, 0.0);
     in->phase = real_or(ld, KEY_PHASE, 0.0);
     in->offset = real_or(ld, KEY_OFFSET, 0.0);
+    in->f0 = real_or(ld, KEY_F0, 0.0);
+    in->f1 = real_or(ld, KEY_F1, 0.0);
+    /* a missing t_end is reported by finish_solver */
+    in->duration = type == FU_INPUT_CHIRP
+                   ? real_or(ld, KEY_DURATION, real_or(ld, KEY_T_END, 1.0))
+                   : 0.0;
+    in->nsines = type == FU_INPUT_MULTISINE ? ld->nfreqs : 0;
+    memcpy(in->freqs, ld->freqs, sizeof in->freqs);
     return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
 }
 
@@ -946,6 +1011,9 @@ static int finish_output(loader *ld, fu_scenario *sc)
     sc->ncols = ld->ncols;
     sc->precision = (int)integer_or(ld, KEY_PRECISION, 17);
     sc->events = (int)integer_or(ld, KEY_EVENTS, 0);
+    sc->meas.encoder_counts = integer_or(ld, KEY_ENCODER_COUNTS, 0);
+    sc->meas.noise_std = real_or(ld, KEY_NOISE_STD, 0.0);
+    sc->meas.seed = integer_or(ld, KEY_SEED, 1);
     return 0;
 }
 
@@ -954,10 +1022,12 @@ static int finish_output(loader *ld, fu_scenario *sc)
  * span below ~1e-154 s squares to zero in CVODE's stop-time test. */
 #define MIN_T_END 1e-9
 #define MAX_STOPS 1e9
+/* a multisine's extrema are computed beforehand and kept (8 bytes each) */
+#define MAX_MULTISINE_EXTREMA 1e7
 
 static int finish_limits(loader *ld, fu_scenario *sc)
 {
-    char a[32], b[32];
+    char a[32], b[32], c[32];
     if (sc->t_end < MIN_T_END)
         return fail(ld, &ld->given[KEY_T_END], "[solver] t_end = %s is below "
                     "%g s", real_text(sc->t_end, a), MIN_T_END);
@@ -967,6 +1037,23 @@ static int finish_limits(loader *ld, fu_scenario *sc)
                     "with t_end = %s: more than %g half periods, each a "
                     "solver stop", real_text(sc->in.frequency, a),
                     real_text(sc->t_end, b), MAX_STOPS);
+    if (sc->in.type == FU_INPUT_CHIRP
+        && fu_input_chirp_half_periods(&sc->in, sc->t_end) > MAX_STOPS) {
+        const key_id k = ld->given[KEY_F0].seq > ld->given[KEY_F1].seq
+                             ? KEY_F0 : KEY_F1;
+        return fail(ld, &ld->given[k], "[input] f0 = %s, f1 = %s with "
+                    "t_end = %s: more than %g half periods, each a solver "
+                    "stop", real_text(sc->in.f0, a), real_text(sc->in.f1, b),
+                    real_text(sc->t_end, c), MAX_STOPS);
+    }
+    if (sc->in.type == FU_INPUT_MULTISINE
+        && 2.0 * sc->in.freqs[sc->in.nsines - 1] * sc->t_end
+           > MAX_MULTISINE_EXTREMA)
+        return fail(ld, &ld->given[KEY_FREQUENCIES], "[input] frequencies "
+                    "up to %s Hz with t_end = %s: more than %g extrema to "
+                    "compute beforehand", real_text(sc->in.freqs[sc->in.nsines
+                                                                  - 1], a),
+                    real_text(sc->t_end, b), MAX_MULTISINE_EXTREMA);
     if (sc->ctl.period > 0 && sc->t_end / sc->ctl.period > MAX_STOPS)
         return fail(ld, &ld->given[KEY_PERIOD], "[input] period = %s with "
                     "t_end = %s: more than %g sampling instants, each a "
@@ -981,7 +1068,8 @@ static int finish(loader *ld, fu_scenario *sc)
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
-        || finish_limits(ld, sc) != 0)
+        || finish_limits(ld, sc) != 0
+        || fu_input_prepare(&sc->in, sc->t_end, ld->err) != 0)
         return -1;
     return 0;
 }
@@ -1071,8 +1159,19 @@ static double variant_value(const fu_scenario *sc, key_id k)
     case KEY_LIMIT: return sc->ctl.limit;
     case KEY_GAIN: return sc->ctl.gain;
     case KEY_CATCH_ANGLE: return sc->ctl.catch_angle;
+    case KEY_F0: return sc->in.f0;
+    case KEY_F1: return sc->in.f1;
+    case KEY_DURATION: return sc->in.duration;
     default: return 0.0;
     }
+}
+
+static void put_freqs(FILE *out, const fu_input *in)
+{
+    fputs("frequencies = ", out);
+    for (int k = 0; k < in->nsines; k++)
+        fprintf(out, k ? ", %.17g" : "%.17g", in->freqs[k]);
+    fputc('\n', out);
 }
 
 /* Every key the variant uses, required and optional: writing a key it does
@@ -1095,6 +1194,8 @@ static void put_variant_keys(FILE *out, const fu_scenario *sc,
         else if (ks[i] == KEY_GAINS)
             fprintf(out, "gains = %.17g, %.17g, %.17g, %.17g\n", c->L[0],
                     c->L[1], c->L[2], c->L[3]);
+        else if (ks[i] == KEY_FREQUENCIES)
+            put_freqs(out, &sc->in);
         else
             put_real(out, keys[ks[i]].name, variant_value(sc, ks[i]));
     }
@@ -1181,6 +1282,9 @@ static void describe_output(FILE *out, const fu_scenario *sc)
         fprintf(out, "%s%s", i ? "," : "", fu_csv_column_name(sc->cols[i]));
     fprintf(out, "\nprecision = %d\nevents = %s\n", sc->precision,
             sc->events ? "true" : "false");
+    fprintf(out, "encoder_counts = %ld\n", sc->meas.encoder_counts);
+    put_real(out, "noise_std", sc->meas.noise_std);
+    fprintf(out, "seed = %ld\n", sc->meas.seed);
 }
 
 const char *fu_scenario_describable(const fu_scenario *sc)

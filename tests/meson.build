@@ -12,3 +12,4 @@ subdir('cli')
 subdir('analysis')   # equilibria, linearisation, gains; linalg
 subdir('install')  # install, man page, completion; tools/plot, tools/sweep
 subdir('reliability')
+subdir('ident')      # identify (eqs. 44-46), measurements, chirp/multisine

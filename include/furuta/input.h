@@ -3,7 +3,8 @@
  * Every input is a sequence of pieces on which it is smooth and monotonic.
  * Where a piece ends, the driver stops the integrator: at a discontinuity of
  * the value or the slope (step, ramp start, table breakpoints) it restarts
- * the solver; at a turning point (sine extrema) it only stops there, so that
+ * the solver; at a turning point (sine, chirp and multisine extrema) it only
+ * stops there, so that
  * a root function depending on tau_u is monotonic in time within each solver
  * step of a stuck arm and cannot rise and fall back unseen (SOLVER.md). */
 #ifndef FURUTA_INPUT_H
@@ -20,11 +21,34 @@ typedef enum fu_input_type {
     FU_INPUT_RAMP,      /* 0 before start, slope*(t - start) after */
     FU_INPUT_SINE,      /* offset + amplitude sin(2 pi frequency t + phase) */
     FU_INPUT_TABLE,     /* linear interpolation of (t, u), held outside */
+    FU_INPUT_CHIRP,     /* offset + amplitude sin(phase(t)), a linear
+                           sweep from f0 at t = 0 to f1 at t = duration */
+    FU_INPUT_MULTISINE, /* offset + amplitude sum_k sin(2 pi f_k t + phi_k),
+                           Schroeder phases */
     /* closed loop (furuta/control.h): no open-loop signal, tau_u from the
      * state */
     FU_INPUT_FEEDBACK,
     FU_INPUT_SWINGUP
 } fu_input_type;
+
+/* The most components a multisine may have. */
+#define FU_INPUT_MAX_SINES 32
+
+/* Chirp (a linear frequency sweep, phase 0 at t = 0):
+ *   phase(t) = 2 pi (f0 t + (f1 - f0) t^2 / (2 duration))     t <= duration
+ *   phase(t) = phase(duration) + 2 pi f1 (t - duration)         t > duration
+ * so the instantaneous frequency rises (or falls) linearly from f0 to f1 and
+ * then stays at f1 with a continuous phase. Its pieces end at the extrema of
+ * sin(phase), phase = pi/2 + k pi, solved in closed form, and at duration
+ * (where the frequency's slope jumps, tau_u'' is discontinuous: a restart).
+ *
+ * Multisine: sum_{k=1..N} sin(2 pi f_k t + phi_k) with Schroeder's phases
+ * phi_k = -pi k (k - 1) / N (Schroeder 1970), which keep the peak of the
+ * sum low (for harmonic f_k near sqrt(2 N) times the amplitude) with no
+ * random numbers involved; `amplitude` is each component's, so
+ * |tau_u - offset| <= N amplitude. Its extrema have no closed form:
+ * fu_input_prepare finds them all on [0, t_end] once, certified (no
+ * extremum is missed, see input.c), and the pieces end there. */
 
 typedef struct fu_input {
     fu_input_type type;
@@ -34,6 +58,11 @@ typedef struct fu_input {
     size_t n;            /* table: number of rows (>= 1) */
     double *t, *u;       /* table: strictly increasing t, owned */
     char *file;          /* table: the path as resolved for opening, owned */
+    double f0, f1, duration;       /* chirp [Hz, Hz, s] */
+    int nsines;                    /* multisine: number of components */
+    double freqs[FU_INPUT_MAX_SINES];   /* multisine: increasing, > 0 [Hz] */
+    size_t nextrema;               /* multisine: its extrema on [0, t_end] */
+    double *extrema;               /* (fu_input_prepare), increasing, owned */
 } fu_input;
 
 /* Reads a table CSV for the table input into in->t, in->u, in->n (replacing
@@ -48,6 +77,20 @@ int fu_input_load_table(fu_input *in, const char *path, fu_error *err);
  * in is unchanged. */
 int fu_input_load_table_stream(fu_input *in, FILE *fp, const char *name,
                                fu_error *err);
+
+/* Precomputes what the pieces of an input need up to t_end: for a
+ * multisine, every extremum of tau_u in [0, t_end] (into in->extrema,
+ * in->nextrema; replacing earlier ones); for other types nothing. Returns 0,
+ * or -1 with err set when out of memory. */
+int fu_input_prepare(fu_input *in, double t_end, fu_error *err);
+
+/* Schroeder's phase of component k (0-based) of an n-component multisine:
+ * -pi (k + 1) k / n. */
+double fu_input_schroeder_phase(int k, int n);
+
+/* The number of half periods (extremum-to-extremum pieces) of a chirp on
+ * [0, t]: 2 (phase(t) / 2 pi). */
+double fu_input_chirp_half_periods(const fu_input *in, double t);
 
 /* Frees what in owns and sets the pointers to NULL. */
 void fu_input_free(fu_input *in);

@@ -13,6 +13,7 @@
 #include "furuta/error.h"
 #include "furuta/friction.h"
 #include "furuta/input.h"
+#include "furuta/measure.h"
 #include "furuta/model.h"
 
 typedef enum fu_method { FU_METHOD_ADAMS, FU_METHOD_BDF } fu_method;
@@ -43,6 +44,7 @@ typedef struct fu_scenario {
     int ncols;
     int precision;
     int events;               /* 1: add a row at each mode switch */
+    fu_measure meas;          /* encoder_counts, noise_std, seed */
 } fu_scenario;
 
 /* Loads the scenario at `path` ("-" reads stdin; it is then named "<stdin>"

@@ -10,6 +10,7 @@
 
 shipped_scenarios = [
   'free-swing',
+  'identification',
   'lumped-table2',
   'lund-balance',
   'lund-balance-sampled',

@@ -7,7 +7,10 @@
 #
 # Runs from the repository root (meson's workdir), so SCENARIO and REFERENCE
 # are the paths tools/regen-references uses. The run's CSV is kept at OUTPUT
-# (in the build tree) to look at when the comparison fails.
+# (in the build tree) to look at when the comparison fails. A scenario may
+# have overrides/NAME.args (furuta-sim arguments, one a line, e.g. a shorter
+# run) and overrides/NAME.csvcmp (csvcmp options added to TOLERANCES'),
+# beside this script; tools/regen-references applies the same.
 set -u
 
 if [ "$#" -ne 6 ]; then
@@ -20,8 +23,14 @@ if ! options=$(grep -v '^#' "$tolerances"); then
     echo "FAIL: cannot read csvcmp options from $tolerances"
     exit 1
 fi
+overrides=$(dirname "$0")/overrides/$name
+args=
+[ -f "$overrides.args" ] && args=$(grep -v '^#' "$overrides.args")
+[ -f "$overrides.csvcmp" ] && options="$options $(grep -v '^#' "$overrides.csvcmp")"
 
-"$sim" "$scenario" >"$output"
+# $args is split into words on purpose (values hold no blanks)
+# shellcheck disable=SC2086
+"$sim" $args "$scenario" >"$output"
 status=$?
 if [ "$status" -ne 0 ]; then
     echo "FAIL: furuta-sim $scenario exited with status $status"

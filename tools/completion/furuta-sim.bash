@@ -21,11 +21,12 @@ initial.phi initial.phidot initial.theta initial.thetadot
 input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
-input.gain input.catch_angle
+input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
 output.dt output.columns output.precision output.events
+output.encoder_counts output.noise_std output.seed
 '
 
 _furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi'
@@ -34,7 +35,8 @@ _furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi
 _furuta_sim_values() {
     case $1 in
         friction.model) echo none viscous coulomb stiction karnopp ;;
-        input.type) echo none constant step ramp sine table feedback swingup ;;
+        input.type) echo none constant step ramp sine chirp multisine table \
+                         feedback swingup ;;
         input.about) echo upright hanging ;;
         solver.method) echo adams bdf ;;
         output.events) echo true false ;;
@@ -70,7 +72,7 @@ _furuta_sim() {
     local cmd=''
     if [[ $n -ge 3 ]]; then
         case ${words[1]} in
-            describe|equilibria|linearize|gains) cmd=${words[1]} ;;
+            describe|equilibria|linearize|gains|identify) cmd=${words[1]} ;;
         esac
     fi
 
@@ -143,6 +145,8 @@ _furuta_sim() {
             linearize) opts='--about --format --set -h --help' ;;
             gains) opts='--about --omega1 --zeta1 --omega2 --zeta2 --period
                          --set -h --help' ;;
+            identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
+                            --weight-theta --min-speed -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
@@ -154,7 +158,7 @@ _furuta_sim() {
     # command.
     compopt -o filenames 2>/dev/null
     if [[ $n -eq 2 ]]; then
-        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains' \
+        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify' \
             -- "$rlword")
     fi
     local f

@@ -1,0 +1,19 @@
+# Identification (furuta-sim identify, eqs. 44-46), its least squares, the
+# simulated measurements and the chirp and multisine inputs.
+# Suite 'unit': the modules lsq, measure, input (chirp, multisine) and ident
+# (reading DATA, the local fits) as C programs. Suite 'cli': the binary end
+# to end (cli.sh): round trips from simulated recordings, the unexcited
+# cases, bad DATA files and options, the measurement keys, the identified
+# fragment run as a scenario.
+# The reference values in test_measure.c come from splitmix64 and
+# xoshiro256** written with Python's integers (see the test).
+foreach name : ['lsq', 'measure', 'excitation', 'ident']
+  exe = executable('unit_ident_' + name, 'test_' + name + '.c',
+    dependencies : furuta_dep, include_directories : test_inc)
+  test('ident-' + name, exe, suite : 'unit')
+endforeach
+test('ident-cli', find_program('sh'),
+  args : [files('cli.sh'), furuta_exe, csvcmp_exe,
+          meson.project_source_root()],
+  suite : 'cli',
+  timeout : 300)
