@@ -177,6 +177,15 @@ static int read_row(reader *rd, char *s)
                                  required_names[c], fu_ini_quote(text, q),
                                  why);
     }
+    /* an angle beyond 1e9 rad is no measurement, and unwrapping such
+     * values would overflow to inf (found by tests/fuzz) */
+    for (int c = COL_PHI; c <= COL_THETA; c++) {
+        if (fabs(v[c]) > FU_IDENT_MAX_ANGLE)
+            return fu_error_at(rd->err, rd->name, rd->line, "%s = %s: not an "
+                               "angle (|%s| > %g rad)", required_names[c],
+                               fu_ini_quote(fields[rd->where[c]], q),
+                               required_names[c], FU_IDENT_MAX_ANGLE);
+    }
     fu_ident_data *d = rd->d;
     if (d->n > 0 && !(v[COL_T] > d->t[d->n - 1]))
         return fu_error_at(rd->err, rd->name, rd->line, "t = %s is not "

@@ -334,7 +334,9 @@ double fu_input_eval(const fu_input *in, long k, double t)
             return in->u[n - 1];
         const double t0 = in->t[k - 1], t1 = in->t[k];
         const double u0 = in->u[k - 1], u1 = in->u[k];
-        return u0 + (u1 - u0) * ((t - t0) / (t1 - t0));
+        /* not u0 + (u1 - u0) s: u1 - u0 overflows for u = -+1e308 */
+        const double s = (t - t0) / (t1 - t0);
+        return (1.0 - s) * u0 + s * u1;
     }
     case FU_INPUT_CHIRP:
         return chirp_eval(in, k, t);

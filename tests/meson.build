@@ -1,6 +1,7 @@
 # Test suites: unit (per module), scenario (the loader), analytic (closed
 # forms and invariants), bad (the bad-input catalogue, via the binary),
-# regression (stored references, via the binary), cli (the binary's options).
+# regression (stored references, via the binary), cli (the binary's options),
+# fuzz (-Dfuzz=true: the fuzz harnesses' regression corpus, tests/fuzz).
 test_inc = include_directories('.')
 subdir('unit')
 subdir('fmt')      # the number formatter
@@ -13,3 +14,6 @@ subdir('analysis')   # equilibria, linearisation, gains; linalg
 subdir('install')  # install, man page, completion; tools/plot, tools/sweep
 subdir('reliability')
 subdir('ident')      # identify (eqs. 44-46), measurements, chirp/multisine
+if get_option('fuzz')
+  subdir('fuzz')   # libFuzzer harnesses (clang only)
+endif

@@ -149,22 +149,15 @@ static int looks_numeric(const char *s)
 
 /* ---- reading --------------------------------------------------------------- */
 
-static int reader_open(csv_reader *r, const char *path)
+/* Starts reading fp, named `name` in messages; owns_fp: close it at the
+ * end. */
+static void reader_attach(csv_reader *r, const char *name, FILE *fp,
+                          int owns_fp)
 {
     memset(r, 0, sizeof *r);
-    r->path = path;
-    if (strcmp(path, "-") == 0) {
-        r->path = "<stdin>";
-        r->fp = stdin;
-        return 0;
-    }
-    r->fp = fopen(path, "r");
-    if (r->fp == NULL) {
-        fprintf(stderr, "%s: %s: %s\n", progname, path, strerror(errno));
-        return -1;
-    }
-    r->owns_fp = 1;
-    return 0;
+    r->path = name;
+    r->fp = fp;
+    r->owns_fp = owns_fp;
 }
 
 static void reader_close(csv_reader *r)
@@ -491,13 +484,19 @@ static int compare_numbers(column_stats *st, long row, double a, double b,
                            double *diff, double *allowed)
 {
     double ratio;
+    int ok;
 
-    *allowed = st->tol.atol + st->tol.rtol * fabs(a);
     st->numeric = 1;
     if (!isfinite(a) || !isfinite(b)) {
-        *diff = nonfinite_match(a, b) ? 0.0 : HUGE_VAL;
+        /* No tolerance here: atol + rtol*|a| is infinite for a = inf (any
+         * b would match) and NaN for a = NaN (NaN would not match NaN). */
+        ok = nonfinite_match(a, b);
+        *diff = ok ? 0.0 : HUGE_VAL;
+        *allowed = 0.0;
     } else {
+        *allowed = st->tol.atol + st->tol.rtol * fabs(a);
         *diff = fabs(a - b);
+        ok = *diff <= *allowed;
     }
     if (*diff > st->max_diff) {
         st->max_diff = *diff;
@@ -508,7 +507,7 @@ static int compare_numbers(column_stats *st, long row, double a, double b,
         st->max_ratio = ratio;
         st->max_ratio_row = row;
     }
-    return *diff <= *allowed;
+    return ok;
 }
 
 /* Compares one cell. Returns 1 match, 0 mismatch, -1 malformed (reported). */
@@ -696,6 +695,27 @@ cleanup:
     return result;
 }
 
+/* ---- the program ----------------------------------------------------------- */
+
+/* tests/fuzz/fuzz_csvcmp.c includes this file with CSVCMP_NO_MAIN defined
+ * and feeds compare_files() from memory instead of files. */
+#ifndef CSVCMP_NO_MAIN
+
+static int reader_open(csv_reader *r, const char *path)
+{
+    if (strcmp(path, "-") == 0) {
+        reader_attach(r, "<stdin>", stdin, 0);
+        return 0;
+    }
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL) {
+        fprintf(stderr, "%s: %s: %s\n", progname, path, strerror(errno));
+        return -1;
+    }
+    reader_attach(r, path, fp, 1);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     options o = {0};
@@ -722,3 +742,5 @@ cleanup:
     }
     return result;
 }
+
+#endif /* CSVCMP_NO_MAIN */

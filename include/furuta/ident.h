@@ -76,6 +76,9 @@
 /* Fewer data rows than this are an error when reading. */
 #define FU_IDENT_MIN_ROWS 20
 
+/* Angles beyond this [rad] are refused as no measurement. */
+#define FU_IDENT_MAX_ANGLE 1e9
+
 /* Half-widths and spacing times the cutoff (see above): the -3 dB points,
  * in cycles per half-width, of the degree-6 biweight value filter and of
  * the biweight average, computed for dense uniform samples; the equations

@@ -61,6 +61,11 @@ sed '3s/0.5/0x10/' ref.csv >hex.csv
 sed '3s/0.5/1e400/' ref.csv >overflow.csv
 sed '3s/,1$/,stuck/' ref.csv >text.csv
 : >empty.csv
+# non-finite cells (the simulator never writes them, but a comparison tool
+# must not call NaN different from itself, nor -inf equal to anything)
+printf 't,x\n0,-nan\n' >nan.csv
+printf 't,x\n0,-inf\n' >inf.csv
+printf 't,x\n0,5\n' >five.csv
 
 expect 0 "" ref.csv same.csv
 expect 0 "" ref.csv crlf.csv
@@ -69,6 +74,11 @@ expect 0 "" ref.csv close.csv
 expect 0 "" empty.csv empty.csv
 expect 0 "" ref.csv - <same.csv
 expect 0 "max|diff|" --verbose ref.csv close.csv
+expect 0 "" nan.csv nan.csv
+expect 0 "" inf.csv inf.csv
+expect 1 "column 'x'" inf.csv five.csv
+expect 1 "column 'x'" five.csv inf.csv
+expect 1 "column 'x'" nan.csv five.csv
 
 expect 1 "data row 2 (line 3, t = 0.01), column 'phidot'" ref.csv perturbed.csv
 expect 1 "reference -1.25" ref.csv perturbed.csv
