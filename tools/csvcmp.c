@@ -44,12 +44,18 @@ typedef struct col_override {
     int matched;        /* the header has a column of that name */
 } col_override;
 
+struct tube;
+
 typedef struct options {
     tolerance tol;
     col_override *overrides;
     int noverrides;
     int verbose;
     const char *ref_path, *cand_path;
+    /* event-aware mode: --events REF_EVENTS CAND_EVENTS */
+    const char *ref_events, *cand_events;
+    double event_tol;           /* seconds */
+    const struct tube *tube;    /* the reference in memory, or NULL */
 } options;
 
 /* A CSV file read line by line; the current line is split in place. */
@@ -103,6 +109,13 @@ static void usage(FILE *out)
         "  --rtol R               relative tolerance (default %g)\n"
         "  --atol A               absolute tolerance (default %g)\n"
         "  --col NAME=RTOL,ATOL   tolerances for column NAME (repeatable)\n"
+        "  --events REF_EV CAND_EV  event-aware: compare the two --events lists\n"
+        "                         (same switches and causes, times within\n"
+        "                         --event-tol), and compare trajectory rows within\n"
+        "                         --event-tol of an event against a tube: the range\n"
+        "                         of the reference over that time window, widened\n"
+        "                         by the tolerances (text cells there are skipped)\n"
+        "  --event-tol T          event time tolerance [s] (default 1e-6)\n"
         "  -v, --verbose          print the per-column summary even when the files match\n"
         "  -h, --help             show this help and exit\n"
         "\n"
@@ -310,6 +323,7 @@ static int parse_args(int argc, char **argv, options *o)
 
     o->tol.rtol = DEFAULT_RTOL;
     o->tol.atol = DEFAULT_ATOL;
+    o->event_tol = 1e-6;
     o->overrides = calloc((size_t)argc, sizeof *o->overrides);
     o->noverrides = 0;
     o->verbose = 0;
@@ -346,6 +360,21 @@ static int parse_args(int argc, char **argv, options *o)
                         progname, v);
                 goto usage_error;
             }
+        } else if (strcmp(a, "--events") == 0) {
+            if (i + 2 >= argc) {
+                fprintf(stderr, "%s: --events needs REF_EVENTS CAND_EVENTS\n",
+                        progname);
+                goto usage_error;
+            }
+            o->ref_events = argv[++i];
+            o->cand_events = argv[++i];
+        } else if ((v = option_value(argc, argv, &i, "--event-tol",
+                                     &missing))) {
+            if (parse_tolerance(v, &o->event_tol) != 0) {
+                fprintf(stderr, "%s: --event-tol '%s': not a number >= 0\n",
+                        progname, v);
+                goto usage_error;
+            }
         } else if ((v = option_value(argc, argv, &i, "--col", &missing))) {
             if (parse_col_override(v, &o->overrides[o->noverrides]) != 0) {
                 fprintf(stderr, "%s: --col '%s': expected NAME=RTOL,ATOL "
@@ -371,6 +400,11 @@ static int parse_args(int argc, char **argv, options *o)
     }
     o->ref_path = pos[0];
     o->cand_path = pos[1];
+    if (o->ref_events && strcmp(o->ref_path, "-") == 0) {
+        fprintf(stderr, "%s: with --events the reference must be a file (it "
+                "is read twice)\n", progname);
+        goto usage_error;
+    }
     return 0;
 
 usage_error:
@@ -585,6 +619,96 @@ static void report_columns(const csv_reader *header, const column_stats *stats)
     }
 }
 
+/* ---- event-aware comparison -------------------------------------------- */
+
+/* The reference held in memory, for the rows near an event. */
+typedef struct tube {
+    size_t nrows, ncols, tcol;
+    double *t;          /* the rows' times */
+    double *v;          /* nrows * ncols values, NaN for text cells */
+    double *events;     /* event times of both lists, sorted */
+    size_t nevents;
+    double tol;         /* --event-tol */
+} tube;
+
+/* The index of the reference row the reader is on when it lies within tol
+ * of an event, else -1; -2 when its time is not a number (reported). */
+static long tube_row(const tube *tb, const csv_reader *ref)
+{
+    double t;
+    if (parse_double(ref->cells[tb->tcol], &t) != 0) {
+        fprintf(stderr, "%s: %s:%ld: the time '%s' is not a number\n",
+                progname, ref->path, ref->lineno, ref->cells[tb->tcol]);
+        return -2;
+    }
+    size_t lo = 0, hi = tb->nevents;
+    while (lo < hi) {   /* the first event at or after t - tol */
+        const size_t mid = lo + (hi - lo) / 2;
+        if (tb->events[mid] < t - tb->tol)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo == tb->nevents || tb->events[lo] > t + tb->tol)
+        return -1;
+    lo = 0, hi = tb->nrows;   /* the row with that time */
+    while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (tb->t[mid] < t)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < tb->nrows ? (long)lo : -1;
+}
+
+/* Cell c of row `row` near an event: the candidate must lie in the range
+ * of the reference over [t - tol, t + tol] (and the rows next to it, so
+ * that a tolerance below the row spacing still spans the switch), widened
+ * by the column's tolerances. Text cells are not compared there. */
+static int compare_in_tube(const tube *tb, long row_index,
+                           const csv_reader *ref, const csv_reader *cand,
+                           size_t c, long row, column_stats *st,
+                           first_diff *fd)
+{
+    const double t = tb->t[row_index];
+    double y;
+    if (!looks_numeric(cand->cells[c]) || parse_double(cand->cells[c], &y) != 0
+        || isnan(tb->v[(size_t)row_index * tb->ncols + c]))
+        return 1;
+    size_t first = (size_t)row_index, last = (size_t)row_index;
+    while (first > 0 && tb->t[first - 1] >= t - tb->tol)
+        first--;
+    while (last + 1 < tb->nrows && tb->t[last + 1] <= t + tb->tol)
+        last++;
+    if (first > 0)
+        first--;
+    if (last + 1 < tb->nrows)
+        last++;
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t i = first; i <= last; i++) {
+        const double x = tb->v[i * tb->ncols + c];
+        if (!isnan(x)) {
+            lo = fmin(lo, x);
+            hi = fmax(hi, x);
+        }
+    }
+    const double allowed = st->tol.atol + st->tol.rtol * fmax(fabs(lo),
+                                                              fabs(hi));
+    const double diff = y < lo ? lo - y : y > hi ? y - hi : 0.0;
+    st->numeric = 1;
+    if (diff <= allowed)
+        return 1;
+    st->failures++;
+    if (diff > st->max_diff) {
+        st->max_diff = diff;
+        st->max_diff_row = row;
+    }
+    if (record_first_diff(fd, ref, row, c, cand->cells[c], diff, allowed) != 0)
+        return -1;
+    return 0;
+}
+
 /* Compares the data rows of ref and cand after their (equal) headers. */
 static int compare_rows(const options *o, csv_reader *ref, csv_reader *cand,
                         const csv_reader *header, column_stats *stats)
@@ -605,8 +729,14 @@ static int compare_rows(const options *o, csv_reader *ref, csv_reader *cand,
         if (check_row_width(ref, width) != 0 ||
             check_row_width(cand, width) != 0)
             goto cleanup;
+        const long in_tube = o->tube ? tube_row(o->tube, ref) : -1;
+        if (in_tube < -1)
+            goto cleanup;
         for (c = 0; c < width; c++) {
-            int m = compare_cell(ref, cand, c, rows, &stats[c], &fd);
+            int m = in_tube >= 0
+                    ? compare_in_tube(o->tube, in_tube, ref, cand, c, rows,
+                                      &stats[c], &fd)
+                    : compare_cell(ref, cand, c, rows, &stats[c], &fd);
             if (m < 0)
                 goto cleanup;
             failing += m == 0;
@@ -716,16 +846,197 @@ static int reader_open(csv_reader *r, const char *path)
     return 0;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* One --events file (furuta-sim's t,from_mode,to_mode,cause) in memory:
+ * times, and "from,to,cause" per event. Returns the count, or -1. */
+static long read_events(const char *path, double **t, char ***what)
+{
+    csv_reader r = {0};
+    long n = 0, cap = 0;
+    *t = NULL;
+    *what = NULL;
+    if (reader_open(&r, path) != 0)
+        return -1;
+    int got = reader_next(&r);
+    if (got <= 0 || r.ncells != 4 || strcmp(r.cells[0], "t") != 0) {
+        if (got >= 0)
+            fprintf(stderr, "%s: %s: not an events file (header "
+                    "t,from_mode,to_mode,cause)\n", progname, path);
+        goto fail;
+    }
+    while ((got = reader_next(&r)) > 0) {
+        if (check_row_width(&r, 4) != 0)
+            goto fail;
+        if (n == cap) {
+            cap = cap ? 2 * cap : 64;
+            double *nt = realloc(*t, (size_t)cap * sizeof *nt);
+            char **nw = nt ? realloc(*what, (size_t)cap * sizeof *nw) : NULL;
+            if (nt) *t = nt;
+            if (nw) *what = nw;
+            if (nt == NULL || nw == NULL) {
+                fprintf(stderr, "%s: out of memory\n", progname);
+                goto fail;
+            }
+        }
+        if (parse_double(r.cells[0], &(*t)[n]) != 0) {
+            fprintf(stderr, "%s: %s:%ld: malformed time '%s'\n", progname,
+                    path, r.lineno, r.cells[0]);
+            goto fail;
+        }
+        const size_t len = strlen(r.cells[1]) + strlen(r.cells[2])
+                           + strlen(r.cells[3]) + 3;
+        if (((*what)[n] = malloc(len)) == NULL) {
+            fprintf(stderr, "%s: out of memory\n", progname);
+            goto fail;
+        }
+        snprintf((*what)[n], len, "%s,%s,%s", r.cells[1], r.cells[2],
+                 r.cells[3]);
+        n++;
+    }
+    if (got < 0)
+        goto fail;
+    reader_close(&r);
+    return n;
+
+fail:
+    reader_close(&r);
+    for (long i = 0; i < n; i++)
+        free((*what)[i]);
+    free(*what);
+    free(*t);
+    *t = NULL;
+    *what = NULL;
+    return -1;
+}
+
+/* Compares the two event lists; on a match fills tb->events with both
+ * lists' times. Returns CMP_SAME, CMP_DIFFER (reported) or CMP_ERROR. */
+static int compare_events(const options *o, tube *tb)
+{
+    double *ta = NULL, *tc = NULL;
+    char **wa = NULL, **wc = NULL;
+    const long na = read_events(o->ref_events, &ta, &wa);
+    const long nc = na < 0 ? -1 : read_events(o->cand_events, &tc, &wc);
+    int result = CMP_ERROR;
+    if (na < 0 || nc < 0)
+        goto cleanup;
+    result = CMP_SAME;
+    for (long i = 0; i < na && i < nc && result == CMP_SAME; i++) {
+        if (strcmp(wa[i], wc[i]) != 0 || !(fabs(ta[i] - tc[i]) <= o->event_tol)) {
+            printf("%s: events differ: event %ld: reference t = %.17g %s, "
+                   "candidate t = %.17g %s (|dt| %.3g, --event-tol %g)\n",
+                   progname, i + 1, ta[i], wa[i], tc[i], wc[i],
+                   fabs(ta[i] - tc[i]), o->event_tol);
+            result = CMP_DIFFER;
+        }
+    }
+    if (result == CMP_SAME && na != nc) {
+        printf("%s: events differ: reference has %ld, candidate %ld\n",
+               progname, na, nc);
+        result = CMP_DIFFER;
+    }
+    if (result == CMP_SAME) {
+        tb->events = malloc((size_t)(na + nc + 1) * sizeof *tb->events);
+        if (tb->events == NULL) {
+            fprintf(stderr, "%s: out of memory\n", progname);
+            result = CMP_ERROR;
+            goto cleanup;
+        }
+        memcpy(tb->events, ta, (size_t)na * sizeof *ta);
+        memcpy(tb->events + na, tc, (size_t)nc * sizeof *tc);
+        tb->nevents = (size_t)(na + nc);
+        qsort(tb->events, tb->nevents, sizeof *tb->events, cmp_double);
+    }
+
+cleanup:
+    for (long i = 0; i < na; i++)
+        free(wa[i]);
+    for (long i = 0; i < nc; i++)
+        free(wc[i]);
+    free(wa);
+    free(wc);
+    free(ta);
+    free(tc);
+    return result;
+}
+
+/* Reads the whole reference into tb (numbers; NaN for text cells). */
+static int load_tube(const options *o, tube *tb)
+{
+    csv_reader r = {0};
+    size_t cap = 0;
+    int rc = -1;
+    if (reader_open(&r, o->ref_path) != 0)
+        return -1;
+    if (reader_next(&r) <= 0)
+        goto cleanup;
+    tb->ncols = r.ncells;
+    for (tb->tcol = 0; tb->tcol < r.ncells; tb->tcol++)
+        if (strcmp(r.cells[tb->tcol], "t") == 0)
+            break;
+    if (tb->tcol == r.ncells) {
+        fprintf(stderr, "%s: %s: --events needs a column 't'\n", progname,
+                o->ref_path);
+        goto cleanup;
+    }
+    int got;
+    while ((got = reader_next(&r)) > 0) {
+        if (check_row_width(&r, tb->ncols) != 0)
+            goto cleanup;
+        if (tb->nrows == cap) {
+            cap = cap ? 2 * cap : 1024;
+            double *nt = realloc(tb->t, cap * sizeof *nt);
+            double *nv = nt ? realloc(tb->v, cap * tb->ncols * sizeof *nv)
+                            : NULL;
+            if (nt) tb->t = nt;
+            if (nv) tb->v = nv;
+            if (nt == NULL || nv == NULL) {
+                fprintf(stderr, "%s: out of memory\n", progname);
+                goto cleanup;
+            }
+        }
+        for (size_t c = 0; c < tb->ncols; c++) {
+            double x;
+            tb->v[tb->nrows * tb->ncols + c] =
+                looks_numeric(r.cells[c]) && parse_double(r.cells[c], &x) == 0
+                ? x : NAN;
+        }
+        tb->t[tb->nrows] = tb->v[tb->nrows * tb->ncols + tb->tcol];
+        tb->nrows++;
+    }
+    rc = got < 0 ? -1 : 0;
+
+cleanup:
+    reader_close(&r);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     options o = {0};
     csv_reader ref = {0}, cand = {0};
+    tube tb = {0};
     int result = CMP_ERROR, rc;
 
     rc = parse_args(argc, argv, &o);
     if (rc != 0) {
         free(o.overrides);
         return rc < 0 ? CMP_SAME : rc;
+    }
+    if (o.ref_events) {
+        tb.tol = o.event_tol;
+        result = compare_events(&o, &tb);
+        if (result != CMP_SAME)
+            goto cleanup;
+        result = CMP_ERROR;
+        if (load_tube(&o, &tb) != 0)
+            goto cleanup;
+        o.tube = &tb;
     }
     if (reader_open(&ref, o.ref_path) != 0 ||
         reader_open(&cand, o.cand_path) != 0)
@@ -735,6 +1046,9 @@ int main(int argc, char **argv)
 cleanup:
     reader_close(&cand);
     reader_close(&ref);
+    free(tb.t);
+    free(tb.v);
+    free(tb.events);
     free(o.overrides);
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "%s: writing output failed\n", progname);

@@ -75,6 +75,26 @@ expect 0 "" empty.csv empty.csv
 expect 0 "" ref.csv - <same.csv
 expect 0 "max|diff|" --verbose ref.csv close.csv
 expect 0 "" nan.csv nan.csv
+# event-aware mode: a switch 2e-10 s either side of the row t = 2 flips
+# that row's mode; the events match within --event-tol, and the row near
+# them lies within the reference's tube over that window
+printf 't,x,mode\n0,0,0\n1,0,0\n2,0,0\n3,1,1\n4,2,1\n' >ev-ref.csv
+printf 't,x,mode\n0,0,0\n1,0,0\n2,0,1\n3,1,1\n4,2,1\n' >ev-cand.csv
+printf 't,x,mode\n0,0,0\n1,0,0\n2,1.5,1\n3,1,1\n4,2,1\n' >ev-far.csv
+printf 't,from_mode,to_mode,cause\n2.0000000001,0,1,breakaway\n' >ev-a.csv
+printf 't,from_mode,to_mode,cause\n1.9999999999,0,1,breakaway\n' >ev-b.csv
+printf 't,from_mode,to_mode,cause\n1.9999999999,0,-1,breakaway\n' >ev-c.csv
+printf 't,from_mode,to_mode,cause\n1.99,0,1,breakaway\n' >ev-d.csv
+printf 't,from_mode,to_mode,cause\n' >ev-none.csv
+expect 1 "column 'mode'" ev-ref.csv ev-cand.csv
+expect 0 "" --events ev-a.csv ev-b.csv ev-ref.csv ev-cand.csv
+expect 1 "column 'x'" --events ev-a.csv ev-b.csv ev-ref.csv ev-far.csv
+expect 1 "events differ: event 1" --events ev-a.csv ev-c.csv ev-ref.csv ev-cand.csv
+expect 1 "events differ: event 1" --events ev-a.csv ev-d.csv ev-ref.csv ev-cand.csv
+expect 0 "" --events ev-a.csv ev-d.csv --event-tol 0.1 ev-ref.csv ev-cand.csv
+expect 1 "reference has 1, candidate 0" --events ev-a.csv ev-none.csv ev-ref.csv ev-cand.csv
+expect 2 "needs REF_EVENTS CAND_EVENTS" ev-ref.csv ev-cand.csv --events ev-a.csv
+expect 2 "not an events file" --events ev-ref.csv ev-b.csv ev-ref.csv ev-cand.csv
 expect 0 "" inf.csv inf.csv
 expect 1 "column 'x'" inf.csv five.csv
 expect 1 "column 'x'" five.csv inf.csv
