@@ -77,11 +77,14 @@ static void big_div10(uint32_t *w)
     }
 }
 
-static int big_bit(const uint32_t *w, int pos)
+/* Bits [pos, pos + 32) of w as one word (0 beyond either end). */
+static uint32_t big_word_at(const uint32_t *w, int pos)
 {
-    if (pos < 0 || pos >= 32 * BIG_WORDS)
-        return 0;
-    return (int)(w[pos / 32] >> (pos % 32)) & 1;
+    const int i = pos >= 0 ? pos / 32 : -((31 - pos) / 32);
+    const int sh = pos - 32 * i;   /* 0 <= sh < 32 */
+    const uint64_t lo = i >= 0 && i < BIG_WORDS ? w[i] : 0;
+    const uint64_t hi = i + 1 >= 0 && i + 1 < BIG_WORDS ? w[i + 1] : 0;
+    return (uint32_t)(((hi << 32) | lo) >> sh);
 }
 
 static int big_bit_length(const uint32_t *w)
@@ -97,16 +100,18 @@ static int big_bit_length(const uint32_t *w)
  * exact when no bit of w is dropped. */
 static void big_entry(const uint32_t *w, int scale, pow10_entry *e)
 {
+    /* word by word: this runs once per process for 648 entries, and a loop
+     * over single bits made it 80 % of a short run's instructions */
     const int pos = big_bit_length(w) - 128;
-    e->hi = e->lo = 0;
-    for (int i = 127; i >= 64; i--)
-        e->hi = e->hi << 1 | (uint64_t)big_bit(w, pos + i);
-    for (int i = 63; i >= 0; i--)
-        e->lo = e->lo << 1 | (uint64_t)big_bit(w, pos + i);
+    e->hi = (uint64_t)big_word_at(w, pos + 96) << 32 | big_word_at(w, pos + 64);
+    e->lo = (uint64_t)big_word_at(w, pos + 32) << 32 | big_word_at(w, pos);
     e->exact = 1;
-    for (int i = 0; i < pos; i++)
-        if (big_bit(w, i))
+    for (int i = 0; i < pos; i += 32) {
+        const int n = pos - i < 32 ? pos - i : 32;
+        const uint32_t mask = n == 32 ? 0xffffffffu : (1u << n) - 1u;
+        if (big_word_at(w, i) & mask)
             e->exact = 0;
+    }
     e->exp2 = pos + scale;
 }
 
