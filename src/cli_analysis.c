@@ -9,9 +9,9 @@
  * A data line is "KEY = VALUE" or "# KEY = VALUE" with KEY made of
  * letters, digits, '_' and '.'; other comment lines are prose. */
 #include "furuta/cli_analysis.h"
+#include "furuta/cli_util.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,7 +22,8 @@
 #include "furuta/linalg.h"
 #include "furuta/scenario.h"
 
-enum { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 4 };
+enum { EXIT_OK = FU_EXIT_OK, EXIT_INTERNAL = FU_EXIT_INTERNAL,
+       EXIT_USAGE = FU_EXIT_USAGE, EXIT_OUTPUT = FU_EXIT_OUTPUT };
 
 typedef enum command { CMD_EQUILIBRIA, CMD_LINEARIZE, CMD_GAINS } command;
 
@@ -105,29 +106,8 @@ typedef struct args {
     int num_given[OPT_COUNT];
 } args;
 
-static int usage_error(const args *a, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-
-/* "furuta-sim CMD: message" and the hint on stderr; the usage status.
- * The message quotes the user's arguments: control characters in them are
- * written as \xNN, so that they cannot move the terminal's cursor. */
-static int usage_error(const args *a, const char *fmt, ...)
-{
-    char msg[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    fprintf(stderr, "furuta-sim %s: ", a->name);
-    for (const unsigned char *c = (const unsigned char *)msg; *c; c++) {
-        if (*c < 0x20 || *c == 0x7f)
-            fprintf(stderr, "\\x%02x", *c);
-        else
-            fputc(*c, stderr);
-    }
-    fprintf(stderr, "\nTry 'furuta-sim %s --help'.\n", a->name);
-    return EXIT_USAGE;
-}
+/* "furuta-sim CMD: message" and the hint (cli_util.c). */
+#define usage_error(a, ...) fu_cli_usage_error((a)->name, __VA_ARGS__)
 
 static int print_help(command cmd)
 {
@@ -141,18 +121,8 @@ static int print_help(command cmd)
 static int parse_number(args *a, int which, const char *value)
 {
     const number_option *o = &number_options[which];
-    double x;
-    if (a->num_given[which])
-        return usage_error(a, "option '%s' given twice", o->name);
-    const char *why = fu_ini_parse_real(value, &x);
-    if (why != NULL)
-        return usage_error(a, "%s '%s': %s", o->name, value, why);
-    if ((o->positive == 1 && !(x > 0.0)) || (o->positive == 2 && !(x >= 0.0)))
-        return usage_error(a, "%s needs a number %s, not '%s'", o->name,
-                           o->positive == 1 ? "> 0" : ">= 0", value);
-    a->num[which] = x;
-    a->num_given[which] = 1;
-    return -1;
+    return fu_cli_number(a->name, o->name, o->positive, value,
+                         &a->num[which], &a->num_given[which]);
 }
 
 /* Returns -1 to go on, else the exit status to end with. */

@@ -9,9 +9,9 @@
  * letters, digits, '_' and '.'), warnings "# warning: ..." lines, also
  * repeated on stderr. */
 #include "furuta/cli_ident.h"
+#include "furuta/cli_util.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -19,8 +19,9 @@
 #include "furuta/ident.h"
 #include "furuta/ini.h"
 
-enum { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_USAGE = 2, EXIT_NOT_IDENTIFIED = 3,
-       EXIT_OUTPUT = 4 };
+enum { EXIT_OK = FU_EXIT_OK, EXIT_INTERNAL = FU_EXIT_INTERNAL,
+       EXIT_USAGE = FU_EXIT_USAGE, EXIT_NOT_IDENTIFIED = FU_EXIT_SOLVER,
+       EXIT_OUTPUT = FU_EXIT_OUTPUT };
 
 static const char *const usage_text =
     "Usage: furuta-sim identify [--cutoff HZ] [--eq-cutoff HZ] [--trim-start S]\n"
@@ -76,44 +77,14 @@ typedef struct args {
     int given[OPT_COUNT];
 } args;
 
-static int usage_error(const char *fmt, ...)
-    __attribute__((format(printf, 1, 2)));
-
-/* "furuta-sim identify: message" and the hint on stderr; control
- * characters of the user's arguments written as \xNN. */
-static int usage_error(const char *fmt, ...)
-{
-    char msg[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    fputs("furuta-sim identify: ", stderr);
-    for (const unsigned char *c = (const unsigned char *)msg; *c; c++) {
-        if (*c < 0x20 || *c == 0x7f)
-            fprintf(stderr, "\\x%02x", *c);
-        else
-            fputc(*c, stderr);
-    }
-    fputs("\nTry 'furuta-sim identify --help'.\n", stderr);
-    return EXIT_USAGE;
-}
+/* "furuta-sim identify: message" and the hint (cli_util.c). */
+#define usage_error(...) fu_cli_usage_error("identify", __VA_ARGS__)
 
 static int parse_number(args *a, int which, const char *value)
 {
     const number_option *o = &number_options[which];
-    double x;
-    if (a->given[which])
-        return usage_error("option '%s' given twice", o->name);
-    const char *why = fu_ini_parse_real(value, &x);
-    if (why != NULL)
-        return usage_error("%s '%s': %s", o->name, value, why);
-    if ((o->positive == 1 && !(x > 0.0)) || (o->positive == 2 && !(x >= 0.0)))
-        return usage_error("%s needs a number %s, not '%s'", o->name,
-                           o->positive == 1 ? "> 0" : ">= 0", value);
-    a->num[which] = x;
-    a->given[which] = 1;
-    return -1;
+    return fu_cli_number("identify", o->name, o->positive, value,
+                         &a->num[which], &a->given[which]);
 }
 
 /* Returns -1 to go on, else the exit status to end with. */

@@ -27,6 +27,7 @@ furuta_dep = declare_dependency(link_with : furuta_lib,
   dependencies : [sundials_dep, m_dep])
 
 furuta_exe = executable('furuta-sim', 'main.c', 'cli_analysis.c', 'cli_ident.c',
+  'cli_util.c',
   c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
   dependencies : furuta_dep,
   install : true)
