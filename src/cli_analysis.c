@@ -481,14 +481,8 @@ int fu_cli_analysis(int argc, char **argv)
 
     /* everything is printed after the last possible failure; the buffer
      * holds it all, so a failure cannot leave partial output either */
-    static char outbuf[1 << 16];
-    setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
-
     fu_scenario sc;
-    fu_error err;
-    fu_error_clear(&err);
-    if (fu_scenario_load(a.scenario, a.sets, a.nsets, &sc, &err) != 0) {
-        fprintf(stderr, "%s\n", err.msg);
+    if (fu_cli_load(a.scenario, a.sets, a.nsets, &sc) != 0) {
         free(a.sets);
         return EXIT_USAGE;
     }

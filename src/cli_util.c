@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "furuta/ini.h"
+#include "furuta/scenario.h"
 
 int fu_cli_usage_error(const char *command, const char *fmt, ...)
 {
@@ -40,4 +41,18 @@ int fu_cli_number(const char *command, const char *name, int positive,
     *out = x;
     *given = 1;
     return -1;
+}
+
+int fu_cli_load(const char *path, const char *const *sets, int nsets,
+                fu_scenario *sc)
+{
+    static char outbuf[1 << 16];
+    setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
+    fu_error err;
+    fu_error_clear(&err);
+    if (fu_scenario_load(path, sets, nsets, sc, &err) != 0) {
+        fprintf(stderr, "%s\n", err.msg);
+        return FU_EXIT_USAGE;
+    }
+    return 0;
 }

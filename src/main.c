@@ -16,6 +16,7 @@
 
 #include "furuta/cli_analysis.h"
 #include "furuta/cli_ident.h"
+#include "furuta/cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
 #include "furuta/measure.h"
@@ -450,14 +451,8 @@ int main(int argc, char **argv)
         return status;
     }
 
-    static char outbuf[1 << 16];
-    setvbuf(stdout, outbuf, _IOFBF, sizeof outbuf);
-
     fu_scenario sc;
-    fu_error err;
-    fu_error_clear(&err);
-    if (fu_scenario_load(o.scenario, o.sets, o.nsets, &sc, &err) != 0) {
-        fprintf(stderr, "%s\n", err.msg);
+    if (fu_cli_load(o.scenario, o.sets, o.nsets, &sc) != 0) {
         free(o.sets);
         return EXIT_USAGE;
     }

@@ -27,4 +27,14 @@ int fu_cli_usage_error(const char *command, const char *fmt, ...)
 int fu_cli_number(const char *command, const char *name, int positive,
                   const char *value, double *out, int *given);
 
+struct fu_scenario;
+
+/* Gives stdout a 64 KiB buffer (output is written in large blocks, and a
+ * command that fails early has written nothing), then loads the scenario
+ * with its --set overrides. Returns 0, or prints the loader's
+ * "FILE:LINE: message" on stderr and returns FU_EXIT_USAGE (*sc then holds
+ * nothing to free). */
+int fu_cli_load(const char *path, const char *const *sets, int nsets,
+                struct fu_scenario *sc);
+
 #endif
