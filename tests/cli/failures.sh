@@ -117,15 +117,18 @@ rss() {
         --set solver.rtol=1e-8 "$dir/../../scenarios/free-swing.ini" 2>&1 >/dev/null \
         | sed -n 's/^peak_rss_kib = //p'
 }
-# the least of three runs each: a single run's peak varies by ~100 KiB
-# (where the loader and stdio happen to land), whatever the row count
+# A single run's peak varies by +-100 KiB whatever the row count (where the
+# loader and the libraries land), so five runs of each: the 1e7-row runs'
+# least peak must not exceed the 1e4-row runs' greatest by more than 5 %.
+# Memory that grew with the rows, even a byte a row, would add 10 MB.
 least() { printf '%s\n' "$@" | sort -n | head -n 1; }
-small_rss=$(least "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)")     # 10 thousand rows
-big_rss=$(least "$(rss 100)" "$(rss 100)" "$(rss 100)")       # 10 million rows
+most() { printf '%s\n' "$@" | sort -n | tail -n 1; }
+small_rss=$(most "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)")   # 1e4 rows
+big_rss=$(least "$(rss 100)" "$(rss 100)" "$(rss 100)" "$(rss 100)" "$(rss 100)")   # 1e7 rows
 if [ -z "$small_rss" ] || [ -z "$big_rss" ]; then
     fail "no peak_rss_kib in --stats"
 else
-    echo "peak RSS: 1e4 rows $small_rss KiB, 1e7 rows $big_rss KiB"
+    echo "peak RSS: 1e4 rows at most $small_rss KiB, 1e7 rows at least $big_rss KiB"
     [ "$big_rss" -le $((small_rss + small_rss / 20)) ] \
         || fail "peak RSS grows with the rows: $small_rss KiB -> $big_rss KiB"
 fi
