@@ -31,6 +31,11 @@ endif
 sundials_dep = declare_dependency(dependencies : sundials_libs)
 
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
+# No fused multiply-add contraction, even where -march offers FMA: the
+# results (and the stored references) then do not depend on the target
+# CPU, and src/nvec.c rounds exactly as SUNDIALS' serial vectors do.
+add_project_arguments(cc.get_supported_arguments('-ffp-contract=off'),
+                      language : 'c')
 
 inc = include_directories('include')
 subdir('src')

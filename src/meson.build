@@ -13,6 +13,7 @@ lib_sources = files(
   'measure.c',
   'model.c',
   'npy.c',
+  'nvec.c',
   'scenario.c',
   'sim.c',
   'table.c',

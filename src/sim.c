@@ -15,6 +15,8 @@
  * costs no extra solver call. */
 #include "furuta/sim.h"
 
+#include "furuta/nvec.h"
+
 #include <float.h>
 #include <limits.h>
 #include <math.h>
@@ -522,6 +524,11 @@ static int setup_solver(driver *d)
     if (N_VEnableFusedOps_Serial(d->y, SUNTRUE) != 0
         || N_VEnableFusedOps_Serial(d->dky, SUNTRUE) != 0)
         return fu_error_set(d->err, "N_VEnableFusedOps_Serial failed");
+    /* Debian's SUNDIALS is built without optimisation; its vector
+     * arithmetic is most of the solver's work here (furuta/nvec.h).
+     * CVODE's internal vectors are clones of y and inherit this. */
+    if (fu_nvec_tune(d->y) != 0 || fu_nvec_tune(d->dky) != 0)
+        return fu_error_set(d->err, "fu_nvec_tune failed");
 
     d->cvode = CVodeCreate(sc->method == FU_METHOD_BDF ? CV_BDF : CV_ADAMS,
                            d->ctx);
