@@ -10,23 +10,29 @@ m_dep = cc.find_library('m', required : true)
 
 # Debian's libsundials-dev 6.4 ships no pkg-config files (SOLVER.md): look
 # for the libraries and headers directly, and say what to install if absent.
+sundials_link = get_option('sundials_link')
 sundials_libs = []
-foreach name : ['sundials_cvode', 'sundials_nvecserial']
-  lib = cc.find_library(name, required : false)
-  if not lib.found()
-    error('SUNDIALS library lib' + name + ' not found. ' +
+# SUNDIALS 7 moved the context and error handling into sundials_core.
+foreach name : ['sundials_cvode', 'sundials_nvecserial', 'sundials_core']
+  lib = dependency('', required : false)
+  if sundials_link != 'shared'
+    lib = cc.find_library(name, static : true, required : false)
+  endif
+  if not lib.found() and sundials_link != 'static'
+    lib = cc.find_library(name, required : false)
+  endif
+  if not lib.found() and name != 'sundials_core'
+    error('SUNDIALS library lib' + name +
+          (sundials_link == 'static' ? '.a' : '') + ' not found. ' +
           'Install it with: apt-get install libsundials-dev')
   endif
-  sundials_libs += lib
+  if lib.found()
+    sundials_libs += lib
+  endif
 endforeach
 if not cc.has_header('cvode/cvode.h')
   error('SUNDIALS header cvode/cvode.h not found. ' +
         'Install it with: apt-get install libsundials-dev')
-endif
-# SUNDIALS 7 moved the context and error handling into sundials_core.
-core = cc.find_library('sundials_core', required : false)
-if core.found()
-  sundials_libs += core
 endif
 sundials_dep = declare_dependency(dependencies : sundials_libs)
 
