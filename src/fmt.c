@@ -39,100 +39,17 @@ static int clamp_precision(int prec)
 
 __extension__ typedef unsigned __int128 u128;
 
-/* q = prec - 1 - k spans 0 - 307 (x near DBL_MAX, prec 1) to
- * 16 + 324 (x = 2^-1074, prec 17). */
-#define Q_MIN (-307)
-#define Q_MAX 340
-
+/* The table of 10^q, Q_MIN <= q <= Q_MAX (fmt_pow10.h): computed at build
+ * time with exact big-integer arithmetic by fmt_pow10_gen.c, so that no
+ * process pays for it (building it at the first call was about 560,000
+ * instructions, a third of a short run's). */
 typedef struct pow10_entry {
     uint64_t hi, lo;    /* T: 10^q = (T + f) * 2^exp2, 0 <= f < 1 */
     int exp2;
     int exact;          /* f == 0 */
 } pow10_entry;
 
-static pow10_entry pow10_table[Q_MAX - Q_MIN + 1];
-static int pow10_table_ready;
-
-/* --- the table, by exact arithmetic on little-endian 32-bit words --- */
-
-#define BIG_WORDS 42    /* 1344 bits: 10^340 < 2^1130, 2^1300 */
-
-static void big_mul10(uint32_t *w)
-{
-    uint64_t carry = 0;
-    for (int i = 0; i < BIG_WORDS; i++) {
-        uint64_t t = (uint64_t)w[i] * 10 + carry;
-        w[i] = (uint32_t)t;
-        carry = t >> 32;
-    }
-}
-
-static void big_div10(uint32_t *w)
-{
-    uint64_t rem = 0;
-    for (int i = BIG_WORDS - 1; i >= 0; i--) {
-        uint64_t t = (rem << 32) | w[i];
-        w[i] = (uint32_t)(t / 10);
-        rem = t % 10;
-    }
-}
-
-/* Bits [pos, pos + 32) of w as one word (0 beyond either end). */
-static uint32_t big_word_at(const uint32_t *w, int pos)
-{
-    const int i = pos >= 0 ? pos / 32 : -((31 - pos) / 32);
-    const int sh = pos - 32 * i;   /* 0 <= sh < 32 */
-    const uint64_t lo = i >= 0 && i < BIG_WORDS ? w[i] : 0;
-    const uint64_t hi = i + 1 >= 0 && i + 1 < BIG_WORDS ? w[i + 1] : 0;
-    return (uint32_t)(((hi << 32) | lo) >> sh);
-}
-
-static int big_bit_length(const uint32_t *w)
-{
-    for (int i = BIG_WORDS - 1; i >= 0; i--)
-        if (w[i])
-            return 32 * i + 32 - __builtin_clz(w[i]);
-    return 0;
-}
-
-/* e from w * 2^scale: T is w's top 128 bits (zeros shifted in below bit 0
- * when w is shorter), so that w * 2^scale = (T + f) * 2^exp2, 0 <= f < 1;
- * exact when no bit of w is dropped. */
-static void big_entry(const uint32_t *w, int scale, pow10_entry *e)
-{
-    /* word by word: this runs once per process for 648 entries, and a loop
-     * over single bits made it 80 % of a short run's instructions */
-    const int pos = big_bit_length(w) - 128;
-    e->hi = (uint64_t)big_word_at(w, pos + 96) << 32 | big_word_at(w, pos + 64);
-    e->lo = (uint64_t)big_word_at(w, pos + 32) << 32 | big_word_at(w, pos);
-    e->exact = 1;
-    for (int i = 0; i < pos; i += 32) {
-        const int n = pos - i < 32 ? pos - i : 32;
-        const uint32_t mask = n == 32 ? 0xffffffffu : (1u << n) - 1u;
-        if (big_word_at(w, i) & mask)
-            e->exact = 0;
-    }
-    e->exp2 = pos + scale;
-}
-
-static void init_pow10_table(void)
-{
-    uint32_t w[BIG_WORDS] = {1};
-    for (int q = 0; q <= Q_MAX; q++) {
-        big_entry(w, 0, &pow10_table[q - Q_MIN]);
-        big_mul10(w);
-    }
-    /* floor(2^1300 / 10^j), truncated to 128 bits, is 2^1300 / 10^j
-     * truncated: floor(floor(a) / 2^t) = floor(a / 2^t). Never exact. */
-    memset(w, 0, sizeof w);
-    w[1300 / 32] = 1u << (1300 % 32);
-    for (int q = -1; q >= Q_MIN; q--) {
-        big_div10(w);
-        big_entry(w, -1300, &pow10_table[q - Q_MIN]);
-        pow10_table[q - Q_MIN].exact = 0;
-    }
-    pow10_table_ready = 1;
-}
+#include "fmt_pow10.h"
 
 /* --- the digits --- */
 
@@ -299,8 +216,6 @@ int fu_fmt_g_fast(char *buf, double x, int prec)
         return (int)(p - buf) + (int)len;
     }
     prec = clamp_precision(prec);
-    if (!pow10_table_ready)
-        init_pow10_table();
 
     int e;
     if (bexp) {

@@ -19,7 +19,15 @@ lib_sources = files(
   'table.c',
 )
 
-furuta_lib = static_library('furuta', lib_sources,
+# The formatter's table of powers of ten, computed exactly at build time
+# (src/fmt_pow10_gen.c) rather than at the first call of every process.
+fmt_pow10_gen = executable('fmt_pow10_gen', 'fmt_pow10_gen.c', native : true)
+fmt_pow10_h = custom_target('fmt_pow10.h',
+  output : 'fmt_pow10.h',
+  command : [fmt_pow10_gen],
+  capture : true)
+
+furuta_lib = static_library('furuta', lib_sources, fmt_pow10_h,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
 
