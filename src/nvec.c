@@ -36,18 +36,23 @@ static void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
     const sunrealtype *xd = NV_DATA_S(x);
     const sunrealtype *yd = NV_DATA_S(y);
     sunrealtype *zd = NV_DATA_S(z);
-    /* the serial code's differences; a (x - y) or -(x + y) would give -0
-     * where these give +0 */
-    if (a == 1.0 && b == -1.0) {
-        EACH(n, zd[i] = xd[i] - yd[i]);
-    } else if (a == -1.0 && b == 1.0) {
-        EACH(n, zd[i] = yd[i] - xd[i]);
-    } else if (a == -1.0 && b == -1.0) {
-        EACH(n, zd[i] = -yd[i] - xd[i]);
+    /* x + y first: CVODE's prediction step is q (q + 1) / 2 of these. The
+     * differences are the serial code's: a (x - y) or -(x + y) would give
+     * -0 where these give +0. */
+    if (a == 1.0 && b == 1.0) {
+        EACH(n, zd[i] = xd[i] + yd[i]);
     } else if (a == b) {
-        EACH(n, zd[i] = a * (xd[i] + yd[i]));
+        if (a == -1.0)
+            EACH(n, zd[i] = -yd[i] - xd[i]);
+        else
+            EACH(n, zd[i] = a * (xd[i] + yd[i]));
     } else if (a == -b) {
-        EACH(n, zd[i] = a * (xd[i] - yd[i]));
+        if (a == 1.0)
+            EACH(n, zd[i] = xd[i] - yd[i]);
+        else if (a == -1.0)
+            EACH(n, zd[i] = yd[i] - xd[i]);
+        else
+            EACH(n, zd[i] = a * (xd[i] - yd[i]));
     } else {
         EACH(n, zd[i] = a * xd[i] + b * yd[i]);
     }
@@ -171,6 +176,30 @@ static sunbooleantype inv_test(N_Vector x, N_Vector z)
     return no_zero;
 }
 
+/* linear_combination for n = 4, nvec <= 16: each element summed in a
+ * register, in the same order as the serial code's passes over z.
+ * Returns 1 when done; 0, having written nothing, when some X[k], k >= 1,
+ * is z (the serial passes read it half updated; the caller does too). */
+static int by_element(int nvec, const sunrealtype *c, N_Vector *X,
+                      sunrealtype *zd)
+{
+    const sunrealtype *xd[16];
+    for (int k = 0; k < nvec; k++) {
+        xd[k] = NV_DATA_S(X[k]);
+        if (k > 0 && xd[k] == zd)
+            return 0;
+    }
+    sunrealtype acc[4];
+    for (int i = 0; i < 4; i++)
+        acc[i] = xd[0] == zd && c[0] == 1.0 ? zd[i] : c[0] * xd[0][i];
+    for (int k = 1; k < nvec; k++)
+        for (int i = 0; i < 4; i++)
+            acc[i] += c[k] * xd[k][i];
+    for (int i = 0; i < 4; i++)
+        zd[i] = acc[i];
+    return 1;
+}
+
 /* z = sum c[i] X[i]: CVODE's interpolation (CVodeGetDky) and corrector */
 static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
 {
@@ -186,6 +215,8 @@ static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     }
     const sunindextype n = NV_LENGTH_S(z);
     sunrealtype *zd = NV_DATA_S(z);
+    if (n == 4 && nvec <= 16 && by_element(nvec, c, X, zd))
+        return 0;
     if (X[0] == z) {
         if (c[0] != 1.0)
             EACH(n, zd[i] *= c[0]);

@@ -205,7 +205,7 @@ static void test_fused_ops(sunindextype n)
     double c[NV];
     for (int i = 0; i < NV; i++)
         c[i] = scalar();
-    const int pattern = (int)(next() % 3);
+    const int pattern = (int)(next() % 4);
     if (pattern == 1 && next() % 2)
         c[0] = 1.0;   /* X[0] is z, c[0] == 1: z += ... */
 
@@ -214,7 +214,9 @@ static void test_fused_ops(sunindextype n)
         N_Vector X[NV];
         for (int i = 0; i < nvec; i++)
             X[i] = vec[s][i];
-        N_Vector z = pattern == 1 ? X[0] : vec[s][NV - 1];   /* nvec < NV */
+        /* z distinct (nvec < NV), X[0], or (not done by CVODE) X[last] */
+        N_Vector z = pattern == 1 ? X[0]
+                     : pattern == 3 ? X[nvec - 1] : vec[s][NV - 1];
         CHECK(N_VLinearCombination(nvec, c, X, z) == 0);
     }
     compare_vectors("N_VLinearCombination", n);
