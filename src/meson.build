@@ -26,8 +26,12 @@ fmt_pow10_h = custom_target('fmt_pow10.h',
   output : 'fmt_pow10.h',
   command : [fmt_pow10_gen],
   capture : true)
+lib_sources += fmt_pow10_h
+# build/src/, where fmt_pow10.h is, for libraries defined elsewhere
+# (tests/fuzz) that compile lib_sources
+lib_inc = include_directories('.')
 
-furuta_lib = static_library('furuta', lib_sources, fmt_pow10_h,
+furuta_lib = static_library('furuta', lib_sources,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
 

@@ -5,11 +5,13 @@
  * for a, b = +-1 (these differ from a (x - y) in the sign of a zero), and
  * otherwise a (x + y) when a == b and a (x - y) when a == -b, as there
  * (every other special case of the serial code, such as y += a x, rounds
- * as a x + b y does, because multiplying by +-1 is exact); sums are taken in index
- * order; the multi-vector operations loop over vectors outside and
- * elements inside, so that aliased arguments read what the serial code
- * reads. No FMA contraction (meson builds this file with
- * -ffp-contract=off), which would round differently. */
+ * as a x + b y does, because multiplying by +-1 is exact); sums are taken
+ * in index order; the multi-vector operations loop over vectors outside
+ * and elements inside, so that aliased arguments read what the serial code
+ * reads (a linear combination of 4-element vectors sums each element in a
+ * register instead, in the same order, when nothing is aliased). No FMA
+ * contraction (the project builds with -ffp-contract=off), which would
+ * round differently. */
 #include "furuta/nvec.h"
 
 #include <math.h>

@@ -29,7 +29,7 @@ fuzz_link_args = ['-fsanitize=fuzzer,address,undefined']
 
 fuzz_lib = static_library('furuta-fuzz', lib_sources,
   c_args : fuzz_c_args,
-  include_directories : inc,
+  include_directories : [inc, lib_inc],
   dependencies : [sundials_dep, m_dep])
 
 fs = import('fs')
