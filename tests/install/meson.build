@@ -1,9 +1,10 @@
 # Suite 'install': `meson install` into a DESTDIR, then the installed
 # binary on an installed scenario, `man -l` on the installed page and the
-# bash completion. Suite 'tools': tools/plot and tools/sweep on the built
-# binary. The scripts install what they lack (man-db, gnuplot-nox,
-# parallel) through tools/lib/setup.sh; FURUTA_BUILD points its lock at
-# this build directory, so that concurrent tests do not run apt-get at once.
+# bash completion. Suite 'tools': tools/plot, tools/sweep and tools/bench
+# (that it runs, not how fast) on the built binary. The scripts install
+# what they lack (man-db, gnuplot-nox, parallel, GNU time) through
+# tools/lib/setup.sh; FURUTA_BUILD points its lock at this build
+# directory, so that concurrent tests do not run apt-get at once.
 bash = find_program('bash')
 meson_prog = find_program('meson')
 tools_env = {'FURUTA_BUILD' : meson.project_build_root(),
@@ -26,6 +27,12 @@ test('plot', bash,
 
 test('sweep', bash,
   args : [files('sweep.sh'), meson.project_source_root(), furuta_exe],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
+
+test('bench', bash,
+  args : [files('bench.sh'), meson.project_source_root(), furuta_exe],
   env : tools_env,
   suite : 'tools',
   timeout : 300)

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Test 'bench' (suite tools): tools/bench keeps working. Not a timing test:
+# no figure is judged, only that the harness runs its sections on the
+# built binary and reports them.
+#  - `tools/bench --quick --exe BIN --only a,b,c,d,wp,floor --json F` exits
+#    0, prints every section's table and the targets, and F holds each
+#    case's timings and counters (the headline's 30001 rows, (b)'s RHS
+#    evaluations and the integration-alone CPU per RHS evaluation, the
+#    batch's 200 runs), a work-precision table whose Adams errors track
+#    rtol, and a formatting floor whose output is byte-identical to
+#    furuta-sim's;
+#  - an unknown section or option is a usage error (status 2), a binary
+#    that does not exist a failure (status 1), each with a message.
+# The SciPy section is left out: it needs python3-scipy (68 MB), and
+# tools/scipy_furuta.py is exercised by every tools/bench run.
+#
+# Usage: bench.sh SOURCE_DIR FURUTA_SIM
+set -euo pipefail
+
+src=$1 exe=$2
+bench=$src/tools/bench
+
+fail=0
+say() { printf '%s\n' "$*" >&2; }
+bad() { say "FAIL: $*"; fail=1; }
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/furuta-bench-test.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+
+# --- the sections ------------------------------------------------------
+if "$bench" --quick --exe "$exe" --only a,b,c,d,wp,floor --json "$tmp/b.json" \
+        >"$tmp/report" 2>"$tmp/err"; then
+    for title in "Benchmark scenarios" "CPU per right-hand-side evaluation" \
+                 "Work-precision" "Formatting floor" "Targets"; do
+        grep -q "^$title" "$tmp/report" || bad "report lacks the section '$title'"
+    done
+    python3 - "$tmp/b.json" <<'EOF' || bad "the JSON report is not what it should be"
+import json, sys
+r = json.load(open(sys.argv[1]))
+c = r["cases"]
+problems = []
+def need(cond, what):
+    if not cond:
+        problems.append(what)
+for k in ("a", "b", "c", "d"):
+    need(k in c and c[k]["cpu"]["median"] > 0, f"case {k} has no CPU time")
+need(c["a"]["rows"] == 30001, "the headline has 30001 rows")
+need(c["b"]["stats"]["rhs_evals"] > 0, "(b) counts RHS evaluations")
+need(c["d"]["runs"] == 200, "the batch is 200 runs")
+need(0 < r["cpu_per_rhs"]["inside_us"] < 1000, "the integration-alone figure")
+need(c["floor"]["identical_bytes"] is True, "the floor's output is furuta-sim's")
+wp = r["work_precision"]
+need(wp["verdict"]["tracks"] is True, "errors track rtol")
+need(len([x for x in wp["rows"] if x["method"] == "adams"]) == 7, "7 Adams rows")
+for p in problems:
+    print("bench.sh: " + p, file=sys.stderr)
+sys.exit(1 if problems else 0)
+EOF
+else
+    bad "tools/bench --quick exited with $?: $(tail -3 "$tmp/err")"
+fi
+
+# --- misuse --------------------------------------------------------------
+set +e
+"$bench" --only a,nonsense >/dev/null 2>"$tmp/err"; rc=$?
+set -e
+[ "$rc" -eq 2 ] || bad "an unknown section: status $rc, want 2"
+grep -q "unknown section 'nonsense'" "$tmp/err" || bad "an unknown section: $(cat "$tmp/err")"
+
+set +e
+"$bench" --frobnicate >/dev/null 2>"$tmp/err"; rc=$?
+set -e
+[ "$rc" -eq 2 ] || bad "an unknown option: status $rc, want 2"
+grep -q "unknown argument --frobnicate" "$tmp/err" || bad "an unknown option: $(cat "$tmp/err")"
+
+set +e
+"$bench" --quick --exe "$tmp/no-such-binary" --only b >/dev/null 2>"$tmp/err"; rc=$?
+set -e
+[ "$rc" -eq 1 ] || bad "a missing binary: status $rc, want 1"
+grep -q "no-such-binary" "$tmp/err" || bad "a missing binary: $(cat "$tmp/err")"
+
+exit "$fail"
