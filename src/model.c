@@ -104,8 +104,11 @@ double fu_model_stuck_thetaddot(const fu_params *p, double theta,
 double fu_model_stick_torque(const fu_params *p, double theta, double thetadot,
                              double tau_u, double tau_theta)
 {
-    /* first row of (18) with phidot = phiddot = 0 (MODEL.md) */
-    const double thetaddot = fu_model_stuck_thetaddot(p, theta, tau_theta);
-    return tau_u - p->gamma * cos(theta) * thetaddot
-           + p->gamma * sin(theta) * thetadot * thetadot;
+    /* first row of (18) with phidot = phiddot = 0 (MODEL.md), thetaddot
+     * as fu_model_stuck_thetaddot gives it; sin(theta) once (this runs for
+     * every row and root check of a stuck arm) */
+    const double s = sin(theta), c = cos(theta);
+    const double thetaddot = (p->delta * s + tau_theta) / p->beta;
+    return tau_u - p->gamma * c * thetaddot
+           + p->gamma * s * thetadot * thetadot;
 }
