@@ -11,22 +11,8 @@ bin=$1
 dir=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
 sc=$dir/lund.ini
-
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-
-# run NAME EXPECTED_STATUS ARGS...: runs the binary, keeps stdout/stderr
-run() {
-    name=$1 want=$2
-    shift 2
-    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-    got=$?
-    [ "$got" -eq "$want" ] || fail "$name: exit status $got, want $want ($(head -c 300 "$tmp/$name.err"))"
-}
-
-has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2'"; }
-empty() { [ ! -s "$tmp/$1" ] || fail "$1 is not empty: $(head -c 200 "$tmp/$1")"; }
+. "${0%/*}/../check.sh"
 
 # value FILE KEY: the value of "KEY = VALUE" (INI) or "# KEY = VALUE"
 value() { sed -n "s/^\(# \)\{0,1\}$2 = //p" "$tmp/$1" | head -n 1; }
@@ -238,5 +224,4 @@ if [ -w /dev/full ]; then
     has full.err "writing output failed"
 fi
 
-[ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
-echo "all analysis command-line checks passed"
+finish "analysis command-line"

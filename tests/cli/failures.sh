@@ -9,20 +9,8 @@ bin=$1
 dir=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
 sc=$dir/small.ini
-
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-has() { grep -q -- "$2" "$1" || fail "$1 lacks '$2': $(head -c 300 "$1")"; }
-
-# expect STATUS NAME ARGS...: run, keep NAME.out / NAME.err, check status
-expect() {
-    want=$1 name=$2
-    shift 2
-    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-    got=$?
-    [ "$got" -eq "$want" ] || fail "$name: exit status $got, want $want: $(head -c 300 "$tmp/$name.err")"
-}
+. "${0%/*}/../check.sh"
 
 # every line but the header complete: as many fields as the header
 complete_rows() {
@@ -56,21 +44,21 @@ check_modes() {
 }
 
 # --- solver failures -------------------------------------------------------
-expect 3 maxsteps --set solver.max_steps=1 "$sc"
-has "$tmp/maxsteps.err" "t = "
-has "$tmp/maxsteps.err" "mode "
-has "$tmp/maxsteps.err" "max_steps"
+run maxsteps 3 --set solver.max_steps=1 "$sc"
+has "maxsteps.err" "t = "
+has "maxsteps.err" "mode "
+has "maxsteps.err" "max_steps"
 complete_rows "$tmp/maxsteps.out"
 
-expect 3 nan --set initial.thetadot=1e200 "$sc"
-has "$tmp/nan.err" "NaN in the"
-has "$tmp/nan.err" "CV_"
+run nan 3 --set initial.thetadot=1e200 "$sc"
+has "nan.err" "NaN in the"
+has "nan.err" "CV_"
 
-expect 3 maxevents --set solver.max_events=1 "$sc"
-has "$tmp/maxevents.err" "max_events = 1"
+run maxevents 3 --set solver.max_events=1 "$sc"
+has "maxevents.err" "max_events = 1"
 
 # -o on a solver failure: FILE.partial with the complete rows, no FILE
-expect 3 partial --set solver.max_steps=1 -o "$tmp/p.csv" --events "$tmp/pe.csv" "$sc"
+run partial 3 --set solver.max_steps=1 -o "$tmp/p.csv" --events "$tmp/pe.csv" "$sc"
 [ -e "$tmp/p.csv" ] && fail "a failed run left p.csv"
 [ -e "$tmp/p.csv.partial" ] || fail "a failed run left no p.csv.partial"
 [ -e "$tmp/pe.csv.partial" ] || fail "a failed run left no pe.csv.partial"
@@ -81,9 +69,9 @@ complete_rows "$tmp/p.csv.partial"
 "$bin" "$sc" >&- 2>"$tmp/closed.err"
 st=$?
 [ "$st" -eq 4 ] || fail "closed stdout: exit status $st, want 4"
-has "$tmp/closed.err" "writing output failed"
-expect 4 nodir -o "$tmp/no/such/dir.csv" "$sc"
-has "$tmp/nodir.err" "cannot create"
+has "closed.err" "writing output failed"
+run nodir 4 -o "$tmp/no/such/dir.csv" "$sc"
+has "nodir.err" "cannot create"
 
 # --- signals: stop at the next step, complete rows, time reported ---------
 for sig in INT TERM; do
@@ -94,8 +82,8 @@ for sig in INT TERM; do
     wait "$pid"
     st=$?
     [ "$st" -eq 5 ] || fail "SIG$sig: exit status $st, want 5"
-    has "$tmp/sig.err" "interrupted at t = "
-    has "$tmp/sig.err" "SIG$sig"
+    has "sig.err" "interrupted at t = "
+    has "sig.err" "SIG$sig"
     [ -e "$tmp/sig.csv" ] && fail "SIG$sig: an interrupted run left sig.csv"
     [ -s "$tmp/sig.csv.partial" ] || fail "SIG$sig: no sig.csv.partial"
     complete_rows "$tmp/sig.csv.partial"
@@ -103,13 +91,13 @@ for sig in INT TERM; do
 done
 
 # --- the row limit ----------------------------------------------------------
-expect 2 huge --set solver.t_end=1e7 "$sc"
-has "$tmp/huge.err" "more than --max-rows"
+run huge 2 --set solver.t_end=1e7 "$sc"
+has "huge.err" "more than --max-rows"
 [ -s "$tmp/huge.out" ] && fail "a refused run wrote to stdout"
-expect 2 limit --max-rows 100 "$sc"
-expect 0 limitok --max-rows 101 "$sc"
-expect 0 nolimit --max-rows 0 "$sc"
-expect 2 badlimit --max-rows -3 "$sc"
+run limit 2 --max-rows 100 "$sc"
+run limitok 0 --max-rows 101 "$sc"
+run nolimit 0 --max-rows 0 "$sc"
+run badlimit 2 --max-rows -3 "$sc"
 
 # --- streaming: peak memory does not grow with the number of rows --------
 rss() {
@@ -144,14 +132,14 @@ for input in "constant value=0.01" "constant value=0.0100000000001" \
     args="--set input.type=$type"
     for kv in "$@"; do args="$args --set input.$kv"; done
     # shellcheck disable=SC2086
-    expect 0 hover $args --stats "$dir/hover.ini"
+    run hover 0 $args --stats "$dir/hover.ini"
     check_modes "$tmp/hover.out" exact 0
     ev=$(sed -n 's/^events = //p' "$tmp/hover.err")
     [ "${ev:-99999}" -le 20 ] || fail "hovering torque ($input): $ev events"
 done
 # karnopp with a band far narrower than the solver's velocity noise
 for eps in 1e-6 1e-10 1e-14; do
-    expect 0 narrow --set friction.model=karnopp --set friction.phidot_eps=$eps \
+    run narrow 0 --set friction.model=karnopp --set friction.phidot_eps=$eps \
         --set solver.t_end=10 --stats "$sc"
     check_modes "$tmp/narrow.out" karnopp "$eps"
     ev=$(sed -n 's/^events = //p' "$tmp/narrow.err")
@@ -161,9 +149,8 @@ done
 for f in lund-release:exact:0 lund-karnopp:karnopp:0.02 sine-stickslip:exact:0 \
          ramp-breakaway:exact:0; do
     name=${f%%:*} rest=${f#*:}
-    expect 0 shipped "$dir/../../scenarios/$name.ini"
+    run shipped 0 "$dir/../../scenarios/$name.ini"
     check_modes "$tmp/shipped.out" "${rest%%:*}" "${rest#*:}"
 done
 
-[ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
-echo "all failure-semantics checks passed"
+finish "failure-semantics"

@@ -7,21 +7,7 @@ bin=$1
 dir=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
-
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-
-# run NAME EXPECTED_STATUS ARGS...: runs the binary, keeps stdout/stderr
-run() {
-    name=$1 want=$2
-    shift 2
-    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-    got=$?
-    [ "$got" -eq "$want" ] || fail "$name: exit status $got, want $want ($(head -c 300 "$tmp/$name.err"))"
-}
-
-has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2'"; }
-empty() { [ ! -s "$tmp/$1" ] || fail "$1 is not empty: $(head -c 200 "$tmp/$1")"; }
+. "${0%/*}/../check.sh"
 
 sc=$dir/small.ini
 
@@ -149,5 +135,4 @@ else
     echo "SKIP: numpy round trip (python3-numpy not installed; tools/test installs it)"
 fi
 
-[ "$fails" -eq 0 ] || { echo "$fails failure(s)" >&2; exit 1; }
-echo "all command-line checks passed"
+finish "command-line"

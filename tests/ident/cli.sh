@@ -22,22 +22,7 @@ root=$3
 scenario=$root/scenarios/identification.ini
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
-
-fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
-
-# run NAME EXPECTED_STATUS ARGS...: runs the binary, keeps stdout/stderr
-run() {
-    name=$1 want=$2
-    shift 2
-    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
-    got=$?
-    [ "$got" -eq "$want" ] \
-        || fail "$name: exit status $got, want $want ($(head -c 400 "$tmp/$name.err"))"
-}
-
-has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2': $(head -c 400 "$tmp/$1")"; }
-empty() { [ ! -s "$tmp/$1" ] || fail "$1 is not empty: $(head -c 300 "$tmp/$1")"; }
+. "${0%/*}/../check.sh"
 
 # refused NAME STATUS PATTERN ARGS...: status, nothing on stdout, PATTERN
 # on stderr
@@ -283,8 +268,4 @@ bad_key ms_many "more than 32 frequencies" 's/^type = chirp/type = multisine/; /
 bad_key ms_missing "\[input\] type = multisine needs frequencies" 's/^type = chirp/type = multisine/; /^f0 \|^f1 /d'
 bad_key chirp_stops "more than 1e+09 half periods" 's/^f1 = 1.2/f1 = 1e9/'
 
-if [ "$fails" -gt 0 ]; then
-    echo "$fails failure(s)" >&2
-    exit 1
-fi
-echo "all identify checks passed"
+finish "identify"

@@ -1,0 +1,30 @@
+# Shared by the shell tests that run the built binary: a failure count and
+# the checks on its output. Source it with bin (the binary) and tmp (a
+# scratch directory) set; end the script with `finish WHAT`.
+#   run NAME STATUS ARGS...  runs "$bin" ARGS, keeps $tmp/NAME.out and
+#                            $tmp/NAME.err, checks the exit status
+#   has FILE TEXT            $tmp/FILE contains TEXT
+#   empty FILE               $tmp/FILE is empty
+fails=0
+
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+run() {
+    name=$1 want=$2
+    shift 2
+    "$bin" "$@" >"$tmp/$name.out" 2>"$tmp/$name.err"
+    got=$?
+    [ "$got" -eq "$want" ] \
+        || fail "$name: exit status $got, want $want ($(head -c 400 "$tmp/$name.err"))"
+}
+
+has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2': $(head -c 400 "$tmp/$1")"; }
+empty() { [ ! -s "$tmp/$1" ] || fail "$1 is not empty: $(head -c 300 "$tmp/$1")"; }
+
+finish() {
+    if [ "$fails" -gt 0 ]; then
+        echo "$fails failure(s)" >&2
+        exit 1
+    fi
+    echo "all $1 checks passed"
+}
