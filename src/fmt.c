@@ -39,16 +39,10 @@ static int clamp_precision(int prec)
 
 __extension__ typedef unsigned __int128 u128;
 
-/* The table of 10^q, Q_MIN <= q <= Q_MAX (fmt_pow10.h): computed at build
- * time with exact big-integer arithmetic by fmt_pow10_gen.c, so that no
- * process pays for it (building it at the first call was about 560,000
- * instructions, a third of a short run's). */
-typedef struct pow10_entry {
-    uint64_t hi, lo;    /* T: 10^q = (T + f) * 2^exp2, 0 <= f < 1 */
-    int exp2;
-    int exact;          /* f == 0 */
-} pow10_entry;
-
+/* The table of 10^q, Q_MIN <= q <= Q_MAX, and its entry type pow10_entry
+ * (fmt_pow10.h): computed at build time with exact big-integer arithmetic
+ * by fmt_pow10_gen.c, so that no process pays for it (building it at the
+ * first call was about 560,000 instructions, a third of a short run's). */
 #include "fmt_pow10.h"
 
 /* --- the digits --- */
