@@ -94,21 +94,26 @@ double fu_model_hold_torque(const fu_params *p, double phidot, double theta,
     return -rest / b;
 }
 
+/* second row of (18) with phidot = phiddot = 0, from sin(theta) */
+static double stuck_thetaddot(const fu_params *p, double sin_theta,
+                              double tau_theta)
+{
+    return (p->delta * sin_theta + tau_theta) / p->beta;
+}
+
 double fu_model_stuck_thetaddot(const fu_params *p, double theta,
                                 double tau_theta)
 {
-    /* second row of (18) with phidot = phiddot = 0 */
-    return (p->delta * sin(theta) + tau_theta) / p->beta;
+    return stuck_thetaddot(p, sin(theta), tau_theta);
 }
 
 double fu_model_stick_torque(const fu_params *p, double theta, double thetadot,
                              double tau_u, double tau_theta)
 {
-    /* first row of (18) with phidot = phiddot = 0 (MODEL.md), thetaddot
-     * as fu_model_stuck_thetaddot gives it; sin(theta) once (this runs for
-     * every row and root check of a stuck arm) */
+    /* first row of (18) with phidot = phiddot = 0 (MODEL.md); sin(theta)
+     * once (this runs for every row and root check of a stuck arm) */
     const double s = sin(theta), c = cos(theta);
-    const double thetaddot = (p->delta * s + tau_theta) / p->beta;
+    const double thetaddot = stuck_thetaddot(p, s, tau_theta);
     return tau_u - p->gamma * c * thetaddot
            + p->gamma * s * thetadot * thetadot;
 }
