@@ -278,8 +278,7 @@ int main(void)
     CHECK(plain != NULL && tuned != NULL);
     CHECK(N_VEnableFusedOps_Serial(plain, SUNTRUE) == 0);
     CHECK(N_VEnableFusedOps_Serial(tuned, SUNTRUE) == 0);
-    const N_Vector_Ops before = tuned->ops;
-    struct _generic_N_Vector_Ops saved = *before;
+    const struct _generic_N_Vector_Ops saved = *tuned->ops;
     CHECK(fu_nvec_tune(tuned) == 0);
     CHECK(tuned->ops->nvlinearsum != saved.nvlinearsum);
     CHECK(tuned->ops->nvclone == saved.nvclone);    /* SUNDIALS' own */
