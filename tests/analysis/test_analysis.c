@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "rng.h"
 #include "furuta/analysis.h"
 #include "furuta/linalg.h"
 #include "furuta/model.h"
@@ -29,15 +30,11 @@ static const double pi = 3.14159265358979323846;
 static const fu_params lund = { 0.0033472, 0.003885234375, 0.002487890625,
                                 0.097624828125 };
 
-static unsigned long long rng_state = 0x2545F4914F6CDD1Dull;
+static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
 
 static double uniform(double lo, double hi)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    const unsigned long long r = rng_state * 2685821657736338717ull;
-    return lo + (hi - lo) * (double)(r >> 11) * (1.0 / 9007199254740992.0);
+    return lo + (hi - lo) * rng_unit(rng_xorshift64star(&rng_state));
 }
 
 /* A random valid parameter set: physical for even i (masses and lengths of

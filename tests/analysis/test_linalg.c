@@ -10,20 +10,17 @@
 #include <string.h>
 
 #include "check.h"
+#include "rng.h"
 #include "furuta/linalg.h"
 
 #define NM FU_LINALG_MAX
 
 /* A small deterministic generator (xorshift64*), uniform in [lo, hi). */
-static unsigned long long rng_state = 0x9E3779B97F4A7C15ull;
+static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
 
 static double uniform(double lo, double hi)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    const unsigned long long r = rng_state * 2685821657736338717ull;
-    return lo + (hi - lo) * (double)(r >> 11) * (1.0 / 9007199254740992.0);
+    return lo + (hi - lo) * rng_unit(rng_xorshift64star(&rng_state));
 }
 
 static void random_matrix(int n, int m, double *a, double lo, double hi)

@@ -3,6 +3,7 @@
  * magnitudes, |x| log-uniform in 1e-12..1e3 with random signs, and (ii)
  * random bit patterns (finite). Usage: bench_fmt [PRECISION [COUNT]]
  * (default 17 and 1000000). */
+#include "rng.h"
 #include "furuta/fmt.h"
 
 #include <math.h>
@@ -16,10 +17,7 @@ static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
 
 static uint64_t next_random(void)
 {
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
+    return rng_splitmix64(&rng_state);
 }
 
 static double now(void)

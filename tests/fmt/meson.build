@@ -11,4 +11,5 @@ endforeach
 
 # Not a test: ns per number for fu_fmt_g and snprintf
 # (bench_fmt [PRECISION [COUNT]]).
-executable('bench_fmt', 'bench_fmt.c', dependencies : furuta_dep)
+executable('bench_fmt', 'bench_fmt.c', dependencies : furuta_dep,
+  include_directories : test_inc)

@@ -13,6 +13,7 @@
  * bit patterns (random section) at precision 17 and at one other random
  * precision each. FU_FMT_SEED=N changes the random seed. */
 #include "check.h"
+#include "rng.h"
 #include "furuta/fmt.h"
 
 #include <float.h>
@@ -31,10 +32,7 @@ static uint64_t rng_state = 0x2545f4914f6cdd1dull;
 
 static uint64_t next_random(void)
 {
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
+    return rng_splitmix64(&rng_state);
 }
 
 static double from_bits(uint64_t bits)

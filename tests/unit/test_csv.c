@@ -5,6 +5,7 @@
  * sample's state; with lower precision a value is its correctly rounded
  * decimal. A stream error must be reported. */
 #include "check.h"
+#include "rng.h"
 #include "furuta/csv.h"
 
 #include <math.h>
@@ -118,11 +119,7 @@ static uint64_t rng_state = 0xDA942042E4DD58B5ULL;
 
 static double rnd(void)
 {
-    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;
+    return rng_unit(rng_splitmix64(&rng_state));
 }
 
 /* Doubles of all kinds: random mantissas over many decades, both signs,

@@ -14,6 +14,7 @@
  *   cause and state (phidot = 0 exactly on sticking);
  * - the initial mode rules, the mode column, the names. */
 #include "check.h"
+#include "rng.h"
 #include "furuta/friction.h"
 
 #include <float.h>
@@ -35,11 +36,7 @@ static uint64_t rng_state = 0x853C49E6748FEA9BULL;
 
 static double uniform(double lo, double hi)
 {
-    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return lo + (hi - lo) * ((double)(z >> 11) * 0x1.0p-53);
+    return lo + (hi - lo) * rng_unit(rng_splitmix64(&rng_state));
 }
 
 /* Table 3 levels. For coulomb tau_s = tau_c, as the scenario loader sets

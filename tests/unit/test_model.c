@@ -16,6 +16,7 @@
  *     solve of eq. (24) for the tau_phi that gives phiddot = 0;
  * (g) the holding torque at any phidot, the same way. */
 #include "check.h"
+#include "rng.h"
 #include "furuta/model.h"
 
 #include <float.h>
@@ -36,11 +37,7 @@ static uint64_t rng_state = 0x2545F4914F6CDD1DULL;
 
 static double rnd(void)
 {
-    uint64_t z = (rng_state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;   /* [0, 1) */
+    return rng_unit(rng_splitmix64(&rng_state));   /* [0, 1) */
 }
 
 static double uniform(double lo, double hi)

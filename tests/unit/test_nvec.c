@@ -9,6 +9,7 @@
  * bits and must end with the same bits. Also: clones inherit the tuning,
  * and a non-serial vector is refused. */
 #include "check.h"
+#include "rng.h"
 
 #include <stdint.h>
 #include <string.h>
@@ -27,19 +28,16 @@
 
 enum { NV = 9, MAXLEN = 9, TRIALS = 400 };
 
-static uint64_t rng = 0x9e3779b97f4a7c15u;
+static uint64_t rng_state = 0x9e3779b97f4a7c15u;
 
 static uint64_t next(void)
 {
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
+    return rng_splitmix64(&rng_state);
 }
 
 static double uniform(void)
 {
-    return (double)(next() >> 11) * 0x1p-53;
+    return rng_unit(next());
 }
 
 static double value(void)
