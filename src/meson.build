@@ -39,17 +39,7 @@ furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
 
-static_exe = get_option('static_executable')
-if static_exe and get_option('b_sanitize') != 'none'
-  error('-Dstatic_executable=true cannot be combined with -Db_sanitize: ' +
-        'the sanitizers\' run-time libraries are shared')
-endif
-furuta_exe = executable('furuta-sim', 'main.c', 'cli_analysis.c', 'cli_ident.c',
-  'cli_util.c',
-  c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
-  link_args : static_exe ? ['-static'] : [],
-  dependencies : furuta_dep,
-  install : true)
+subdir('cli')
 
 # The man page furuta-sim(1): scdoc source, the version and the data
 # directory filled in, turned into roff at build time and installed. scdoc

@@ -3,7 +3,7 @@
 # install what is missing (Debian, apt-get), configure and build furuta-sim.
 #
 # Source it from bash, then call fu_setup [TARGET...] (meson target paths
-# such as src/furuta-sim; none: build everything). Every message goes to
+# such as src/cli/furuta-sim; none: build everything). Every message goes to
 # stderr, so the calling script's stdout stays the simulator's (tools/run).
 # When everything is installed and the build is up to date, it prints
 # nothing.
@@ -24,7 +24,7 @@ case ${FURUTA_BUILD:-build} in
     *)  FU_BUILD=$FU_ROOT/${FURUTA_BUILD:-build} ;;
 esac
 # shellcheck disable=SC2034  # used by the scripts that source this file
-FU_EXE=$FU_BUILD/src/furuta-sim
+FU_EXE=$FU_BUILD/src/cli/furuta-sim
 # shellcheck disable=SC2034
 FU_CSVCMP=$FU_BUILD/tools/csvcmp
 

@@ -8,8 +8,8 @@
  * it stands; the diagnostics are "# KEY = VALUE" comment lines (KEY of
  * letters, digits, '_' and '.'), warnings "# warning: ..." lines, also
  * repeated on stderr. */
-#include "furuta/cli_ident.h"
-#include "furuta/cli_util.h"
+#include "cli_ident.h"
+#include "cli_util.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
-/* What the subcommands' command lines share (see furuta/cli_util.h). */
-#include "furuta/cli_util.h"
+/* What the subcommands' command lines share (see cli_util.h). */
+#include "cli_util.h"
 
 #include <stdarg.h>
 #include <stdio.h>

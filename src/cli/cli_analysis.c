@@ -8,8 +8,8 @@
  * comment lines so that its [input] section can be pasted into a scenario.
  * A data line is "KEY = VALUE" or "# KEY = VALUE" with KEY made of
  * letters, digits, '_' and '.'; other comment lines are prose. */
-#include "furuta/cli_analysis.h"
-#include "furuta/cli_util.h"
+#include "cli_analysis.h"
+#include "cli_util.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -14,9 +14,9 @@
 
 #include <sundials/sundials_config.h>
 
-#include "furuta/cli_analysis.h"
-#include "furuta/cli_ident.h"
-#include "furuta/cli_util.h"
+#include "cli_analysis.h"
+#include "cli_ident.h"
+#include "cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
 #include "furuta/measure.h"
