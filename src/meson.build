@@ -14,6 +14,7 @@ lib_sources = files(
   'model.c',
   'npy.c',
   'nvec.c',
+  'replay.c',
   'scenario.c',
   'sim.c',
   'table.c',

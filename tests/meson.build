@@ -14,6 +14,7 @@ subdir('analysis')   # equilibria, linearisation, gains; linalg
 subdir('install')  # install, man page, completion; tools/plot, tools/sweep
 subdir('reliability')
 subdir('ident')      # identify (eqs. 44-46), measurements, chirp/multisine
+subdir('replay')     # replay: a scenario's model against recordings
 if get_option('fuzz')
   subdir('fuzz')   # libFuzzer harnesses (clang only)
 endif

@@ -16,6 +16,7 @@
 
 #include "cli_analysis.h"
 #include "cli_ident.h"
+#include "cli_replay.h"
 #include "cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
@@ -49,6 +50,8 @@ static const char *const usage_text =
     "                                            analysis (eqs. 25-41); see\n"
     "                                            furuta-sim COMMAND --help\n"
     "       furuta-sim identify [OPTIONS] DATA   fit the model to a recording\n"
+    "       furuta-sim replay [OPTIONS] SCENARIO DATA...\n"
+    "                                            the model against recordings\n"
     "\n"
     "SCENARIO is an INI file; - reads it from standard input.\n"
     "\n"
@@ -442,6 +445,8 @@ int main(int argc, char **argv)
         return fu_cli_analysis(argc - 1, argv + 1);
     if (argc > 1 && strcmp(argv[1], "identify") == 0)
         return fu_cli_ident(argc - 1, argv + 1);
+    if (argc > 1 && strcmp(argv[1], "replay") == 0)
+        return fu_cli_replay(argc - 1, argv + 1);
     options o = {0};
     o.max_rows = DEFAULT_MAX_ROWS;
     o.npy = -1;

@@ -1,0 +1,84 @@
+/* Replay: a model (a scenario) against a recording of the real rig.
+ *
+ * The recording's measured input (tau_u, or the voltage u when the
+ * scenario has a [motor]) is applied as a zero-order hold: each value from
+ * its time stamp to the next, as the rig's DAC applied it, shifted by the
+ * scenario's [input] delay. The simulation starts from the measured state:
+ * the angles and their rates from the same local polynomial fit identify
+ * uses (furuta/ident.h, step 1, with `cutoff`), at the first sample where
+ * that fit is not cut by the start of the data. Two measures of how well
+ * the model predicts the rig, both on phi and theta against the recorded
+ * angles:
+ *
+ *  - open loop: one simulation over the whole recording, compared at every
+ *    sample from the start on;
+ *  - k-step-ahead with horizon H: a fresh simulation from the measured
+ *    state at samples H apart (the first at the start), each compared at
+ *    its last sample within H of its start (the prediction error at H).
+ *
+ * The scenario supplies the model, friction, motor, solver tolerances and
+ * the input delay; its [initial] state, its input signal and its [output]
+ * are not used. */
+#ifndef FURUTA_REPLAY_H
+#define FURUTA_REPLAY_H
+
+#include <stddef.h>
+
+#include "furuta/error.h"
+#include "furuta/ident.h"
+#include "furuta/scenario.h"
+
+#define FU_REPLAY_MAX_HORIZONS 16
+
+typedef struct fu_replay_options {
+    double cutoff;            /* [Hz] of the rate estimates (as identify) */
+    int nhorizons;
+    double horizon[FU_REPLAY_MAX_HORIZONS];   /* [s] > 0 */
+} fu_replay_options;
+
+/* Defaults: cutoff as fu_ident_default_options, no horizons. */
+void fu_replay_default_options(fu_replay_options *o);
+
+/* Errors of the simulated phi and theta against the recorded ones over n
+ * comparisons [rad]. */
+typedef struct fu_replay_err {
+    size_t n;
+    double ss_phi, ss_theta;      /* sums of squares */
+    double max_phi, max_theta;    /* largest magnitudes */
+} fu_replay_err;
+
+/* Adds b's comparisons to a's (pooling recordings). */
+void fu_replay_err_add(fu_replay_err *a, const fu_replay_err *b);
+
+/* sqrt(ss / n) (NaN when n = 0). */
+double fu_replay_rms(double ss, size_t n);
+
+typedef struct fu_replay_result {
+    size_t first;             /* index of the sample the simulation starts at */
+    double y0[4];             /* the measured state there */
+    fu_replay_err open;
+    fu_replay_err horizon[FU_REPLAY_MAX_HORIZONS];
+    size_t n;                 /* samples simulated: first .. first + n - 1 */
+    double *sim;              /* the open-loop simulation at those samples:
+                                 sim[5k .. 5k+4] = t, phi, phidot, theta,
+                                 thetadot; owned (fu_replay_result_free) */
+} fu_replay_result;
+
+typedef enum fu_replay_status {
+    FU_REPLAY_OK = 0,
+    FU_REPLAY_NOMEM,       /* out of memory */
+    FU_REPLAY_BAD_DATA,    /* too few samples for the rate estimates */
+    FU_REPLAY_SOLVER       /* a simulation failed */
+} fu_replay_status;
+
+/* Replays the recording d (its `tau` column is the input: volts when sc
+ * has a [motor], else the torque tau_u) through the scenario sc with
+ * options o. FU_REPLAY_OK: r filled; otherwise err says why (a solver
+ * failure: at which time of which run) and r holds nothing to free. */
+fu_replay_status fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
+                  const fu_replay_options *o, fu_replay_result *r,
+                  fu_error *err);
+
+void fu_replay_result_free(fu_replay_result *r);
+
+#endif

@@ -1,0 +1,312 @@
+/* Replay: simulate a recording's input through a scenario from the measured
+ * state and measure the prediction errors (see furuta/replay.h). */
+#include "furuta/replay.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "furuta/sim.h"
+
+void fu_replay_default_options(fu_replay_options *o)
+{
+    fu_ident_options io;
+    fu_ident_default_options(&io);
+    memset(o, 0, sizeof *o);
+    o->cutoff = io.cutoff;
+}
+
+void fu_replay_err_add(fu_replay_err *a, const fu_replay_err *b)
+{
+    a->n += b->n;
+    a->ss_phi += b->ss_phi;
+    a->ss_theta += b->ss_theta;
+    a->max_phi = fmax(a->max_phi, b->max_phi);
+    a->max_theta = fmax(a->max_theta, b->max_theta);
+}
+
+double fu_replay_rms(double ss, size_t n)
+{
+    return n > 0 ? sqrt(ss / (double)n) : NAN;
+}
+
+static void err_count(fu_replay_err *e, double dphi, double dtheta)
+{
+    e->n++;
+    e->ss_phi += dphi * dphi;
+    e->ss_theta += dtheta * dtheta;
+    e->max_phi = fmax(e->max_phi, fabs(dphi));
+    e->max_theta = fmax(e->max_theta, fabs(dtheta));
+}
+
+/* The simulator's rows of one run: t, phi, phidot, theta, thetadot each. */
+typedef struct rows {
+    size_t n, cap;
+    double *v;
+    int nomem;
+} rows;
+
+static int collect(void *ctx, const fu_sample *s)
+{
+    rows *r = ctx;
+    if (r->n == r->cap) {
+        const size_t cap = r->cap ? 2 * r->cap : 256;
+        double *v = realloc(r->v, cap * 5 * sizeof *v);
+        if (v == NULL) {
+            r->nomem = 1;
+            return -1;
+        }
+        r->v = v;
+        r->cap = cap;
+    }
+    double *row = r->v + 5 * r->n++;
+    row[0] = s->t;
+    memcpy(row + 1, s->y, 4 * sizeof *row);
+    return 0;
+}
+
+/* The state at time tau inside the rows' span: angles by cubic Hermite
+ * interpolation on the rows' angles and rates (error O(dt^4) on smooth
+ * stretches), rates linearly. *at is a cursor for increasing tau. */
+static void interpolate(const rows *r, double tau, size_t *at, double x[4])
+{
+    size_t k = *at;
+    while (k + 2 < r->n && r->v[5 * (k + 1)] <= tau)
+        k++;
+    *at = k;
+    const double *a = r->v + 5 * k;
+    if (k + 1 >= r->n) {
+        memcpy(x, a + 1, 4 * sizeof *x);
+        return;
+    }
+    const double *b = a + 5;
+    const double h = b[0] - a[0];
+    const double s = fmin(fmax((tau - a[0]) / h, 0.0), 1.0);
+    const double s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
+    const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    for (int j = 0; j < 4; j += 2) {
+        const double p0 = a[1 + j], m0 = a[2 + j];
+        const double p1 = b[1 + j], m1 = b[2 + j];
+        x[j] = h00 * p0 + h10 * h * m0 + h01 * p1 + h11 * h * m1;
+        x[j + 1] = m0 + s * (m1 - m0);
+    }
+}
+
+/* What every run of one recording shares. */
+typedef struct replay {
+    const fu_scenario *sc;
+    const fu_ident_data *d;
+    double *t, *u;            /* the input table of a run (scratch) */
+    double *est[4];           /* smoothed phi, phidot, theta, thetadot */
+    unsigned char *ok;        /* est[] valid at the sample */
+    double dt;                /* the rows' spacing */
+    rows out;
+    fu_error *err;
+    fu_replay_status status;  /* of the first failure */
+} replay;
+
+static int fail(replay *rp, fu_replay_status status, const char *msg)
+{
+    rp->status = status;
+    return fu_error_set(rp->err, "%s", msg);
+}
+
+/* One run from sample i (measured state) to time t_stop of the recording:
+ * rows into rp->out. */
+static int simulate(replay *rp, size_t i, double t_stop)
+{
+    const fu_ident_data *d = rp->d;
+    const double t0 = d->t[i];
+    fu_scenario s = *rp->sc;
+    /* The input: the recording's samples as a zero-order hold, on the
+     * run's clock (t = 0 at sample i), each stamp moved later by the
+     * scenario's input delay. Every sample up to the end of the run is in
+     * the table, those before the start included: a delayed input reaches
+     * back before it. */
+    const double delay = rp->sc->in.delay;
+    size_t hi = i;
+    while (hi + 1 < d->n && d->t[hi + 1] + delay - t0 < t_stop - t0)
+        hi++;
+    for (size_t k = 0; k <= hi; k++) {
+        rp->t[k] = d->t[k] - t0 + delay;
+        rp->u[k] = d->tau[k];
+    }
+    memset(&s.in, 0, sizeof s.in);
+    s.in.type = FU_INPUT_TABLE;
+    s.in.n = hi + 1;
+    s.in.t = rp->t;
+    s.in.u = rp->u;
+    s.in.interpolation = FU_INTERP_HOLD;
+    s.in.delay = 0.0;
+    s.ctl.law = FU_LAW_OPEN;
+    for (int j = 0; j < 4; j++)
+        s.y0[j] = rp->est[j][i];
+    s.t_end = t_stop - t0;
+    s.dt = fmin(rp->dt, s.t_end);
+    s.events = 0;
+    rp->out.n = 0;
+    const fu_sim_sink sink = { collect, NULL, &rp->out, NULL };
+    fu_error e;
+    fu_error_clear(&e);
+    if (fu_sim_run(&s, &sink, NULL, &e) == FU_SIM_OK)
+        return 0;
+    if (rp->out.nomem)
+        return fail(rp, FU_REPLAY_NOMEM, "out of memory");
+    rp->status = FU_REPLAY_SOLVER;
+    return fu_error_set(rp->err, "the run from t = %.17g s of the recording: "
+                        "%s", t0, e.msg);
+}
+
+/* The median spacing of the time stamps (the rows' spacing). */
+static double median_spacing(const fu_ident_data *d, double *scratch)
+{
+    for (size_t k = 0; k + 1 < d->n; k++)
+        scratch[k] = d->t[k + 1] - d->t[k];
+    /* partial selection of the middle element */
+    size_t lo = 0, hi = d->n - 2, mid = (d->n - 2) / 2;
+    while (lo < hi) {
+        const double pivot = scratch[(lo + hi) / 2];
+        size_t a = lo, b = hi;
+        while (a <= b) {
+            while (scratch[a] < pivot) a++;
+            while (scratch[b] > pivot) b--;
+            if (a <= b) {
+                const double tmp = scratch[a];
+                scratch[a] = scratch[b];
+                scratch[b] = tmp;
+                a++;
+                if (b == 0)
+                    break;
+                b--;
+            }
+        }
+        if (mid <= b)
+            hi = b;
+        else if (mid >= a)
+            lo = a;
+        else
+            break;
+    }
+    return scratch[mid];
+}
+
+static int open_loop(replay *rp, fu_replay_result *r)
+{
+    const fu_ident_data *d = rp->d;
+    if (simulate(rp, r->first, d->t[d->n - 1]) != 0)
+        return -1;
+    r->n = d->n - r->first;
+    r->sim = malloc(r->n * 5 * sizeof *r->sim);
+    if (r->sim == NULL)
+        return fail(rp, FU_REPLAY_NOMEM, "out of memory");
+    size_t at = 0;
+    for (size_t k = 0; k < r->n; k++) {
+        const size_t j = r->first + k;
+        double *row = r->sim + 5 * k;
+        row[0] = d->t[j];
+        interpolate(&rp->out, d->t[j] - d->t[r->first], &at, row + 1);
+        err_count(&r->open, row[1] - d->phi[j], row[3] - d->theta[j]);
+    }
+    return 0;
+}
+
+/* k-step-ahead: runs of length h from the measured state, h apart. */
+static int ahead(replay *rp, const fu_replay_result *r, double h,
+                 fu_replay_err *e)
+{
+    const fu_ident_data *d = rp->d;
+    const double slack = 1e-9 * h;
+    size_t i = r->first;
+    for (long j = 0;; j++) {
+        const double target = d->t[r->first] + (double)j * h;
+        while (i < d->n && (d->t[i] < target - slack || !rp->ok[i]))
+            i++;
+        if (i >= d->n || d->t[i] + h > d->t[d->n - 1] + slack)
+            return 0;
+        size_t m = i;
+        while (m + 1 < d->n && d->t[m + 1] <= d->t[i] + h + slack)
+            m++;
+        if (m == i)
+            continue;     /* h shorter than this sample's spacing */
+        if (simulate(rp, i, d->t[m]) != 0)
+            return -1;
+        const double *last = rp->out.v + 5 * (rp->out.n - 1);
+        err_count(e, last[1] - d->phi[m], last[3] - d->theta[m]);
+    }
+}
+
+fu_replay_status fu_replay_run(const fu_scenario *sc,
+                               const fu_ident_data *d,
+                               const fu_replay_options *o,
+                               fu_replay_result *r, fu_error *err)
+{
+    memset(r, 0, sizeof *r);
+    replay rp = { .sc = sc, .d = d, .err = err, .status = FU_REPLAY_NOMEM };
+    int ok = 0;
+    if (d->n < 2) {
+        rp.status = FU_REPLAY_BAD_DATA;
+        fu_error_set(err, "a recording of %zu samples cannot be replayed",
+                     d->n);
+        goto cleanup;
+    }
+    rp.t = malloc(d->n * sizeof *rp.t);
+    rp.u = malloc(d->n * sizeof *rp.u);
+    rp.ok = malloc(d->n);
+    for (int j = 0; j < 4; j++)
+        rp.est[j] = malloc(d->n * sizeof *rp.est[j]);
+    if (!rp.t || !rp.u || !rp.ok || !rp.est[0] || !rp.est[1] || !rp.est[2]
+        || !rp.est[3]) {
+        fu_error_set(err, "out of memory");
+        goto cleanup;
+    }
+    const double w = FU_IDENT_DIFF_NU / o->cutoff;
+    unsigned char *ok2 = (unsigned char *)rp.u;   /* scratch: theta's flags */
+    if (fu_ident_smooth(d->n, d->t, d->phi, w, rp.est[0], rp.est[1], NULL,
+                        rp.ok) != 0
+        || fu_ident_smooth(d->n, d->t, d->theta, w, rp.est[2], rp.est[3],
+                           NULL, ok2) != 0) {
+        fu_error_set(err, "out of memory");
+        goto cleanup;
+    }
+    r->first = d->n;
+    for (size_t k = 0; k < d->n; k++) {
+        rp.ok[k] = rp.ok[k] && ok2[k];
+        if (rp.ok[k] && r->first == d->n)
+            r->first = k;
+    }
+    if (r->first == d->n) {
+        rp.status = FU_REPLAY_BAD_DATA;
+        fu_error_set(err, "no sample has a rate estimate: the recording "
+                     "(%.6g s) is too short or too sparse for a fit over "
+                     "+-%.6g s (cutoff %.6g Hz)", d->t[d->n - 1] - d->t[0],
+                     w, o->cutoff);
+        goto cleanup;
+    }
+    for (int j = 0; j < 4; j++)
+        r->y0[j] = rp.est[j][r->first];
+    rp.dt = median_spacing(d, rp.t);
+    if (open_loop(&rp, r) != 0)
+        goto cleanup;
+    for (int k = 0; k < o->nhorizons; k++)
+        if (ahead(&rp, r, o->horizon[k], &r->horizon[k]) != 0)
+            goto cleanup;
+    ok = 1;
+cleanup:
+    free(rp.out.v);
+    for (int j = 3; j >= 0; j--)
+        free(rp.est[j]);
+    free(rp.ok);
+    free(rp.u);
+    free(rp.t);
+    if (!ok)
+        fu_replay_result_free(r);
+    return ok ? FU_REPLAY_OK : rp.status;
+}
+
+void fu_replay_result_free(fu_replay_result *r)
+{
+    free(r->sim);
+    r->sim = NULL;
+    r->n = 0;
+}

@@ -1,0 +1,119 @@
+#!/bin/sh
+# furuta-sim replay, end to end: the real binary on recordings whose answer
+# is known in closed form (gen_exact.py), its CSV summary, -o DIR, and its
+# errors.  usage: run.sh FURUTA_SIM SOURCE_ROOT
+set -u
+bin=$1 root=$2
+here=$root/tests/replay
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+. "$root/tests/check.sh"
+command -v python3 >/dev/null || { echo "python3 missing: skipped"; exit 77; }
+
+python3 "$here/gen_exact.py" 0 >"$tmp/rec.csv" || fail "gen_exact.py 0"
+python3 "$here/gen_exact.py" 0.004 >"$tmp/late.csv" || fail "gen_exact.py 0.004"
+cp "$tmp/rec.csv" "$tmp/rec2.csv"
+
+# field F of the summary line of recording R and horizon H
+field() {
+    awk -F, -v r="$2" -v h="$3" -v f="$4" \
+        '$1 == r && $2 == h { print $f; n++ } END { if (n != 1) exit 1 }' \
+        "$tmp/$1" || fail "$1: no single line $2,$3"
+}
+# A <= B, numerically
+below() {
+    awk -v a="$2" -v b="$3" 'BEGIN { exit !(a + 0 <= b + 0) }' \
+        || fail "$1: $2 is not <= $3"
+}
+
+# 1. The exact replay: the simulation reproduces the closed form at every
+#    sample (the solver's tolerance, rtol 1e-12), so an input that is not
+#    held from sample to sample, or a start that is not the measured
+#    state, fails.
+run exact 0 replay "$here/exact.ini" "$tmp/rec.csv"
+empty exact.err
+has exact.out '^recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta$'
+below exact.max_phi "$(field exact.out "$tmp/rec.csv" open 5)" 1e-9
+below exact.max_theta "$(field exact.out "$tmp/rec.csv" open 7)" 1e-9
+n=$(field exact.out "$tmp/rec.csv" open 3)
+# the first sample with a rate estimate: the fit's half-width
+# 1.3735/15 s = 0.09157 s from the start, i.e. sample 23 of 1001
+[ "$n" = 978 ] || fail "exact: $n samples compared, want 978 (1001 - 23)"
+
+# 2. The input delay: a recording whose input acted one sample late is
+#    reproduced exactly with input.delay = 0.004, and visibly not without.
+run late 0 replay --set input.delay=0.004 "$here/exact.ini" "$tmp/late.csv"
+below late.max_phi "$(field late.out "$tmp/late.csv" open 5)" 1e-9
+run late0 0 replay "$here/exact.ini" "$tmp/late.csv"
+below late0.max_phi 1e-6 "$(field late0.out "$tmp/late.csv" open 5)"
+
+# 3. Horizons and pooling: runs restarted every H from the measured state;
+#    a run of H seconds from t_first + jH fits when it ends by 4 s.
+run horizon 0 replay --horizon 0.5,1 --horizon 0.25 "$here/exact.ini" \
+    "$tmp/rec.csv" "$tmp/rec2.csv"
+for h in 0.5 1 0.25; do
+    want=$(awk -v h="$h" 'BEGIN { t0 = 0.092; n = 0
+        for (j = 0; t0 + j * h + h <= 4 + 1e-9; j++) n++; print n }')
+    got=$(field horizon.out "$tmp/rec.csv" "$h" 3)
+    [ "$got" = "$want" ] || fail "horizon $h: $got runs, want $want"
+    all=$(field horizon.out all "$h" 3)
+    [ "$all" = $((2 * want)) ] || fail "horizon $h: pooled $all, want $((2 * want))"
+    [ "$(field horizon.out all "$h" 4)" = "$(field horizon.out "$tmp/rec.csv" "$h" 4)" ] \
+        || fail "horizon $h: the pooled RMS of two equal recordings differs"
+done
+lines=$(wc -l <"$tmp/horizon.out")
+[ "$lines" -eq 13 ] || fail "horizon: $lines lines, want 13 (header, 4 per recording, 4 pooled)"
+
+# 4. -o DIR: the simulated trajectory at the recording's samples.
+mkdir "$tmp/out"
+run dir 0 replay -o "$tmp/out" "$here/exact.ini" "$tmp/rec.csv"
+has ../out/rec.replay.csv '^t,phi,phidot,theta,thetadot$'
+rows=$(($(wc -l <"$tmp/out/rec.replay.csv") - 1))
+[ "$rows" -eq 978 ] || fail "dir: $rows rows, want 978"
+worst=$(awk -F, 'NR == FNR { if (FNR > 1) phi[$1 + 0] = $2; next }
+    FNR > 1 { d = $2 - phi[$1 + 0]; if (d < 0) d = -d; if (d > m) m = d }
+    END { printf "%.3g\n", m }' "$tmp/rec.csv" "$tmp/out/rec.replay.csv")
+below dir.phi "$worst" 1e-9
+[ -z "$(ls "$tmp/out" | grep partial)" ] || fail "dir: a .partial file left"
+
+# 5. Errors: exit 2 (command line, scenario, DATA), 3 (a run failed),
+#    4 (output); nothing on stdout, a message naming the culprit.
+run none 2 replay "$here/exact.ini"
+has none.err 'no DATA file given'
+empty none.out
+run noscen 2 replay
+has noscen.err 'no SCENARIO given'
+run unknown 2 replay --frobnicate "$here/exact.ini" "$tmp/rec.csv"
+has unknown.err "unknown option '--frobnicate'"
+run h0 2 replay --horizon 0.1,0 "$here/exact.ini" "$tmp/rec.csv"
+has h0.err 'needs numbers > 0'
+run hx 2 replay --horizon 0x10 "$here/exact.ini" "$tmp/rec.csv"
+has hx.err "0x10"
+empty hx.out
+run missing 2 replay "$here/exact.ini" "$tmp/nope.csv"
+has missing.err 'nope.csv'
+empty missing.out
+head -10 "$tmp/rec.csv" >"$tmp/short.csv"
+run short 2 replay "$here/exact.ini" "$tmp/short.csv"
+has short.err 'short.csv'
+empty short.out
+printf '[model]\nalpha = 1\n' >"$tmp/bad.ini"
+run badscen 2 replay "$tmp/bad.ini" "$tmp/rec.csv"
+has badscen.err 'bad.ini'
+empty badscen.out
+run twostdin 2 replay - - <"$tmp/rec.csv"
+has twostdin.err 'more than once'
+run samename 2 replay -o "$tmp/out" "$here/exact.ini" "$tmp/rec.csv" "$tmp/out/../rec.csv"
+has samename.err 'would both be written'
+run nodir 4 replay -o "$tmp/no/such" "$here/exact.ini" "$tmp/rec.csv"
+has nodir.err 'no/such'
+empty nodir.out
+if [ -w /dev/full ]; then
+    "$bin" replay "$here/exact.ini" "$tmp/rec.csv" >/dev/full 2>"$tmp/full.err"
+    [ $? -eq 4 ] || fail "full: exit status is not 4"
+    has full.err 'No space left on device'
+fi
+run help 0 replay --help
+has help.out 'Usage: furuta-sim replay'
+
+finish replay
