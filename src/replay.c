@@ -101,6 +101,7 @@ typedef struct replay {
     double *est[4];           /* smoothed phi, phidot, theta, thetadot */
     unsigned char *ok;        /* est[] valid at the sample */
     double dt;                /* the rows' spacing */
+    double delay;             /* of the input [s] */
     rows out;
     fu_error *err;
     fu_replay_status status;  /* of the first failure */
@@ -121,10 +122,10 @@ static int simulate(replay *rp, size_t i, double t_stop)
     fu_scenario s = *rp->sc;
     /* The input: the recording's samples as a zero-order hold, on the
      * run's clock (t = 0 at sample i), each stamp moved later by the
-     * scenario's input delay. Every sample up to the end of the run is in
+     * delay. Every sample up to the end of the run is in
      * the table, those before the start included: a delayed input reaches
      * back before it. */
-    const double delay = rp->sc->in.delay;
+    const double delay = rp->delay;
     size_t hi = i;
     while (hi + 1 < d->n && d->t[hi + 1] + delay - t0 < t_stop - t0)
         hi++;
@@ -242,7 +243,8 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
                                fu_replay_result *r, fu_error *err)
 {
     memset(r, 0, sizeof *r);
-    replay rp = { .sc = sc, .d = d, .err = err, .status = FU_REPLAY_NOMEM };
+    replay rp = { .sc = sc, .d = d, .delay = o->delay, .err = err,
+                  .status = FU_REPLAY_NOMEM };
     int ok = 0;
     if (d->n < 2) {
         rp.status = FU_REPLAY_BAD_DATA;

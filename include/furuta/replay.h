@@ -2,8 +2,8 @@
  *
  * The recording's measured input (tau_u, or the voltage u when the
  * scenario has a [motor]) is applied as a zero-order hold: each value from
- * its time stamp to the next, as the rig's DAC applied it, shifted by the
- * scenario's [input] delay. The simulation starts from the measured state:
+ * its time stamp to the next, as the rig's DAC applied it, `delay` seconds
+ * late (an actuator's latency). The simulation starts from the measured state:
  * the angles and their rates from the same local polynomial fit identify
  * uses (furuta/ident.h, step 1, with `cutoff`), at the first sample where
  * that fit is not cut by the start of the data. Two measures of how well
@@ -16,9 +16,8 @@
  *    state at samples H apart (the first at the start), each compared at
  *    its last sample within H of its start (the prediction error at H).
  *
- * The scenario supplies the model, friction, motor, solver tolerances and
- * the input delay; its [initial] state, its input signal and its [output]
- * are not used. */
+ * The scenario supplies the model, friction, motor and solver tolerances;
+ * its [initial] state, its [input] and its [output] are not used. */
 #ifndef FURUTA_REPLAY_H
 #define FURUTA_REPLAY_H
 
@@ -32,11 +31,13 @@
 
 typedef struct fu_replay_options {
     double cutoff;            /* [Hz] of the rate estimates (as identify) */
+    double delay;             /* [s] >= 0: the input acts this much after
+                                 its time stamp */
     int nhorizons;
     double horizon[FU_REPLAY_MAX_HORIZONS];   /* [s] > 0 */
 } fu_replay_options;
 
-/* Defaults: cutoff as fu_ident_default_options, no horizons. */
+/* Defaults: cutoff as fu_ident_default_options, no delay, no horizons. */
 void fu_replay_default_options(fu_replay_options *o);
 
 /* Errors of the simulated phi and theta against the recorded ones over n

@@ -19,8 +19,9 @@
 #include "furuta/scenario.h"
 
 static const char *const usage_text =
-    "Usage: furuta-sim replay [--horizon H[,H...]] [--cutoff HZ] [-o DIR]\n"
-    "                         [--set SECTION.KEY=VALUE]... SCENARIO DATA...\n"
+    "Usage: furuta-sim replay [--horizon H[,H...]] [--cutoff HZ] [--delay S]\n"
+    "                         [-o DIR] [--set SECTION.KEY=VALUE]...\n"
+    "                         SCENARIO DATA...\n"
     "\n"
     "Simulates each recording DATA through the model of SCENARIO from the\n"
     "measured initial state, with the recording's input held from sample to\n"
@@ -38,6 +39,8 @@ static const char *const usage_text =
     "                   (repeatable; at most 16 in all)\n"
     "  --cutoff HZ      the rate estimates' cutoff, as identify's\n"
     "                   (default 15)\n"
+    "  --delay S        the input acts S seconds after its time stamp\n"
+    "                   (default: the scenario's [input] delay, else 0)\n"
     "  -o DIR           write each simulated trajectory to\n"
     "                   DIR/NAME.replay.csv (NAME: the recording's file name\n"
     "                   without .csv): t,phi,phidot,theta,thetadot at the\n"
@@ -56,8 +59,8 @@ typedef struct args {
     const char **sets;
     int nsets;
     const char *dir;
-    double cutoff;
-    int cutoff_given;
+    double cutoff, delay;
+    int cutoff_given, delay_given;
     fu_replay_options o;
 } args;
 
@@ -101,7 +104,8 @@ static int parse_args(int argc, char **argv, args *a)
                                                          : FU_EXIT_OUTPUT;
         }
         if (strcmp(s, "--horizon") == 0 || strcmp(s, "--cutoff") == 0
-            || strcmp(s, "-o") == 0 || strcmp(s, "--set") == 0) {
+            || strcmp(s, "--delay") == 0 || strcmp(s, "-o") == 0
+            || strcmp(s, "--set") == 0) {
             if (next == NULL)
                 return usage_error("option '%s' needs an argument", s);
             i++;
@@ -111,6 +115,9 @@ static int parse_args(int argc, char **argv, args *a)
             else if (s[2] == 'c')
                 rc = fu_cli_number("replay", "--cutoff", 1, next, &a->cutoff,
                                    &a->cutoff_given);
+            else if (s[2] == 'd')
+                rc = fu_cli_number("replay", "--delay", 2, next, &a->delay,
+                                   &a->delay_given);
             else if (s[1] == 'o') {
                 if (a->dir != NULL)
                     return usage_error("option '-o' given twice");
@@ -292,6 +299,7 @@ int fu_cli_replay(int argc, char **argv)
     if (status != 0)
         goto cleanup;
     loaded = 1;
+    a.o.delay = a.delay_given ? a.delay : sc.in.delay;
     d = calloc((size_t)a.ndata, sizeof *d);
     r = calloc((size_t)a.ndata, sizeof *r);
     if (d == NULL || r == NULL) {

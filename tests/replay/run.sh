@@ -41,9 +41,18 @@ n=$(field exact.out "$tmp/rec.csv" open 3)
 [ "$n" = 978 ] || fail "exact: $n samples compared, want 978 (1001 - 23)"
 
 # 2. The input delay: a recording whose input acted one sample late is
-#    reproduced exactly with input.delay = 0.004, and visibly not without.
-run late 0 replay --set input.delay=0.004 "$here/exact.ini" "$tmp/late.csv"
+#    reproduced exactly with --delay 0.004, and visibly not without; the
+#    scenario's input.delay is the default (delayed.ini: exact.ini with a
+#    table input delayed by 0.004 s).
+run late 0 replay --delay 0.004 "$here/exact.ini" "$tmp/late.csv"
 below late.max_phi "$(field late.out "$tmp/late.csv" open 5)" 1e-9
+sed 's/^type = none/type = table\nfile = exact.ini.table\ndelay = 0.004/' \
+    "$here/exact.ini" >"$tmp/delayed.ini"
+printf 't,tau_u\n0,0\n' >"$tmp/exact.ini.table"
+run late_ini 0 replay "$tmp/delayed.ini" "$tmp/late.csv"
+below late_ini.max_phi "$(field late_ini.out "$tmp/late.csv" open 5)" 1e-9
+run late_neg 2 replay --delay -1 "$here/exact.ini" "$tmp/late.csv"
+has late_neg.err 'delay'
 run late0 0 replay "$here/exact.ini" "$tmp/late.csv"
 below late0.max_phi 1e-6 "$(field late0.out "$tmp/late.csv" open 5)"
 
@@ -67,7 +76,7 @@ lines=$(wc -l <"$tmp/horizon.out")
 # 4. -o DIR: the simulated trajectory at the recording's samples.
 mkdir "$tmp/out"
 run dir 0 replay -o "$tmp/out" "$here/exact.ini" "$tmp/rec.csv"
-has ../out/rec.replay.csv '^t,phi,phidot,theta,thetadot$'
+has out/rec.replay.csv '^t,phi,phidot,theta,thetadot$'
 rows=$(($(wc -l <"$tmp/out/rec.replay.csv") - 1))
 [ "$rows" -eq 978 ] || fail "dir: $rows rows, want 978"
 worst=$(awk -F, 'NR == FNR { if (FNR > 1) phi[$1 + 0] = $2; next }
