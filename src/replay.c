@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "furuta/control.h"
 #include "furuta/sim.h"
 
 void fu_replay_default_options(fu_replay_options *o)
@@ -40,6 +41,7 @@ static void err_count(fu_replay_err *e, double dphi, double dtheta)
 }
 
 /* The simulator's rows of one run: t, phi, phidot, theta, thetadot each. */
+enum { ROW = 5 };
 typedef struct rows {
     size_t n, cap;
     double *v;
@@ -51,7 +53,7 @@ static int collect(void *ctx, const fu_sample *s)
     rows *r = ctx;
     if (r->n == r->cap) {
         const size_t cap = r->cap ? 2 * r->cap : 256;
-        double *v = realloc(r->v, cap * 5 * sizeof *v);
+        double *v = realloc(r->v, cap * ROW * sizeof *v);
         if (v == NULL) {
             r->nomem = 1;
             return -1;
@@ -59,7 +61,7 @@ static int collect(void *ctx, const fu_sample *s)
         r->v = v;
         r->cap = cap;
     }
-    double *row = r->v + 5 * r->n++;
+    double *row = r->v + ROW * r->n++;
     row[0] = s->t;
     memcpy(row + 1, s->y, 4 * sizeof *row);
     return 0;
@@ -71,15 +73,15 @@ static int collect(void *ctx, const fu_sample *s)
 static void interpolate(const rows *r, double tau, size_t *at, double x[4])
 {
     size_t k = *at;
-    while (k + 2 < r->n && r->v[5 * (k + 1)] <= tau)
+    while (k + 2 < r->n && r->v[ROW * (k + 1)] <= tau)
         k++;
     *at = k;
-    const double *a = r->v + 5 * k;
+    const double *a = r->v + ROW * k;
     if (k + 1 >= r->n) {
         memcpy(x, a + 1, 4 * sizeof *x);
         return;
     }
-    const double *b = a + 5;
+    const double *b = a + ROW;
     const double h = b[0] - a[0];
     const double s = fmin(fmax((tau - a[0]) / h, 0.0), 1.0);
     const double s2 = s * s, s3 = s2 * s;
@@ -198,15 +200,21 @@ static int open_loop(replay *rp, fu_replay_result *r)
     if (simulate(rp, r->first, d->t[d->n - 1]) != 0)
         return -1;
     r->n = d->n - r->first;
-    r->sim = malloc(r->n * 5 * sizeof *r->sim);
+    r->sim = malloc(r->n * FU_REPLAY_COLS * sizeof *r->sim);
     if (r->sim == NULL)
         return fail(rp, FU_REPLAY_NOMEM, "out of memory");
-    size_t at = 0;
+    size_t at = 0, held = 0;
     for (size_t k = 0; k < r->n; k++) {
         const size_t j = r->first + k;
-        double *row = r->sim + 5 * k;
+        double *row = r->sim + FU_REPLAY_COLS * k;
         row[0] = d->t[j];
         interpolate(&rp->out, d->t[j] - d->t[r->first], &at, row + 1);
+        /* the input acting at sample j: the last one stamped (and
+         * delayed) by then, as the run's table holds it */
+        while (held + 1 < d->n && d->t[held + 1] + rp->delay <= d->t[j])
+            held++;
+        row[5] = d->t[held] + rp->delay <= d->t[j] ? d->tau[held] : d->tau[0];
+        row[6] = fu_control_torque(&rp->sc->ctl, row[5], row[2]);
         err_count(&r->open, row[1] - d->phi[j], row[3] - d->theta[j]);
     }
     return 0;
@@ -232,7 +240,7 @@ static int ahead(replay *rp, const fu_replay_result *r, double h,
             continue;     /* h shorter than this sample's spacing */
         if (simulate(rp, i, d->t[m]) != 0)
             return -1;
-        const double *last = rp->out.v + 5 * (rp->out.n - 1);
+        const double *last = rp->out.v + ROW * (rp->out.n - 1);
         err_count(e, last[1] - d->phi[m], last[3] - d->theta[m]);
     }
 }

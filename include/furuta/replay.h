@@ -29,6 +29,9 @@
 
 #define FU_REPLAY_MAX_HORIZONS 16
 
+/* Values per simulated sample in fu_replay_result.sim. */
+#define FU_REPLAY_COLS 7
+
 typedef struct fu_replay_options {
     double cutoff;            /* [Hz] of the rate estimates (as identify) */
     double delay;             /* [s] >= 0: the input acts this much after
@@ -61,8 +64,10 @@ typedef struct fu_replay_result {
     fu_replay_err horizon[FU_REPLAY_MAX_HORIZONS];
     size_t n;                 /* samples simulated: first .. first + n - 1 */
     double *sim;              /* the open-loop simulation at those samples:
-                                 sim[5k .. 5k+4] = t, phi, phidot, theta,
-                                 thetadot; owned (fu_replay_result_free) */
+                                 sim[7k .. 7k+6] = t, phi, phidot, theta,
+                                 thetadot, u, tau_u (u: the actuator signal,
+                                 volts with a motor); owned
+                                 (fu_replay_result_free) */
 } fu_replay_result;
 
 typedef enum fu_replay_status {

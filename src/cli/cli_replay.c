@@ -43,8 +43,8 @@ static const char *const usage_text =
     "                   (default: the scenario's [input] delay, else 0)\n"
     "  -o DIR           write each simulated trajectory to\n"
     "                   DIR/NAME.replay.csv (NAME: the recording's file name\n"
-    "                   without .csv): t,phi,phidot,theta,thetadot at the\n"
-    "                   recording's samples\n"
+    "                   without .csv): t,phi,phidot,theta,thetadot,u,tau_u\n"
+    "                   at the recording's samples\n"
     "  --set S.K=V      override a scenario key (repeatable)\n"
     "  -h, --help       print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line, scenario\n"
@@ -199,11 +199,11 @@ static int output_path(const char *dir, const char *path, char *out,
 
 static int write_trajectory(FILE *f, const fu_replay_result *r)
 {
-    fputs("t,phi,phidot,theta,thetadot\n", f);
+    fputs("t,phi,phidot,theta,thetadot,u,tau_u\n", f);
     for (size_t k = 0; k < r->n; k++) {
-        const double *v = r->sim + 5 * k;
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", v[0], v[1], v[2], v[3],
-                v[4]);
+        const double *v = r->sim + FU_REPLAY_COLS * k;
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", v[0], v[1],
+                v[2], v[3], v[4], v[5], v[6]);
     }
     return ferror(f) ? -1 : 0;
 }

@@ -76,13 +76,18 @@ lines=$(wc -l <"$tmp/horizon.out")
 # 4. -o DIR: the simulated trajectory at the recording's samples.
 mkdir "$tmp/out"
 run dir 0 replay -o "$tmp/out" "$here/exact.ini" "$tmp/rec.csv"
-has out/rec.replay.csv '^t,phi,phidot,theta,thetadot$'
+has out/rec.replay.csv '^t,phi,phidot,theta,thetadot,u,tau_u$'
 rows=$(($(wc -l <"$tmp/out/rec.replay.csv") - 1))
 [ "$rows" -eq 978 ] || fail "dir: $rows rows, want 978"
 worst=$(awk -F, 'NR == FNR { if (FNR > 1) phi[$1 + 0] = $2; next }
     FNR > 1 { d = $2 - phi[$1 + 0]; if (d < 0) d = -d; if (d > m) m = d }
     END { printf "%.3g\n", m }' "$tmp/rec.csv" "$tmp/out/rec.replay.csv")
 below dir.phi "$worst" 1e-9
+# the input column is the recording's, as held
+worst=$(awk -F, 'NR == FNR { if (FNR > 1) u[$1 + 0] = $4; next }
+    FNR > 1 { d = $7 - u[$1 + 0]; if (d < 0) d = -d; if (d > m) m = d }
+    END { printf "%.3g\n", m }' "$tmp/rec.csv" "$tmp/out/rec.replay.csv")
+[ "$worst" = 0 ] || fail "dir: tau_u differs from the recording's by $worst"
 [ -z "$(ls "$tmp/out" | grep partial)" ] || fail "dir: a .partial file left"
 
 # 5. Errors: exit 2 (command line, scenario, DATA), 3 (a run failed),
