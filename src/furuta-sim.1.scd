@@ -27,6 +27,8 @@ stick-slip friction
 
 *furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
 
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+
 # DESCRIPTION
 
 *furuta-sim* integrates the equations of motion of the Furuta pendulum
@@ -152,6 +154,37 @@ name one of these commands; each has its own *--help*.
 	3 when the data do not determine the parameters (the arm never moves,
 	no torque, the noise dominates); warnings go to standard error and
 	into the output.
+
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+	How well the scenario's model predicts recordings of the rig. Each
+	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
+	input, *tau_u*; with a *[motor]* in the scenario the input is the
+	voltage) is simulated from its measured state with its measured input
+	applied as a zero-order hold, each value from its time stamp until the
+	next (as the rig's DAC applied it), _S_ seconds late (*--delay*;
+	default the scenario's *[input]* *delay*, else 0). The measured state
+	is that of the local polynomial fit *identify* differentiates with
+	(*--cutoff*, default 15 Hz), at the first sample whose fit window lies
+	inside the data. The scenario gives the model, friction, motor and
+	solver; its *[initial]*, *[input]* and *[output]* are not used.
+	Printed as CSV on standard output, header
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
+	recording a line *open* (one run over the whole recording, compared
+	with the recorded angles at every sample) and one per horizon _H_
+	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
+	restarted from the measured state every _H_ seconds, each compared at
+	its last sample within _H_ of its start, the k-step-ahead prediction
+	error; *n* counts the comparisons, errors are in rad. Then the same
+	pooled over all recordings, recording *all*. *-o* _DIR_ writes each
+	open-loop simulation to _DIR_/_NAME_.replay.csv (_NAME_ the
+	recording's file name without *.csv*) with the columns
+	*t,phi,phidot,theta,thetadot,u,tau_u* at the recording's samples
+	from the start on (angles by cubic Hermite interpolation of the
+	solver's rows); *tools/plot* _NAME_.replay.csv *--overlay* _DATA_
+	draws measured over simulated. Everything is computed before anything
+	is written: on a failure standard output is empty and _DIR_ unchanged.
+	Exit status 2 for a bad command line, scenario or _DATA_ (too short for
+	one rate estimate), 3 when a simulation fails.
 
 The analysis commands use only the scenario's *[model]* (and *--set*);
 their output is complete or absent: a failure leaves standard output empty.

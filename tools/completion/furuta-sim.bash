@@ -72,7 +72,7 @@ _furuta_sim() {
     local cmd=''
     if [[ $n -ge 3 ]]; then
         case ${words[1]} in
-            describe|equilibria|linearize|gains|identify) cmd=${words[1]} ;;
+            describe|equilibria|linearize|gains|identify|replay) cmd=${words[1]} ;;
         esac
     fi
 
@@ -117,7 +117,16 @@ _furuta_sim() {
             COMPREPLY=("${COMPREPLY[@]#"$cut"}")
             return 0
             ;;
-        -o|--events)
+        -o)
+            compopt -o filenames 2>/dev/null
+            if [[ $cmd == replay ]]; then   # a directory
+                mapfile -t COMPREPLY < <(compgen -d -- "$rlword")
+            else
+                mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
+            fi
+            return 0
+            ;;
+        --events)
             compopt -o filenames 2>/dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
             return 0
@@ -132,7 +141,7 @@ _furuta_sim() {
             mapfile -t COMPREPLY < <(compgen -W 'upright hanging' -- "$rlword")
             return 0
             ;;
-        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period)
+        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period|--horizon|--delay|--cutoff)
             return 0   # a number
             ;;
     esac
@@ -147,6 +156,7 @@ _furuta_sim() {
                          --set -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed -h --help' ;;
+            replay) opts='--horizon --cutoff --delay -o --set -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
@@ -158,12 +168,25 @@ _furuta_sim() {
     # command.
     compopt -o filenames 2>/dev/null
     if [[ $n -eq 2 ]]; then
-        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify' \
+        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify replay' \
             -- "$rlword")
+    fi
+    # identify's DATA and replay's after the scenario are recordings
+    local data=''
+    [[ $cmd == identify ]] && data=yes
+    if [[ $cmd == replay ]]; then
+        local i
+        for ((i = 2; i < n - 1; i++)); do
+            case ${words[i]} in
+                --horizon|--cutoff|--delay|-o|--set) ((i++)) ;;
+                -*) ;;
+                *) data=yes ;;
+            esac
+        done
     fi
     local f
     while IFS= read -r f; do
-        if [[ -d $f || $f == *.ini ]]; then
+        if [[ -d $f || ( -z $data && $f == *.ini ) || ( -n $data && $f == *.csv ) ]]; then
             cand+=("$f")
         fi
     done < <(compgen -f -- "$rlword")
