@@ -1,4 +1,5 @@
-/* The driving torque tau_u(t) and its pieces (see furuta/input.h).
+/* The driving torque tau_u(t) and its pieces, and their delay (see
+ * furuta/input.h).
  * Reading a table file is in table.c. */
 #include "furuta/input.h"
 
@@ -270,11 +271,10 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
     return 0;
 }
 
-int fu_input_prepare(fu_input *in, double t_end, fu_error *err)
+
+static double sine_piece_end(const fu_input *in, long k)
 {
-    if (in->type == FU_INPUT_MULTISINE && in->nsines > 0)
-        return multisine_prepare(in, t_end, err);
-    return 0;
+    return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
 }
 
 static long sine_piece(const fu_input *in, double t)
@@ -282,15 +282,16 @@ static long sine_piece(const fu_input *in, double t)
     /* piece_end rounds differently from floor(u): let it decide, so that
      * t = piece_end(k) always lies in piece k + 1 */
     long k = (long)floor(sine_half_periods(in, t));
-    int restart;
-    while (fu_input_piece_end(in, k, &restart) <= t)
+    while (sine_piece_end(in, k) <= t)
         k++;
-    while (fu_input_piece_end(in, k - 1, &restart) > t)
+    while (sine_piece_end(in, k - 1) > t)
         k--;
     return k;
 }
 
-long fu_input_piece(const fu_input *in, double t)
+/* ---- the input as defined, without its delay --------------------------- */
+
+static long plain_piece(const fu_input *in, double t)
 {
     switch (in->type) {
     case FU_INPUT_STEP:
@@ -310,7 +311,15 @@ long fu_input_piece(const fu_input *in, double t)
     }
 }
 
-double fu_input_eval(const fu_input *in, long k, double t)
+/* Table, hold: piece k holds u[k-1] (u[0] before t[0], u[n-1] after). */
+static double hold_eval(const fu_input *in, long k)
+{
+    if (k <= 0)
+        return in->u[0];
+    return in->u[(size_t)k < in->n ? (size_t)k - 1 : in->n - 1];
+}
+
+static double plain_eval(const fu_input *in, long k, double t)
 {
     switch (in->type) {
     case FU_INPUT_NONE:
@@ -328,6 +337,8 @@ double fu_input_eval(const fu_input *in, long k, double t)
                + in->amplitude * sin(2.0 * pi * in->frequency * t + in->phase);
     case FU_INPUT_TABLE: {
         const size_t n = in->n;
+        if (in->interpolation == FU_INTERP_HOLD)
+            return hold_eval(in, k);
         if (k <= 0)
             return in->u[0];
         if ((size_t)k >= n)
@@ -346,7 +357,7 @@ double fu_input_eval(const fu_input *in, long k, double t)
     return 0.0;
 }
 
-double fu_input_piece_end(const fu_input *in, long k, int *restart)
+static double plain_piece_end(const fu_input *in, long k, int *restart)
 {
     *restart = 1;
     switch (in->type) {
@@ -356,9 +367,13 @@ double fu_input_piece_end(const fu_input *in, long k, int *restart)
         return k == 0 ? in->start : INFINITY;
     case FU_INPUT_SINE:
         *restart = 0;
-        return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
+        return sine_piece_end(in, k);
     case FU_INPUT_TABLE:
-        return (size_t)k < in->n ? in->t[k] : INFINITY;
+        /* hold: the value jumps at t[k] from piece k's to u[k] */
+        if (in->interpolation == FU_INTERP_HOLD && k >= 0)
+            *restart = k > 0 && (size_t)k < in->n
+                       && in->u[k - 1] != in->u[k];
+        return k >= 0 && (size_t)k < in->n ? in->t[k] : INFINITY;
     case FU_INPUT_CHIRP:
         return chirp_piece_end(in, k, restart);
     case FU_INPUT_MULTISINE:
@@ -368,6 +383,108 @@ double fu_input_piece_end(const fu_input *in, long k, int *restart)
     default:
         return INFINITY;
     }
+}
+
+/* ---- the delay (furuta/input.h) ------------------------------------------
+ * The delayed input's pieces k >= delay_piece are the undelayed ones moved
+ * by delay; a lead piece delay_piece - 1 holding u(0-) until t = delay
+ * comes first when u(0-) is not the continuation of piece delay_piece;
+ * every lower index is an empty piece ending at -INFINITY. */
+
+/* Where piece k of the undelayed input starts (-INFINITY for the first). */
+static double plain_piece_start(const fu_input *in, long k)
+{
+    int restart;
+    switch (in->type) {
+    case FU_INPUT_SINE:
+    case FU_INPUT_CHIRP:
+    case FU_INPUT_MULTISINE:
+        return plain_piece_end(in, k - 1, &restart);
+    default:   /* numbered from 0 */
+        return k > 0 ? plain_piece_end(in, k - 1, &restart) : -INFINITY;
+    }
+}
+
+/* 1 where piece k of the undelayed input is a constant. */
+static int plain_piece_constant(const fu_input *in, long k)
+{
+    switch (in->type) {
+    case FU_INPUT_NONE:
+    case FU_INPUT_CONSTANT:
+    case FU_INPUT_STEP:
+        return 1;
+    case FU_INPUT_RAMP:
+        return k == 0;
+    case FU_INPUT_TABLE:
+        return in->interpolation == FU_INTERP_HOLD || k <= 0
+               || (size_t)k >= in->n;
+    default:
+        return 0;
+    }
+}
+
+static void delay_prepare(fu_input *in)
+{
+    const long k0 = plain_piece(in, 0.0);
+    /* the piece holding 0-: the one before k0 when it ends at 0 */
+    const long kl = plain_piece_start(in, k0) == 0.0 ? k0 - 1 : k0;
+    in->delay_value = plain_eval(in, kl, 0.0);
+    in->delay_lead = !plain_piece_constant(in, kl);
+    /* a constant piece holding 0- simply extends back; else the lead
+     * piece ends at delay, and the delayed pieces from delay on are those
+     * of the undelayed input from 0 on */
+    in->delay_piece = in->delay_lead ? k0 : kl;
+}
+
+int fu_input_prepare(fu_input *in, double t_end, fu_error *err)
+{
+    if (in->type == FU_INPUT_MULTISINE && in->nsines > 0
+        && multisine_prepare(in, t_end, err) != 0)
+        return -1;
+    if (in->delay > 0)
+        delay_prepare(in);
+    return 0;
+}
+
+double fu_input_piece_end(const fu_input *in, long k, int *restart)
+{
+    if (!(in->delay > 0))
+        return plain_piece_end(in, k, restart);
+    const long first = in->delay_piece;
+    *restart = 1;
+    if (in->delay_lead && k == first - 1)
+        return in->delay;
+    if (k < first)
+        return -INFINITY;
+    return plain_piece_end(in, k, restart) + in->delay;
+}
+
+long fu_input_piece(const fu_input *in, double t)
+{
+    if (!(in->delay > 0))
+        return plain_piece(in, t);
+    const long first = in->delay_piece;
+    if (t < in->delay)
+        return in->delay_lead ? first - 1 : first;
+    /* t - delay rounds differently from the moved piece ends: they decide */
+    long k = plain_piece(in, t - in->delay);
+    int restart;
+    if (k < first)
+        k = first;
+    while (fu_input_piece_end(in, k, &restart) <= t)
+        k++;
+    while (k > first && fu_input_piece_end(in, k - 1, &restart) > t)
+        k--;
+    return k;
+}
+
+double fu_input_eval(const fu_input *in, long k, double t)
+{
+    if (!(in->delay > 0))
+        return plain_eval(in, k, t);
+    if (in->delay_lead && k < in->delay_piece)
+        return in->delay_value;
+    return plain_eval(in, k, t - in->delay);
 }
 
 void fu_input_free(fu_input *in)
@@ -406,6 +523,34 @@ int fu_input_type_parse(const char *name, fu_input_type *out)
     for (size_t i = 0; i < sizeof type_names / sizeof type_names[0]; i++) {
         if (strcmp(name, type_names[i]) == 0) {
             *out = (fu_input_type)i;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+int fu_input_is_open_loop(fu_input_type type)
+{
+    return type != FU_INPUT_NONE && type != FU_INPUT_FEEDBACK
+           && type != FU_INPUT_SWINGUP;
+}
+
+static const char *const interp_names[] = {
+    [FU_INTERP_LINEAR] = "linear",
+    [FU_INTERP_HOLD] = "hold",
+};
+
+const char *fu_input_interp_name(fu_interp interp)
+{
+    return interp_names[interp];
+}
+
+int fu_input_interp_parse(const char *name, fu_interp *out)
+{
+    for (size_t i = 0; i < sizeof interp_names / sizeof interp_names[0];
+         i++) {
+        if (strcmp(name, interp_names[i]) == 0) {
+            *out = (fu_interp)i;
             return 0;
         }
     }

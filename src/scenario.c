@@ -41,6 +41,7 @@ typedef enum key_id {
     KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
     KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
     KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
+    KEY_INTERPOLATION, KEY_DELAY,
     KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX,
     KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
     KEY_MAX_EVENTS,
@@ -60,6 +61,7 @@ typedef enum kind {
     KIND_ABOUT,      /* fu_control_about_parse */
     KIND_GAINS,      /* four strict reals, comma-separated */
     KIND_FREQS,      /* 1..FU_INPUT_MAX_SINES increasing reals > 0 */
+    KIND_INTERP,     /* fu_input_interp_parse */
     KIND_PATH        /* non-empty text */
 } kind;
 
@@ -124,6 +126,9 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_F1] = { SEC_INPUT, "f1", KIND_REAL, RANGE_POSITIVE },
     [KEY_DURATION] = { SEC_INPUT, "duration", KIND_REAL, RANGE_POSITIVE },
     [KEY_FREQUENCIES] = { SEC_INPUT, "frequencies", KIND_FREQS, RANGE_ANY },
+    [KEY_INTERPOLATION] = { SEC_INPUT, "interpolation", KIND_INTERP,
+                            RANGE_ANY },
+    [KEY_DELAY] = { SEC_INPUT, "delay", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_R_M] = { SEC_MOTOR, "R_m", KIND_REAL, RANGE_POSITIVE },
     [KEY_K_T] = { SEC_MOTOR, "k_t", KIND_REAL, RANGE_POSITIVE },
     [KEY_K_M] = { SEC_MOTOR, "k_m", KIND_REAL, RANGE_NONNEGATIVE },
@@ -182,8 +187,9 @@ static const key_id input_keys[] = {
     KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
     KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
     KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
+    KEY_INTERPOLATION, KEY_DELAY,
 };
-#define N_INPUT_KEYS 23
+#define N_INPUT_KEYS 25
 #define R REQUIRED
 #define O OPTIONAL
 #define U UNUSED
@@ -192,28 +198,29 @@ static const key_id input_keys[] = {
 static const unsigned char input_uses[][N_INPUT_KEYS] = {
     /*      value time start slope ampl freq phase off file
      *      about gains w1 z1 w2 z2 period limit gain catch
-     *      f0 f1 duration frequencies */
+     *      f0 f1 duration frequencies  interpolation delay */
     [FU_INPUT_NONE]      = { U, U, U, U, U, U, U, U, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  U, U },
     [FU_INPUT_CONSTANT]  = { R, U, U, U, U, U, U, U, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  U, O },
     [FU_INPUT_STEP]      = { R, R, U, U, U, U, U, U, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  U, O },
     [FU_INPUT_RAMP]      = { U, U, R, R, U, U, U, U, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  U, O },
     [FU_INPUT_SINE]      = { U, U, U, U, R, R, O, O, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  U, O },
     [FU_INPUT_TABLE]     = { U, U, U, U, U, U, U, U, R,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, U,  O, O },
     /* duration defaults to [solver] t_end */
     [FU_INPUT_CHIRP]     = { U, U, U, U, R, U, U, O, U,
-                             U, U, U, U, U, U, U, U, U, U,  R, R, O, U },
+                             U, U, U, U, U, U, U, U, U, U,  R, R, O, U,  U, O },
     [FU_INPUT_MULTISINE] = { U, U, U, U, R, U, U, O, U,
-                             U, U, U, U, U, U, U, U, U, U,  U, U, U, R },
+                             U, U, U, U, U, U, U, U, U, U,  U, U, U, R,  U, O },
+    /* a delay of a feedback law is refused (finish_input says why) */
     [FU_INPUT_FEEDBACK]  = { U, U, U, U, U, U, U, U, U,
-                             O, O, O, O, O, O, O, O, U, U,  U, U, U, U },
+                             O, O, O, O, O, O, O, O, U, U,  U, U, U, U,  U, U },
     [FU_INPUT_SWINGUP]   = { U, U, U, U, U, U, U, U, U,
-                             U, O, O, O, O, O, O, R, R, O,  U, U, U, U },
+                             U, O, O, O, O, O, O, R, R, O,  U, U, U, U,  U, U },
 };
 #undef R
 #undef O
@@ -430,6 +437,13 @@ static const char *parse_name(kind kd, const char *text, long *out)
             return "unknown input type (known: none, constant, step, ramp, "
                    "sine, table, chirp, multisine, feedback, swingup)";
         *out = (long)t;
+        return NULL;
+    }
+    case KIND_INTERP: {
+        fu_interp m;
+        if (fu_input_interp_parse(text, &m) != 0)
+            return "unknown interpolation (known: linear, hold)";
+        *out = (long)m;
         return NULL;
     }
     case KIND_ABOUT: {
@@ -864,12 +878,33 @@ cleanup:
     return rc;
 }
 
+/* A delay given to a feedback law: refused with the rule check_uses
+ * states, and why. */
+static int refuse_delay(loader *ld, fu_input_type type)
+{
+    if (!is_given(ld, KEY_DELAY) || type == FU_INPUT_NONE
+        || fu_input_is_open_loop(type))
+        return 0;
+    char used[256] = "";
+    for (size_t i = 0; i < N_INPUT_KEYS; i++) {
+        if (input_uses[type][i] != UNUSED)
+            append_name(used, sizeof used, keys[input_keys[i]].name);
+    }
+    return fail(ld, &ld->given[KEY_DELAY], "[input] delay: key not used by "
+                "type = %s (it uses %s): a delay applies to the open-loop "
+                "types constant, step, ramp, sine, table, chirp and "
+                "multisine; a feedback law's latency (a delayed measurement "
+                "or actuation, with memory) is not modelled",
+                fu_input_type_name(type), used);
+}
+
 static int finish_input(loader *ld, fu_scenario *sc)
 {
     const fu_input_type type = (fu_input_type)
         integer_or(ld, KEY_TYPE, FU_INPUT_NONE);
-    if (check_uses(ld, input_keys, input_uses[type], N_INPUT_KEYS, KEY_TYPE,
-                   fu_input_type_name(type)) != 0)
+    if (refuse_delay(ld, type) != 0
+        || check_uses(ld, input_keys, input_uses[type], N_INPUT_KEYS, KEY_TYPE,
+                      fu_input_type_name(type)) != 0)
         return -1;
     fu_input *in = &sc->in;
     in->type = type;
@@ -889,6 +924,9 @@ static int finish_input(loader *ld, fu_scenario *sc)
                    : 0.0;
     in->nsines = type == FU_INPUT_MULTISINE ? ld->nfreqs : 0;
     memcpy(in->freqs, ld->freqs, sizeof in->freqs);
+    in->interpolation = (fu_interp)integer_or(ld, KEY_INTERPOLATION,
+                                              FU_INTERP_LINEAR);
+    in->delay = real_or(ld, KEY_DELAY, 0.0);
     return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
 }
 
@@ -1162,6 +1200,7 @@ static double variant_value(const fu_scenario *sc, key_id k)
     case KEY_F0: return sc->in.f0;
     case KEY_F1: return sc->in.f1;
     case KEY_DURATION: return sc->in.duration;
+    case KEY_DELAY: return sc->in.delay;
     default: return 0.0;
     }
 }
@@ -1196,6 +1235,9 @@ static void put_variant_keys(FILE *out, const fu_scenario *sc,
                     c->L[1], c->L[2], c->L[3]);
         else if (ks[i] == KEY_FREQUENCIES)
             put_freqs(out, &sc->in);
+        else if (ks[i] == KEY_INTERPOLATION)
+            fprintf(out, "interpolation = %s\n",
+                    fu_input_interp_name(sc->in.interpolation));
         else
             put_real(out, keys[ks[i]].name, variant_value(sc, ks[i]));
     }

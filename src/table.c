@@ -68,8 +68,9 @@ static int read_content(reader *rd, table *tb, char *s)
                            "got '%s'", fu_ini_quote(s, q));
     *comma = '\0';
     const char *ts = fu_ini_trim(s), *us = fu_ini_trim(comma + 1);
+    /* the header names the input tau_u, or u (volts, with a motor) */
     if (++rd->content_lines == 1 && strcmp(ts, "t") == 0
-        && strcmp(us, "tau_u") == 0)
+        && (strcmp(us, "tau_u") == 0 || strcmp(us, "u") == 0))
         return 0;
     double t, u;
     if (parse_field(rd, "t", ts, &t) != 0 || parse_field(rd, "tau_u", us, &u) != 0)

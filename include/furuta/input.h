@@ -20,7 +20,8 @@ typedef enum fu_input_type {
     FU_INPUT_STEP,      /* 0 before time, value from time on */
     FU_INPUT_RAMP,      /* 0 before start, slope*(t - start) after */
     FU_INPUT_SINE,      /* offset + amplitude sin(2 pi frequency t + phase) */
-    FU_INPUT_TABLE,     /* linear interpolation of (t, u), held outside */
+    FU_INPUT_TABLE,     /* (t, u) interpolated linearly or held (zero-order
+                           hold), held outside */
     FU_INPUT_CHIRP,     /* offset + amplitude sin(phase(t)), a linear
                            sweep from f0 at t = 0 to f1 at t = duration */
     FU_INPUT_MULTISINE, /* offset + amplitude sum_k sin(2 pi f_k t + phi_k),
@@ -30,6 +31,12 @@ typedef enum fu_input_type {
     FU_INPUT_FEEDBACK,
     FU_INPUT_SWINGUP
 } fu_input_type;
+
+/* How a table is read between its time stamps. */
+typedef enum fu_interp {
+    FU_INTERP_LINEAR,   /* linear between stamps (default) */
+    FU_INTERP_HOLD      /* u[k] on [t[k], t[k+1]): a DAC's zero-order hold */
+} fu_interp;
 
 /* The most components a multisine may have. */
 #define FU_INPUT_MAX_SINES 32
@@ -48,7 +55,23 @@ typedef enum fu_input_type {
  * random numbers involved; `amplitude` is each component's, so
  * |tau_u - offset| <= N amplitude. Its extrema have no closed form:
  * fu_input_prepare finds them all on [0, t_end] once, certified (no
- * extremum is missed, see input.c), and the pieces end there. */
+ * extremum is missed, see input.c), and the pieces end there.
+ *
+ * Table: before t[0] the value is u[0], after t[n-1] it is u[n-1] (both
+ * interpolations). Linear: piece k (1 <= k < n) is [t[k-1], t[k]) with the
+ * straight line from u[k-1] to u[k]. Hold: piece k has the constant u[k-1],
+ * so the value jumps at each stamp t[k] (k >= 1) to u[k]; a stamp where the
+ * value does not change is a stop without a restart, and t[0] is none.
+ *
+ * Delay (an open-loop input's latency, delay >= 0): the applied input is
+ * u_d(t) = u(t - delay) for t >= delay, and u(0-), the input's left limit
+ * at t = 0, before: what the actuator was applying when the run began (for
+ * a step at time 0 that is 0; for an input continuous at 0 its value
+ * there). Every piece end moves by delay; where u(0-) is not simply the
+ * continuation of the piece of u at 0- (a sine, a ramp or a linear table
+ * already moving at 0), t = delay is one more piece end, with a restart.
+ * fu_input_prepare must have been called after delay was set. With delay =
+ * 0 nothing is shifted (the same arithmetic as without a delay). */
 
 typedef struct fu_input {
     fu_input_type type;
@@ -63,10 +86,19 @@ typedef struct fu_input {
     double freqs[FU_INPUT_MAX_SINES];   /* multisine: increasing, > 0 [Hz] */
     size_t nextrema;               /* multisine: its extrema on [0, t_end] */
     double *extrema;               /* (fu_input_prepare), increasing, owned */
+    fu_interp interpolation;       /* table: linear (default) or hold */
+    double delay;                  /* [s] >= 0: u(t - delay) is applied */
+    /* the delay's first pieces (fu_input_prepare): the undelayed input's
+     * piece holding 0-, and whether a constant u(0-) piece ending at
+     * t = delay comes before it (then numbered delay_piece - 1) */
+    long delay_piece;
+    int delay_lead;
+    double delay_value;            /* u(0-) */
 } fu_input;
 
 /* Reads a table CSV for the table input into in->t, in->u, in->n (replacing
- * any earlier table). Format: an optional header line `t,tau_u`, then rows
+ * any earlier table). Format: an optional header line `t,tau_u` (or `t,u`,
+ * the name of a motor's voltage), then rows
  * `t,u` of strict decimal numbers; `#` lines and blank lines are skipped;
  * t strictly increasing; at least one row. `path` is opened; errors are
  * reported as "path:LINE: message". On failure in is unchanged. */
@@ -80,8 +112,8 @@ int fu_input_load_table_stream(fu_input *in, FILE *fp, const char *name,
 
 /* Precomputes what the pieces of an input need up to t_end: for a
  * multisine, every extremum of tau_u in [0, t_end] (into in->extrema,
- * in->nextrema; replacing earlier ones); for other types nothing. Returns 0,
- * or -1 with err set when out of memory. */
+ * in->nextrema; replacing earlier ones); for a delay its first pieces.
+ * Returns 0, or -1 with err set when out of memory. */
 int fu_input_prepare(fu_input *in, double t_end, fu_error *err);
 
 /* Schroeder's phase of component k (0-based) of an n-component multisine:
@@ -109,5 +141,13 @@ double fu_input_piece_end(const fu_input *in, long k, int *restart);
 /* "none", "constant", ...; and back (returns -1 for an unknown name). */
 const char *fu_input_type_name(fu_input_type type);
 int fu_input_type_parse(const char *name, fu_input_type *out);
+
+/* 1 for the open-loop types, which a delay applies to (constant, step,
+ * ramp, sine, table, chirp, multisine). */
+int fu_input_is_open_loop(fu_input_type type);
+
+/* "linear", "hold"; and back (returns -1 for an unknown name). */
+const char *fu_input_interp_name(fu_interp interp);
+int fu_input_interp_parse(const char *name, fu_interp *out);
 
 #endif

@@ -306,6 +306,321 @@ static void test_table(void)
     fu_input_free(&in);
 }
 
+/* ---- hold tables ----------------------------------------------------------- */
+
+static double hold_value(const fu_input *in, double t)
+{
+    size_t i = 0;
+    while (i + 1 < in->n && t >= in->t[i + 1])
+        i++;
+    return in->u[i];   /* u[0] before t[0] too */
+}
+
+static void test_hold(void)
+{
+    fu_input in = make_table(tab_t, tab_u, TAB_N);
+    in.interpolation = FU_INTERP_HOLD;
+    /* u[0] before t[0]; each value from its stamp until the next; the last
+     * one held */
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.0), 0.0) == 0.0);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.75), 0.75) == 0.0);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 1.0), 1.0) == 0.01);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 1.99), 1.99) == 0.01);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 2.0), 2.0) == -0.02);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 2.5), 2.5) == 0.005);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 40.0), 40.0) == 0.005);
+
+    /* pieces end at every stamp; a jump (restart) wherever the value
+     * changes, so not at t[0] (u[0] on both sides); the left limit at a
+     * stamp is the value before it */
+    long k = fu_input_piece(&in, 0.0);
+    for (int i = 0; i < TAB_N; i++) {
+        int restart = -1;
+        double e = fu_input_piece_end(&in, k, &restart);
+        CHECK(e == tab_t[i]);
+        CHECK(restart == (i > 0 && tab_u[i - 1] != tab_u[i]));
+        CHECK(fu_input_eval(&in, k, e) == (i > 0 ? tab_u[i - 1] : tab_u[0]));
+        long next = fu_input_piece(&in, e);
+        CHECK(next == k + 1);
+        CHECK(fu_input_eval(&in, next, e) == tab_u[i]);
+        CHECK(fu_input_piece(&in, nextafter(e, 0)) == k);
+        k = next;
+    }
+    int restart;
+    CHECK(isinf(fu_input_piece_end(&in, k, &restart)));
+    for (double t = -1.0; t < 4.0; t += 0.0625)
+        CHECK(fu_input_eval(&in, fu_input_piece(&in, t), t)
+              == hold_value(&in, t));
+    fu_input_free(&in);
+
+    /* an unchanged value is a stop without a restart */
+    const double t3[3] = {0.0, 0.25, 0.5}, u3[3] = {1.0, 1.0, -1.0};
+    in = make_table(t3, u3, 3);
+    in.interpolation = FU_INTERP_HOLD;
+    k = fu_input_piece(&in, 0.0);
+    CHECK(k == 1);
+    CHECK(fu_input_piece_end(&in, k, &restart) == 0.25 && restart == 0);
+    CHECK(fu_input_piece_end(&in, k + 1, &restart) == 0.5 && restart == 1);
+    CHECK(fu_input_eval(&in, k + 2, 0.5) == -1.0);
+    fu_input_free(&in);
+
+    /* one row: a constant */
+    double t1[1] = {1.0}, u1[1] = {0.007};
+    in = make_table(t1, u1, 1);
+    in.interpolation = FU_INTERP_HOLD;
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.0), 0.0) == 0.007);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 5.0), 5.0) == 0.007);
+    fu_input_free(&in);
+}
+
+/* ---- delay --------------------------------------------------------------------- */
+
+/* The delayed input `in` against its undelayed twin `plain` (the same input
+ * with delay 0), walked over [0, t1]: every piece ends after it starts, the
+ * piece at its own end is the next one, inside a piece the value is
+ * plain(t - delay) (from t = delay) or plain's left limit at 0 (before),
+ * and is monotonic; the piece ends are plain's moved by delay, plus
+ * t = delay when `lead`; where no restart is flagged the value is
+ * continuous. Returns the number of pieces walked. */
+static int check_delay_walk(const fu_input *in, const fu_input *plain,
+                            double t1, int lead, const char *what)
+{
+    const double d = in->delay;
+    const long k0 = fu_input_piece(plain, nextafter(0.0, -1.0));
+    const double before = fu_input_eval(plain, k0, 0.0);
+    long k = fu_input_piece(in, 0.0);
+    double t = 0.0;
+    int pieces = 0, saw_delay = 0;
+    while (t <= t1 && pieces < 10000) {
+        int restart = -1;
+        const double e = fu_input_piece_end(in, k, &restart);
+        if (!(e > t)) {
+            fprintf(stderr, "%s: piece %ld at t = %.17g ends at %.17g\n",
+                    what, k, t, e);
+            check_failures++;
+            return pieces;
+        }
+        /* the end is one of plain's, moved (t - delay may round to either
+         * side of it), or else t = delay */
+        if (!isinf(e)) {
+            int r2 = -1, r3 = -1;
+            const long kp = fu_input_piece(plain, e - d);
+            const double pe = fu_input_piece_end(plain, kp - 1, &r2);
+            const double pn = fu_input_piece_end(plain, kp, &r3);
+            if (lead && e == d)
+                saw_delay = restart == 1;   /* the lead piece ends: a restart */
+            else if (pe + d == e)
+                CHECK(restart == r2);
+            else if (pn + d == e)
+                CHECK(restart == r3);
+            else {
+                fprintf(stderr, "%s: piece end %.17g is not a moved end of "
+                        "the undelayed input (%.17g or %.17g, + %.17g)\n",
+                        what, e, pe, pn, d);
+                check_failures++;
+            }
+        }
+        double prev = NAN;
+        int dir = 0;
+        const double stop = isinf(e) ? t + 1.0 : e;
+        for (int j = 1; j < 16; j++) {
+            const double tj = t + (stop - t) * j / 16.0;
+            CHECK(fu_input_piece(in, tj) == k);
+            const double v = fu_input_eval(in, k, tj);
+            double want;
+            if (tj < d)
+                want = before;
+            else
+                want = fu_input_eval(plain, fu_input_piece(plain, tj - d),
+                                     tj - d);
+            CHECK_CLOSE(v, want, 1e-13, 1e-16);
+            if (j > 1) {
+                const int s = (v > prev) - (v < prev);
+                if (dir == 0)
+                    dir = s;
+                CHECK(s == dir || s == 0);
+            }
+            prev = v;
+        }
+        if (isinf(e))
+            break;
+        const long next = fu_input_piece(in, e);
+        if (next <= k) {
+            fprintf(stderr, "%s: the piece at its own end %.17g is %ld, not "
+                    "after %ld\n", what, e, next, k);
+            check_failures++;
+            return pieces;
+        }
+        if (restart == 0)   /* no jump in the value there */
+            CHECK_CLOSE(fu_input_eval(in, k, e), fu_input_eval(in, next, e),
+                        1e-13, 1e-16);
+        t = e;
+        k = next;
+        pieces++;
+    }
+    CHECK(saw_delay == lead);
+    return pieces;
+}
+
+static void test_delay(void)
+{
+    fu_error err;
+    fu_error_clear(&err);
+
+    /* a step at 0.5, 0.25 s late: exactly a step at 0.75 */
+    fu_input in = make_input(FU_INPUT_STEP), plain;
+    in.time = 0.5;
+    in.value = 0.02;
+    plain = in;
+    in.delay = 0.25;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    long k = fu_input_piece(&in, 0.0);
+    int restart = -1;
+    CHECK(fu_input_piece_end(&in, k, &restart) == 0.75 && restart == 1);
+    CHECK(fu_input_eval(&in, k, 0.75) == 0.0);
+    CHECK(fu_input_piece(&in, nextafter(0.75, 0)) == k);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.75), 0.75) == 0.02);
+    check_delay_walk(&in, &plain, 5.0, 0, "step, delay 0.25");
+
+    /* a step at 0 starts late too: u(0-) = 0 before the delay */
+    in.time = plain.time = 0.0;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    k = fu_input_piece(&in, 0.0);
+    CHECK(fu_input_eval(&in, k, 0.0) == 0.0);
+    CHECK(fu_input_piece_end(&in, k, &restart) == 0.25 && restart == 1);
+    CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.25), 0.25) == 0.02);
+    check_delay_walk(&in, &plain, 5.0, 0, "step at 0, delay 0.25");
+
+    /* a step before 0 is on when the run starts: it stays on */
+    in.time = plain.time = -1.0;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    k = fu_input_piece(&in, 0.0);
+    CHECK(fu_input_eval(&in, k, 0.0) == 0.02);
+    CHECK(isinf(fu_input_piece_end(&in, k, &restart)));
+
+    /* a ramp already rising at 0: held at its value there until the delay,
+     * then the ramp, late */
+    in = make_input(FU_INPUT_RAMP);
+    in.start = -0.5;
+    in.slope = 0.01;
+    plain = in;
+    in.delay = 0.125;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    k = fu_input_piece(&in, 0.0);
+    CHECK(fu_input_eval(&in, k, 0.1) == 0.005);
+    CHECK(fu_input_piece_end(&in, k, &restart) == 0.125 && restart == 1);
+    CHECK_CLOSE(fu_input_eval(&in, fu_input_piece(&in, 1.125), 1.125), 0.015,
+                1e-15, 0.0);
+    check_delay_walk(&in, &plain, 5.0, 1, "ramp from -0.5, delay 0.125");
+    /* a ramp starting later: no lead, its start moves */
+    in.start = plain.start = 0.5;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    check_delay_walk(&in, &plain, 5.0, 0, "ramp from 0.5, delay 0.125");
+
+    /* sines: the extrema move, a lead piece before them */
+    const double phases[] = {0.0, 0.3, PI / 2, -2.0};
+    const double delays[] = {1e-3, 0.37, 2.0};
+    for (int a = 0; a < 4; a++) {
+        for (int b = 0; b < 3; b++) {
+            in = make_input(FU_INPUT_SINE);
+            in.amplitude = 0.02;
+            in.frequency = 1.3;
+            in.phase = phases[a];
+            in.offset = 0.003;
+            plain = in;
+            in.delay = delays[b];
+            CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+            char what[64];
+            snprintf(what, sizeof what, "sine phase %g, delay %g", in.phase,
+                     in.delay);
+            check_delay_walk(&in, &plain, 5.0, 1, what);
+            CHECK(fu_input_eval(&in, fu_input_piece(&in, 0.0), 0.0)
+                  == fu_input_eval(&plain, fu_input_piece(&plain, 0.0), 0.0));
+        }
+    }
+
+    /* chirp and multisine */
+    in = make_input(FU_INPUT_CHIRP);
+    in.amplitude = 0.05;
+    in.f0 = 0.2;
+    in.f1 = 3.0;
+    in.duration = 2.0;
+    plain = in;
+    in.delay = 0.3;
+    CHECK(fu_input_prepare(&in, 4.0, &err) == 0);
+    check_delay_walk(&in, &plain, 4.0, 1, "chirp, delay 0.3");
+
+    in = make_input(FU_INPUT_MULTISINE);
+    in.amplitude = 0.01;
+    in.nsines = 3;
+    in.freqs[0] = 0.5;
+    in.freqs[1] = 1.5;
+    in.freqs[2] = 2.5;
+    CHECK(fu_input_prepare(&in, 4.0, &err) == 0);
+    plain = in;
+    in.extrema = malloc(in.nextrema * sizeof *in.extrema);
+    memcpy(in.extrema, plain.extrema, in.nextrema * sizeof *in.extrema);
+    in.delay = 0.05;
+    CHECK(fu_input_prepare(&in, 4.0, &err) == 0);
+    CHECK(in.nextrema == plain.nextrema);
+    check_delay_walk(&in, &plain, 3.9, 1, "multisine, delay 0.05");
+    fu_input_free(&in);
+    fu_input_free(&plain);
+
+    /* tables: linear and held, from t = 0 (no lead: the first value is
+     * what acts before) and from before 0 (linear: moving at 0, a lead) */
+    const double tt[5] = {0.0, 0.5, 1.0, 2.0, 2.5};
+    const double tu[5] = {0.0, 0.01, 0.01, -0.02, 0.005};
+    const double tneg[3] = {-1.0, 1.0, 2.0}, uneg[3] = {0.0, 0.02, 0.01};
+    for (int hold = 0; hold <= 1; hold++) {
+        in = make_table(tt, tu, 5);
+        in.interpolation = hold ? FU_INTERP_HOLD : FU_INTERP_LINEAR;
+        plain = make_table(tt, tu, 5);
+        plain.interpolation = in.interpolation;
+        in.delay = 0.004;
+        CHECK(fu_input_prepare(&in, 3.0, &err) == 0);
+        CHECK(check_delay_walk(&in, &plain, 3.0, 0, hold ? "hold, delay"
+                               : "linear, delay") == 5);
+        /* the stamps move: the held value changes exactly at t_k + delay */
+        if (hold) {
+            for (int i = 1; i < 5; i++) {
+                const double e = tt[i] + 0.004;
+                CHECK(fu_input_eval(&in, fu_input_piece(&in, e), e) == tu[i]);
+                CHECK(fu_input_eval(&in, fu_input_piece(&in, nextafter(e, 0)),
+                                    nextafter(e, 0)) == tu[i - 1]);
+            }
+        }
+        fu_input_free(&in);
+        fu_input_free(&plain);
+
+        in = make_table(tneg, uneg, 3);
+        in.interpolation = hold ? FU_INTERP_HOLD : FU_INTERP_LINEAR;
+        plain = make_table(tneg, uneg, 3);
+        plain.interpolation = in.interpolation;
+        in.delay = 0.5;
+        CHECK(fu_input_prepare(&in, 3.0, &err) == 0);
+        check_delay_walk(&in, &plain, 3.0, !hold, hold ? "hold from -1"
+                         : "linear from -1");
+        CHECK_CLOSE(fu_input_eval(&in, fu_input_piece(&in, 0.2), 0.2),
+                    hold ? 0.0 : 0.01, 1e-17, 0.0);
+        fu_input_free(&in);
+        fu_input_free(&plain);
+    }
+
+    /* delay 0: the very same arithmetic */
+    in = make_input(FU_INPUT_SINE);
+    in.amplitude = 1.0;
+    in.frequency = 0.7;
+    in.phase = 0.1;
+    plain = in;
+    CHECK(fu_input_prepare(&in, 5.0, &err) == 0);
+    for (double t = 0.0; t < 5.0; t += 0.0123) {
+        CHECK(fu_input_piece(&in, t) == fu_input_piece(&plain, t));
+        CHECK(fu_input_eval(&in, fu_input_piece(&in, t), t)
+              == plain.offset + plain.amplitude * sin(2 * PI * 0.7 * t + 0.1));
+    }
+}
+
 /* ---- fu_input_load_table --------------------------------------------------- */
 
 static char tmpdir[256];
@@ -398,6 +713,8 @@ static void test_load_table(void)
                   "2,0.005", 4, t, u);
     const double t1[1] = {1e-3}, u1[1] = {-2.5e-2};
     check_load_ok("one.csv", "1e-3,-2.5e-2\n", 1, t1, u1);
+    /* a voltage column may be named u */
+    check_load_ok("volts.csv", "t,u\n1e-3,-2.5e-2\n", 1, t1, u1);
     const double t2[2] = {0.1, 0.30000000000000004},
                  u2[2] = {0.12345678901234568, -1e-300};
     check_load_ok("exact.csv", "0.1,0.12345678901234568\n"
@@ -469,6 +786,8 @@ int main(void)
     test_ramp();
     test_sine();
     test_table();
+    test_hold();
+    test_delay();
     test_load_table();
     test_names();
     return check_done();
