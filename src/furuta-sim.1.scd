@@ -27,7 +27,7 @@ stick-slip friction
 
 *furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
 
-*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 
 # DESCRIPTION
 
@@ -155,7 +155,7 @@ name one of these commands; each has its own *--help*.
 	no torque, the noise dominates); warnings go to standard error and
 	into the output.
 
-*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
 	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
 	input, *tau_u*; with a *[motor]* in the scenario the input is the
@@ -167,7 +167,9 @@ name one of these commands; each has its own *--help*.
 	(*--cutoff*, default 15 Hz), at the first sample whose fit window lies
 	inside the data. The scenario gives the model, friction, motor and
 	solver; its *[initial]*, *[input]* and *[output]* are not used.
-	Printed as CSV on standard output, header
+	*--trim-start* and *--trim-end* (seconds) replay each recording as if
+	it began that much later and ended that much earlier (e.g. to leave
+	out a hand-held start). Printed as CSV on standard output, header
 	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
 	recording a line *open* (one run over the whole recording, compared
 	with the recorded angles at every sample) and one per horizon _H_

@@ -251,13 +251,27 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
                                fu_replay_result *r, fu_error *err)
 {
     memset(r, 0, sizeof *r);
-    replay rp = { .sc = sc, .d = d, .delay = o->delay, .err = err,
+    /* the trimmed recording: a view of d's arrays */
+    size_t lo = 0, hi = d->n;
+    while (lo < d->n && d->t[lo] < d->t[0] + o->trim_start)
+        lo++;
+    while (hi > lo && d->t[hi - 1] > d->t[d->n - 1] - o->trim_end)
+        hi--;
+    fu_ident_data view = *d;
+    view.n = hi - lo;
+    view.t = d->t + lo;
+    view.phi = d->phi + lo;
+    view.theta = d->theta + lo;
+    view.tau = d->tau + lo;
+    replay rp = { .sc = sc, .d = &view, .delay = o->delay, .err = err,
                   .status = FU_REPLAY_NOMEM };
+    d = &view;
     int ok = 0;
     if (d->n < 2) {
         rp.status = FU_REPLAY_BAD_DATA;
-        fu_error_set(err, "a recording of %zu samples cannot be replayed",
-                     d->n);
+        fu_error_set(err, "%zu samples%s cannot be replayed", d->n,
+                     o->trim_start > 0 || o->trim_end > 0
+                     ? " after trimming" : "");
         goto cleanup;
     }
     rp.t = malloc(d->n * sizeof *rp.t);
@@ -301,6 +315,7 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
     for (int k = 0; k < o->nhorizons; k++)
         if (ahead(&rp, r, o->horizon[k], &r->horizon[k]) != 0)
             goto cleanup;
+    r->first += lo;
     ok = 1;
 cleanup:
     free(rp.out.v);

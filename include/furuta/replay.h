@@ -36,6 +36,8 @@ typedef struct fu_replay_options {
     double cutoff;            /* [Hz] of the rate estimates (as identify) */
     double delay;             /* [s] >= 0: the input acts this much after
                                  its time stamp */
+    double trim_start;        /* [s] >= 0: dropped from the start (as if */
+    double trim_end;          /*   the recording began/ended there) */
     int nhorizons;
     double horizon[FU_REPLAY_MAX_HORIZONS];   /* [s] > 0 */
 } fu_replay_options;
@@ -58,7 +60,8 @@ void fu_replay_err_add(fu_replay_err *a, const fu_replay_err *b);
 double fu_replay_rms(double ss, size_t n);
 
 typedef struct fu_replay_result {
-    size_t first;             /* index of the sample the simulation starts at */
+    size_t first;             /* index (in the whole recording) of the sample
+                                 the simulation starts at */
     double y0[4];             /* the measured state there */
     fu_replay_err open;
     fu_replay_err horizon[FU_REPLAY_MAX_HORIZONS];
@@ -73,7 +76,8 @@ typedef struct fu_replay_result {
 typedef enum fu_replay_status {
     FU_REPLAY_OK = 0,
     FU_REPLAY_NOMEM,       /* out of memory */
-    FU_REPLAY_BAD_DATA,    /* too few samples for the rate estimates */
+    FU_REPLAY_BAD_DATA,    /* too few samples for the rate estimates
+                              (after trimming) */
     FU_REPLAY_SOLVER       /* a simulation failed */
 } fu_replay_status;
 

@@ -20,8 +20,8 @@
 
 static const char *const usage_text =
     "Usage: furuta-sim replay [--horizon H[,H...]] [--cutoff HZ] [--delay S]\n"
-    "                         [-o DIR] [--set SECTION.KEY=VALUE]...\n"
-    "                         SCENARIO DATA...\n"
+    "                         [--trim-start S] [--trim-end S] [-o DIR]\n"
+    "                         [--set SECTION.KEY=VALUE]... SCENARIO DATA...\n"
     "\n"
     "Simulates each recording DATA through the model of SCENARIO from the\n"
     "measured initial state, with the recording's input held from sample to\n"
@@ -41,6 +41,8 @@ static const char *const usage_text =
     "                   (default 15)\n"
     "  --delay S        the input acts S seconds after its time stamp\n"
     "                   (default: the scenario's [input] delay, else 0)\n"
+    "  --trim-start S   replay each recording as if it began S s later\n"
+    "  --trim-end S     ... and ended S s earlier (defaults 0)\n"
     "  -o DIR           write each simulated trajectory to\n"
     "                   DIR/NAME.replay.csv (NAME: the recording's file name\n"
     "                   without .csv): t,phi,phidot,theta,thetadot,u,tau_u\n"
@@ -60,7 +62,7 @@ typedef struct args {
     int nsets;
     const char *dir;
     double cutoff, delay;
-    int cutoff_given, delay_given;
+    int cutoff_given, delay_given, trim_start_given, trim_end_given;
     fu_replay_options o;
 } args;
 
@@ -104,7 +106,8 @@ static int parse_args(int argc, char **argv, args *a)
                                                          : FU_EXIT_OUTPUT;
         }
         if (strcmp(s, "--horizon") == 0 || strcmp(s, "--cutoff") == 0
-            || strcmp(s, "--delay") == 0 || strcmp(s, "-o") == 0
+            || strcmp(s, "--delay") == 0 || strcmp(s, "--trim-start") == 0
+            || strcmp(s, "--trim-end") == 0 || strcmp(s, "-o") == 0
             || strcmp(s, "--set") == 0) {
             if (next == NULL)
                 return usage_error("option '%s' needs an argument", s);
@@ -118,6 +121,12 @@ static int parse_args(int argc, char **argv, args *a)
             else if (s[2] == 'd')
                 rc = fu_cli_number("replay", "--delay", 2, next, &a->delay,
                                    &a->delay_given);
+            else if (strcmp(s, "--trim-start") == 0)
+                rc = fu_cli_number("replay", s, 2, next, &a->o.trim_start,
+                                   &a->trim_start_given);
+            else if (strcmp(s, "--trim-end") == 0)
+                rc = fu_cli_number("replay", s, 2, next, &a->o.trim_end,
+                                   &a->trim_end_given);
             else if (s[1] == 'o') {
                 if (a->dir != NULL)
                     return usage_error("option '-o' given twice");

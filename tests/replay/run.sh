@@ -73,6 +73,18 @@ done
 lines=$(wc -l <"$tmp/horizon.out")
 [ "$lines" -eq 13 ] || fail "horizon: $lines lines, want 13 (header, 4 per recording, 4 pooled)"
 
+# Trimming: as if the recording began 1 s later and ended 1 s earlier
+# (the counts are checked; the errors are not exact any more, the rate
+# estimate at the new start sees the input's switches).
+run trim 0 replay --trim-start 1 --trim-end 1 --horizon 0.5 "$here/exact.ini" "$tmp/rec.csv"
+n=$(field trim.out "$tmp/rec.csv" open 3)
+# samples 250..750 remain (501), the first 23 have no rate estimate
+[ "$n" = 478 ] || fail "trim: $n samples compared, want 478"
+[ "$(field trim.out "$tmp/rec.csv" 0.5 3)" = 3 ] || fail "trim: not 3 runs of 0.5 s"
+run trimall 2 replay --trim-start 3 --trim-end 1 "$here/exact.ini" "$tmp/rec.csv"
+has trimall.err 'after trimming'
+empty trimall.out
+
 # 4. -o DIR: the simulated trajectory at the recording's samples.
 mkdir "$tmp/out"
 run dir 0 replay -o "$tmp/out" "$here/exact.ini" "$tmp/rec.csv"

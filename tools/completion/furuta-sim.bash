@@ -141,7 +141,7 @@ _furuta_sim() {
             mapfile -t COMPREPLY < <(compgen -W 'upright hanging' -- "$rlword")
             return 0
             ;;
-        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period|--horizon|--delay|--cutoff)
+        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period|--horizon|--delay|--cutoff|--trim-start|--trim-end)
             return 0   # a number
             ;;
     esac
@@ -156,7 +156,8 @@ _furuta_sim() {
                          --set -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed -h --help' ;;
-            replay) opts='--horizon --cutoff --delay -o --set -h --help' ;;
+            replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
+                          -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
@@ -178,7 +179,7 @@ _furuta_sim() {
         local i
         for ((i = 2; i < n - 1; i++)); do
             case ${words[i]} in
-                --horizon|--cutoff|--delay|-o|--set) ((i++)) ;;
+                --horizon|--cutoff|--delay|--trim-start|--trim-end|-o|--set) ((i++)) ;;
                 -*) ;;
                 *) data=yes ;;
             esac
