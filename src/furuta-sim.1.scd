@@ -308,7 +308,7 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	- *multisine*: *frequencies*, *amplitude*, *offset*: offset +
 	  amplitude\*sum sin(2 pi f_k t + phi_k), Schroeder's phases
 	  phi_k = -pi k (k - 1) / N.
-	- *table*: *file*.
+	- *table*: *file*, *interpolation*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
 	  *zeta2*; *about*, *period*, *limit*.
 	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
@@ -353,9 +353,24 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	numbers > 0. Required by *multisine*.
 
 *file*
-	A CSV of *t,tau_u* rows (header optional, t strictly increasing),
-	linearly interpolated and held constant outside it; the path is relative
-	to the scenario file. Required by *table*.
+	A CSV of *t,tau_u* rows (header *t,tau_u* or *t,u* optional, t
+	strictly increasing), held constant outside it (u[0] before the first
+	stamp, the last value after the last); the path is relative to the
+	scenario file. Required by *table*.
+
+*interpolation*
+	How *table* is read between its stamps: *linear* (default) or *hold*,
+	each value from its stamp until the next (a DAC's zero-order hold):
+	every change of value is a discontinuity where the integrator stops and
+	restarts, and the row at a stamp shows the value after the jump.
+
+*delay*
+	The input's latency [s]: the input applied is u(t - delay), and before
+	t = delay u(0-), its value just before the run began (its value at 0
+	for an input continuous there; 0 for a *step* at *time* = 0). Default 0;
+	>= 0. For the open-loop types *constant*, *step*, *ramp*, *sine*,
+	*table*, *chirp*, *multisine*; *feedback* and *swingup* refuse it (a
+	delayed measurement or actuation has memory, which is not modelled).
 
 *about*
 	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
@@ -402,7 +417,8 @@ friction model.
 
 The integrator never steps across a discontinuity of the input: at a step
 time, a ramp's start and every table breakpoint it stops exactly there and
-restarts. A sine is also cut at its extrema, so that within one solver step
+restarts; with a *delay* these instants move by *delay* exactly, and
+t = delay is one more where the input was already changing at t = 0. A sine is also cut at its extrema, so that within one solver step
 tau_u is monotonic.
 
 ## [motor]

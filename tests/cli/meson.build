@@ -6,3 +6,7 @@ test('failures', find_program('sh'),
   args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'reliability',
   timeout : 120)
+
+test('held', find_program('sh'),
+  args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')

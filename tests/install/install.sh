@@ -236,6 +236,8 @@ expect_completion 'furuta-sim --set fric' friction.model= friction.tau_s=
 expect_completion 'furuta-sim --set friction.model=st' stiction
 expect_completion 'furuta-sim --set friction.model=' none viscous coulomb stiction karnopp
 expect_completion 'furuta-sim --set input.type=' table feedback swingup
+expect_completion 'furuta-sim --set input.interpolation=' linear hold
+expect_completion 'furuta-sim --set input.de' input.delay=
 expect_completion 'furuta-sim --set output.columns=t,the' t,theta t,thetadot
 expect_completion 'furuta-sim --set input.file=da' data
 expect_completion 'furuta-sim -o ' data lund-release.ini

@@ -407,7 +407,7 @@ static void test_input_rules(void)
            "[input] type = ramp needs start, slope");
     REJECT(LUMPED SOLVER "[input]\ntype = constant\nvalue = 1\nslope = 2\n",
            "case.ini:11: [input] slope: key not used by type = constant "
-           "(it uses value)");
+           "(it uses value, delay)");
     REJECT(LUMPED SOLVER "[input]\nvalue = 1\n",
            "case.ini:9: [input] value: key not used by type = none");
     REJECT(LUMPED SOLVER "[input]\ntype = sine\namplitude = 1\n"
@@ -419,6 +419,24 @@ static void test_input_rules(void)
            "case.ini:10: [input] file = no-such.csv: cannot open ");
     REJECT(LUMPED SOLVER "[input]\ntype = table\nfile =\n",
            "case.ini:10: [input] file: empty value, expected a file name");
+    REJECT(LUMPED SOLVER "[input]\ntype = table\nfile = torque.csv\n"
+           "interpolation = zoh\n",
+           "case.ini:11: [input] interpolation = zoh: unknown interpolation "
+           "(known: linear, hold)");
+    REJECT(LUMPED SOLVER "[input]\ntype = step\nvalue = 1\ntime = 0\n"
+           "delay = -0.001\n",
+           "case.ini:12: [input] delay = -0.001: must be >= 0");
+    REJECT(LUMPED SOLVER "[input]\ntype = step\nvalue = 1\ntime = 0\n"
+           "delay = nan\n",
+           "case.ini:12: [input] delay = nan: expected a plain decimal number");
+    REJECT(LUMPED SOLVER "[input]\ntype = feedback\ngains = 1, 2, 3, 4\n"
+           "period = 0.001\ndelay = 0.001\n",
+           "case.ini:12: [input] delay: key not used by type = feedback (it "
+           "uses about, gains, omega1, zeta1, omega2, zeta2, period, limit): "
+           "a delay applies to the open-loop types");
+    REJECT(LUMPED SOLVER "[input]\ntype = sine\namplitude = 1\n"
+           "frequency = 1\ninterpolation = hold\n",
+           "case.ini:12: [input] interpolation: key not used by type = sine");
 }
 
 static void test_solver_rules(void)
@@ -621,6 +639,8 @@ static int same_input(const fu_input *a, const fu_input *b)
         || !same_real(a->amplitude, b->amplitude)
         || !same_real(a->frequency, b->frequency)
         || !same_real(a->phase, b->phase) || !same_real(a->offset, b->offset)
+        || a->interpolation != b->interpolation
+        || !same_real(a->delay, b->delay)
         || a->n != b->n || (a->file == NULL) != (b->file == NULL))
         return 0;
     if (a->file != NULL && strcmp(a->file, b->file) != 0)
@@ -756,6 +776,16 @@ static void test_describe(void)
     text = ROUND_TRIP("table.ini");
     if (text != NULL) {
         CHECK(strstr(text, "\nfile = /") != NULL);
+        CHECK(strstr(text, "\ninterpolation = linear\ndelay = 0\n") != NULL);
+        free(text);
+    }
+    static const char *const held[] = {
+        "input.interpolation=hold", "input.delay=0.0040000000000000001",
+    };
+    text = round_trip_at(__LINE__, "table.ini", held, 2);
+    if (text != NULL) {
+        CHECK(strstr(text, "\ninterpolation = hold\n"
+                     "delay = 0.0040000000000000001\n") != NULL);
         free(text);
     }
     free(ROUND_TRIP("crlf.ini"));

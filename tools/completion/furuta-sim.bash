@@ -22,6 +22,7 @@ input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
 input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
+input.interpolation input.delay
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
@@ -38,6 +39,7 @@ _furuta_sim_values() {
         input.type) echo none constant step ramp sine chirp multisine table \
                          feedback swingup ;;
         input.about) echo upright hanging ;;
+        input.interpolation) echo linear hold ;;
         solver.method) echo adams bdf ;;
         output.events) echo true false ;;
     esac
