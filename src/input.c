@@ -271,7 +271,6 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
     return 0;
 }
 
-
 static double sine_piece_end(const fu_input *in, long k)
 {
     return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
