@@ -471,6 +471,85 @@ static void test_coulomb_ignores_tau_s(void)
     }
 }
 
+/* MODEL.md, "Exact stick-slip": slipping, phidot reaches 0, and the arm
+ * sticks if |tau_stick| <= tau_s, the tie included; one ulp beyond it
+ * slips on the way tau_stick pushes (a reversal, or on in the same
+ * direction). The tie is reached exactly: at theta = 0, thetadot = 0
+ * (no b_theta) and, for any pendulum state, with gamma = 0, tau_stick is
+ * tau_u with no rounding, so tau_u = +-level is the tie. */
+static void test_tie_sticks(void)
+{
+    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625};
+    fu_friction_model models[2] = {FU_FRICTION_COULOMB, FU_FRICTION_STICTION};
+    const fu_params *params[2] = {&lund, &uncoupled};
+    char what[128];
+    for (int k = 0; k < 2; k++) {
+        fu_friction fr = make_friction(models[k], 0.002);
+        double level = models[k] == FU_FRICTION_COULOMB ? fr.tau_c : fr.tau_s;
+        for (int q = 0; q < 2; q++) {
+            for (int i = 0; i < 20; i++) {
+                /* the state where phidot reaches 0 */
+                double y[4] = {0.3, 0.0, 0.0, 0.0};
+                if (q == 1 && i > 0) {
+                    y[2] = uniform(-7, 7);
+                    y[3] = uniform(-8, 8);
+                }
+                for (int from = 0; from < 2; from++) {
+                    fu_mode m = from == 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+                    double y_in[4], y_past[4];
+                    memcpy(y_in, y, sizeof y);
+                    memcpy(y_past, y, sizeof y);
+                    y_in[1] = from == 0 ? 0.5 : -0.5;
+                    y_past[1] = from == 0 ? -1e-13 : 1e-13;
+                    for (int sg = -1; sg <= 1; sg += 2) {
+                        fu_forces tie = {params[q], &fr, 0.0, sg * level};
+                        double ts = fu_model_stick_torque(params[q], y[2], y[3],
+                                                          tie.tau_u, 0.0);
+                        /* the premise: the tie is exact */
+                        CHECK(ts == sg * level);
+                        snprintf(what, sizeof what, "%s %s tie tau_u = %+g "
+                                 "(%s) case %d",
+                                 fu_friction_model_name(fr.model),
+                                 from == 0 ? "forward" : "backward",
+                                 tie.tau_u, q ? "gamma = 0" : "upright", i);
+                        check_switch(&tie, &tie, m, y_in, y_past,
+                                     FU_MODE_STUCK, FU_CAUSE_STICK,
+                                     PHIDOT_ZERO, what);
+                        /* one ulp beyond the level: it slips the way
+                         * tau_stick pushes */
+                        fu_forces past = tie;
+                        past.tau_u = sg * nextafter(level, 1.0);
+                        fu_mode want = sg > 0 ? FU_MODE_FORWARD
+                                              : FU_MODE_BACKWARD;
+                        double yy[4];
+                        memcpy(yy, y_past, sizeof yy);
+                        fu_cause cause = FU_CAUSE_NONE;
+                        int j = fired_root(&past, &past, m, y_in, y_past, what);
+                        if (j >= 0) {
+                            fu_mode next = fu_friction_switch(&past, m, j, yy,
+                                                              &cause);
+                            CHECK(next == want);
+                            CHECK(cause == (want == m ? FU_CAUSE_NONE
+                                                      : FU_CAUSE_REVERSAL));
+                        }
+                        /* and the stuck arm at the tie holds: no breakaway
+                         * root has fired (they fire when |tau_stick| rises
+                         * through the level, not at it) */
+                        double g[FU_FRICTION_MAX_ROOTS];
+                        int dir[FU_FRICTION_MAX_ROOTS], fired = 0;
+                        fu_friction_roots(&tie, FU_MODE_STUCK, y, g);
+                        fu_friction_root_dirs(&fr, FU_MODE_STUCK, dir);
+                        for (int r = 0; r < fu_friction_nroots(&fr, FU_MODE_STUCK);
+                             r++)
+                            fired += sign(g[r]) == dir[r];
+                        CHECK(fired == 0);
+                    }
+                }
+            }
+        }
+    }
+}
+
 /* The friction torque of each karnopp mode, as eq. (43) defines it. */
 static double karnopp_torque(const fu_friction *fr, fu_mode m, double phidot,
                              double tau_u)
@@ -714,6 +793,78 @@ static void test_karnopp_edges(void)
     }
 }
 
+/* Just outside the band edge karnopp's friction is eq. (42) at
+ * phidot = +-eps: side (tau_c + tau_v eps), the viscous part included.
+ * With tau_v eps a tenth of tau_c, a holding friction F between tau_c and
+ * tau_c + tau_v eps (beyond the band's friction) is within what the
+ * friction outside can hold: the arm slides along the edge; beyond
+ * tau_c + tau_v eps it slips out. Reached from a slipping arm, from the
+ * edge itself, and at the start of a run. */
+static void test_karnopp_edge_viscous(void)
+{
+    fu_friction fr = make_friction(FU_FRICTION_KARNOPP, 0.05);
+    const double eps = fr.phidot_eps;
+    char what[128];
+    for (int side = 1; side >= -1; side -= 2) {
+        fu_mode edge = side > 0 ? FU_MODE_EDGE_FWD : FU_MODE_EDGE_BWD;
+        fu_mode slip = side > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+        double y[4] = {0.7, side * eps, PI / 2 + side * 0.05, 0.0};
+        double hold = fu_model_hold_torque(&lund, y[1], y[2], 0.0, 0.0);
+        double out = side * (fr.tau_c + fr.tau_v * eps);
+        CHECK(fabs(fr.tau_v * eps - 0.1 * fr.tau_c) < 1e-15);
+        /* tau_u giving the holding friction F = side (tau_c + frac tau_v eps) */
+        const double fracs[] = {0.01, 0.5, 0.99};
+        for (int i = 0; i < 3; i++) {
+            double F = side * (fr.tau_c + fracs[i] * fr.tau_v * eps);
+            fu_forces f = make_forces(&fr, 0.0, F + hold);
+            snprintf(what, sizeof what, "karnopp edge %+d, F = %.6g", side, F);
+            /* the premise: beyond the band's friction (tau_u, unclamped),
+             * between tau_c and the friction outside */
+            CHECK(fabs(f.tau_u) < fr.tau_s);
+            CHECK(side > 0 ? f.tau_u < F : f.tau_u > F);
+            CHECK(side > 0 ? (fr.tau_c < F && F < out)
+                           : (out < F && F < -fr.tau_c));
+            CHECK(fu_friction_initial_mode(&f, y) == edge);
+            CHECK_CLOSE(fu_friction_torque(&f, edge, y), F, 1e-12, 1e-17);
+            check_interior(&f, edge, y, what);
+            /* slipping down to the edge: it slides */
+            double y_from[4], y_past[4];
+            memcpy(y_from, y, sizeof y);
+            memcpy(y_past, y, sizeof y);
+            y_from[1] = side * 1.0;
+            y_past[1] = side * eps * (1 - 1e-9);
+            int j = fired_root(&f, &f, slip, y_from, y_past, what);
+            if (j >= 0) {
+                fu_cause cause;
+                CHECK(fu_friction_switch(&f, slip, j, y_past, &cause) == edge);
+                CHECK(cause == FU_CAUSE_SLIDE);
+                CHECK(y_past[1] == side * eps);
+            }
+            /* the friction it needs grows past tau_c + tau_v eps: the
+             * slide ends there, not at tau_c */
+            memcpy(y_past, y, sizeof y);
+            fu_forces beyond = make_forces(&fr, 0.0, out * (1 + 1e-9) + hold);
+            check_switch(&f, &beyond, edge, y, y_past, slip,
+                         FU_CAUSE_SLIDE_END, PHIDOT_KEPT, what);
+        }
+        /* beyond tau_c + tau_v eps the arm slips out from the start, and
+         * a slipping arm reaching the edge slips on */
+        fu_forces f = make_forces(&fr, 0.0, out * (1 + 1e-6) + hold);
+        CHECK(fu_friction_initial_mode(&f, y) == slip);
+        double y_from[4], y_past[4];
+        memcpy(y_from, y, sizeof y);
+        memcpy(y_past, y, sizeof y);
+        y_from[1] = side * 1.0;
+        y_past[1] = side * eps * (1 - 1e-9);
+        int j = fired_root(&f, &f, slip, y_from, y_past, "karnopp edge beyond");
+        if (j >= 0) {
+            fu_cause cause;
+            CHECK(fu_friction_switch(&f, slip, j, y_past, &cause) == slip);
+            CHECK(cause == FU_CAUSE_NONE);
+        }
+    }
+}
+
 static void test_smooth_roots(void)
 {
     for (int k = 0; k < 2; k++) {
@@ -910,8 +1061,10 @@ int main(void)
     test_roots_exact(FU_FRICTION_COULOMB);
     test_roots_exact(FU_FRICTION_STICTION);
     test_coulomb_ignores_tau_s();
+    test_tie_sticks();
     test_roots_karnopp();
     test_karnopp_edges();
+    test_karnopp_edge_viscous();
     test_smooth_roots();
     test_initial_mode();
     test_codes_and_names();
