@@ -79,6 +79,21 @@ run describe 0 describe "$sc"
     || fail "describe output is not accepted: $(cat "$tmp/redescribed.err")"
 cmp -s "$tmp/plain.out" "$tmp/redescribed.out" || fail "describe output gives a different run"
 
+# the stick tie end to end (tie.ini; MODEL.md: |tau_stick| <= tau_s sticks):
+# the arm comes to rest at t = 1/6 with tau_stick = tau_s exactly and stays
+# stuck, phidot exactly 0 from then on, at phi = -1/12; one stick event
+run tie 0 --events "$tmp/tie.csv" "$dir/tie.ini"
+empty tie.err
+awk -F, 'NR == 1 { next }
+         $1 >= 0.25 && ($3 != "0" || $8 != "0" || $7 != "0.015625") { bad = 1 }
+         $1 >= 0.25 { d = $2 + 1 / 12; if (d > 1e-12 || d < -1e-12) bad = 1 }
+         END { if (NR != 10 || $1 != "1") bad = 1; exit bad }' "$tmp/tie.out" \
+    || fail "tie: the arm does not stay stuck at phi = -1/12: $(cat "$tmp/tie.out")"
+awk -F, 'NR == 1 { if ($0 != "t,from_mode,to_mode,cause") bad = 1; next }
+         NR == 2 { d = $1 - 1 / 6; if (d > 1e-12 || d < -1e-12 || $2 != "-1" || $3 != "0" || $4 != "stick") bad = 1 }
+         END { if (NR != 2) bad = 1; exit bad }' "$tmp/tie.csv" \
+    || fail "tie: events are not one stick at t = 1/6: $(cat "$tmp/tie.csv")"
+
 # solver failure: status 3, time and reason named, rows so far kept, -o
 # leaves no file
 run solver 3 --set solver.max_steps=1 "$sc"
@@ -102,8 +117,12 @@ if [ -w /dev/full ]; then
     has full.err "writing output failed"
 fi
 
-# a reader that stops early: quiet
-"$bin" --set solver.t_end=100 "$sc" 2>"$tmp/head.err" | head -n 3 >/dev/null
+# a reader that stops early: quiet, the simulator ended by SIGPIPE (status
+# 128 + 13 in the shell). No pipefail in POSIX sh: the status goes through a
+# file.
+{ "$bin" --set solver.t_end=100 "$sc" 2>"$tmp/head.err"; echo $? >"$tmp/head.status"; } \
+    | head -n 3 >/dev/null
+[ "$(cat "$tmp/head.status")" -eq 141 ] || fail "a reader that stops early: exit status $(cat "$tmp/head.status"), want 141 (SIGPIPE)"
 empty head.err
 
 # a scenario error writes nothing to stdout
@@ -117,7 +136,8 @@ empty npy.out
 [ "$(head -c 6 "$tmp/o.npy" | od -An -c | tr -d ' ')" = '223NUMPY' ] || fail "o.npy lacks the NumPy magic"
 run npyfmt 0 --format npy "$sc" >/dev/null
 run npybad 2 --format xml "$sc"
-"$bin" --format npy "$sc" 2>"$tmp/npypipe.err" | cat >/dev/null
+{ "$bin" --format npy "$sc" 2>"$tmp/npypipe.err"; echo $? >"$tmp/npypipe.status"; } | cat >/dev/null
+[ "$(cat "$tmp/npypipe.status")" -eq 4 ] || fail "npy to a pipe: exit status $(cat "$tmp/npypipe.status"), want 4"
 has npypipe.err "npy output needs a file it can seek in"
 if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
     /usr/bin/python3 - "$tmp/o.npy" "$tmp/plain.out" <<'PY' || fail "numpy.load round trip"
@@ -132,7 +152,7 @@ for i, line in enumerate(lines[1:]):
         assert a[name][i] == float(text), (i, name, a[name][i], text)
 PY
 else
-    echo "SKIP: numpy round trip (python3-numpy not installed; tools/test installs it)"
+    skip "numpy round trip" "python3-numpy not installed; tools/test installs it"
 fi
 
 finish "command-line"
