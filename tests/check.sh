@@ -5,9 +5,15 @@
 #                            $tmp/NAME.err, checks the exit status
 #   has FILE TEXT            $tmp/FILE contains TEXT
 #   empty FILE               $tmp/FILE is empty
+#   skip WHAT WHY            a part not run here (a missing optional tool):
+#                            finish then exits 77, meson's "skipped", once
+#                            everything else has passed
 fails=0
+skips=0
 
 fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+skip() { echo "SKIP: $1 ($2)"; skips=$((skips + 1)); }
 
 run() {
     name=$1 want=$2
@@ -25,6 +31,10 @@ finish() {
     if [ "$fails" -gt 0 ]; then
         echo "$fails failure(s)" >&2
         exit 1
+    fi
+    if [ "$skips" -gt 0 ]; then
+        echo "the other $1 checks passed; $skips part(s) skipped (see SKIP above)"
+        exit 77
     fi
     echo "all $1 checks passed"
 }

@@ -431,6 +431,7 @@ if [ "$failures" -ne 0 ]; then
 fi
 if [ "$skips" -ne 0 ]; then
     echo "$cases bad-input cases passed ($parts), $skips skipped (see SKIP above)"
+    exit 77   # meson: skipped (the rest passed)
 else
     echo "$cases bad-input cases passed ($parts)"
 fi

@@ -100,10 +100,14 @@ run nolimit 0 --max-rows 0 "$sc"
 run badlimit 2 --max-rows -3 "$sc"
 
 # --- streaming: peak memory does not grow with the number of rows --------
+# (no pipe: a failed run leaves $tmp/rss.failed, which outlives the $(...))
 rss() {
-    "$bin" --stats --set solver.t_end="$1" --set output.dt=1e-5 --set output.columns=t \
-        --set solver.rtol=1e-8 "$dir/../../scenarios/free-swing.ini" 2>&1 >/dev/null \
-        | sed -n 's/^peak_rss_kib = //p'
+    if ! "$bin" --stats --set solver.t_end="$1" --set output.dt=1e-5 --set output.columns=t \
+        --set solver.rtol=1e-8 "$dir/../../scenarios/free-swing.ini" >/dev/null 2>"$tmp/rss.err"; then
+        cat "$tmp/rss.err" >>"$tmp/rss.failed"
+        return
+    fi
+    sed -n 's/^peak_rss_kib = //p' "$tmp/rss.err"
 }
 # A single run's peak varies by +-100 KiB whatever the row count (where the
 # loader and the libraries land), so five runs of each: the 1e7-row runs'
@@ -113,7 +117,9 @@ least() { printf '%s\n' "$@" | sort -n | head -n 1; }
 most() { printf '%s\n' "$@" | sort -n | tail -n 1; }
 small_rss=$(most "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)" "$(rss 0.1)")   # 1e4 rows
 big_rss=$(least "$(rss 100)" "$(rss 100)" "$(rss 100)" "$(rss 100)" "$(rss 100)")   # 1e7 rows
-if [ -z "$small_rss" ] || [ -z "$big_rss" ]; then
+if [ -e "$tmp/rss.failed" ]; then
+    fail "a --stats run for the peak RSS failed: $(head -c 400 "$tmp/rss.failed")"
+elif [ -z "$small_rss" ] || [ -z "$big_rss" ]; then
     fail "no peak_rss_kib in --stats"
 else
     echo "peak RSS: 1e4 rows at most $small_rss KiB, 1e7 rows at least $big_rss KiB"

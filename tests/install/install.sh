@@ -96,6 +96,21 @@ help_options() {
     grep -oE -- '(^|[[ ,])--?[a-z][a-z0-9-]*' | sed 's/^[[ ,]//' | sort -u
 }
 
+# The options of `furuta-sim [CMD] --help` (the simulator's: its Options
+# part), in $tmp/options-CMD. --help runs here, not in the $(...) of a for
+# list, whose status nothing checks: a failing --help is a failure, not an
+# empty list.
+for cmd in main equilibria linearize gains; do
+    if [ "$cmd" = main ]; then
+        "$exe" --help >"$tmp/help-$cmd" || bad "furuta-sim --help failed"
+        sed -n '/^Options:/,$p' "$tmp/help-$cmd" | help_options >"$tmp/options-$cmd"
+    else
+        "$exe" "$cmd" --help >"$tmp/help-$cmd" || bad "furuta-sim $cmd --help failed"
+        help_options <"$tmp/help-$cmd" >"$tmp/options-$cmd"
+    fi
+    [ -s "$tmp/options-$cmd" ] || bad "furuta-sim $cmd --help: no options found"
+done
+
 if [ -z "$man_skip" ]; then
     LC_ALL=C.UTF-8 MANWIDTH=80 man --nh --nj --warnings -l "$page" \
         >"$tmp/man.txt" \
@@ -134,14 +149,14 @@ if [ -z "$man_skip" ]; then
     }
 
     # Options: the simulator's in OPTIONS, the subcommands' in COMMANDS.
-    for opt in $("$exe" --help | sed -n '/^Options:/,$p' | help_options); do
+    for opt in $(cat "$tmp/options-main"); do
         has_term OPTIONS '' "$opt" || bad "man page: no entry for option $opt"
     done
     for cmd in describe equilibria linearize gains; do
         has_term COMMANDS '' "$cmd" || bad "man page: no entry for command $cmd"
     done
     for cmd in equilibria linearize gains; do
-        for opt in $("$exe" "$cmd" --help | help_options); do
+        for opt in $(cat "$tmp/options-$cmd"); do
             case $opt in --set|-h|--help) continue ;; esac
             has_term COMMANDS '' "$opt" ||
                 bad "man page: no entry for option $opt of $cmd"
@@ -243,11 +258,11 @@ expect_completion 'furuta-sim --format ' csv npy
 expect_completion 'furuta-sim linearize --about ' upright hanging
 expect_completion 'furuta-sim linearize --format ' csv ini
 # every option of every command's --help
-for opt in $("$exe" --help | sed -n '/^Options:/,$p' | help_options); do
+for opt in $(cat "$tmp/options-main"); do
     expect_completion 'furuta-sim -' "$opt"
 done
 for cmd in equilibria linearize gains; do
-    for opt in $("$exe" "$cmd" --help | help_options); do
+    for opt in $(cat "$tmp/options-$cmd"); do
         expect_completion "furuta-sim $cmd -" "$opt"
     done
 done

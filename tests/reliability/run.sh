@@ -210,7 +210,7 @@ run_describe() {
         name=${plain##*/}
         ref "$name.csv" "$bin" "$plain" || continue
         same "describe $name | furuta-sim -" "$tmp/$name.csv" \
-            sh -c '"$0" describe "$1" | "$0" -' "$bin" "$plain"
+            sh -c '"$0" describe "$1" >"$2" && exec "$0" - <"$2"' "$bin" "$plain" "$tmp/$name.described"
     done
 
     # A table whose absolute path holds ' #' or ' ;', which a scenario file
@@ -251,6 +251,7 @@ if [ "$failures" -ne 0 ]; then
 fi
 if [ "$skips" -ne 0 ]; then
     echo "$cases odd-but-valid cases passed ($*), $skips skipped (see SKIP above)"
+    exit 77   # meson: skipped (the rest passed)
 else
     echo "$cases odd-but-valid cases passed ($*)"
 fi
