@@ -30,6 +30,7 @@ test_scenarios = [
   'bdf-release',
   'events-all-columns',
   'karnopp-sine-events',
+  'karnopp-viscous-edges',
   'lumped-upright-fall',
   'step-coulomb',
 ]
