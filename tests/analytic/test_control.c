@@ -4,9 +4,12 @@
  *     the eigenvalues +-i w0, w0 = sqrt(alpha delta / k), k = alpha beta -
  *     gamma^2 (eqs. 33-34);
  * (2) the spinning equilibrium of eq. (26) stays put over a short horizon;
- * (3) balancing with the gains of eq. (40) follows the linear closed loop
- *     x' = (A - B L) x (A, B of eq. 31; integrated here by RK4 in long
- *     double) from a small deviation: it converges at the designed rate;
+ * (3) balancing with the gains of eqs. (40)/(41), upright and hanging,
+ *     with and without pendulum damping: the gains are 50-digit ones
+ *     computed independently, the closed loop A - B L (A, B typed from
+ *     eqs. 31/33) has the requested poles, and the run follows the
+ *     linear closed loop of the independent gains (integrated here by RK4
+ *     in long double) from a small deviation;
  * (4) the sampled controller's torque is constant between sampling
  *     instants and changes only at multiples of the period;
  * (5) a continuous saturated controller never exceeds its limit, and its
@@ -116,50 +119,164 @@ static fu_scenario feedback_scenario(void)
     return sc;
 }
 
+/* det(sI - M) = s^4 + c[3] s^3 + c[2] s^2 + c[1] s + c[0], by
+ * Faddeev-LeVerrier. */
+static void charpoly4(long double M[4][4], long double c[4])
+{
+    long double Mk[4][4] = {{0}}, next = 1;   /* M_0 = 0, c_4 = 1 */
+    for (int k = 1; k <= 4; k++) {
+        long double P[4][4], tr = 0;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                long double sum = 0;
+                for (int q = 0; q < 4; q++)
+                    sum += M[i][q] * Mk[q][j];
+                P[i][j] = sum + (i == j ? next : 0);
+            }
+        memcpy(Mk, P, sizeof Mk);
+        for (int i = 0; i < 4; i++)
+            for (int q = 0; q < 4; q++)
+                tr += M[i][q] * Mk[q][i];
+        next = c[4 - k] = -tr / k;
+    }
+}
+
+/* One balancing case: the design's poles, the pendulum damping, and the
+ * gains of that design computed independently in 50-digit arithmetic
+ * (printed to 20 digits) by
+ * tests/analytic/gains50.py (mpmath: the L for which det(sI - A + B L),
+ * affine in L, equals the wanted polynomial, solved as a 4 x 4 linear
+ * system; A, B of MODEL.md eqs. (31)/(33) for the Lund rig; neither
+ * eqs. (40)/(41) nor pole placement by the code under test). */
+typedef struct balance_case {
+    fu_about about;
+    double w1, zeta1, w2, zeta2;
+    double b_theta;
+    long double L50[4];
+} balance_case;
+
+#define L50_UPRIGHT {-1.7452160656587863711e-1L, -8.7260803282939318555e-2L, \
+                     -1.0914492717931648768L, -1.9927523038913425188e-1L}
+#define L50_HANGING {1.4136250131836169606e-1L, 5.3403611609158862956e-2L, \
+                     1.3548980884661028398e-1L, -3.0255930907385913445e-2L}
+
+static const balance_case balance_cases[] = {
+    {FU_ABOUT_UPRIGHT, 10, 0.7, 5, 0.9, 0.0, L50_UPRIGHT},
+    {FU_ABOUT_UPRIGHT, 10, 0.7, 5, 0.9, 2e-4, L50_UPRIGHT},
+    {FU_ABOUT_HANGING, 5, 0.5, 9, 0.8, 0.0, L50_HANGING},
+    {FU_ABOUT_HANGING, 5, 0.5, 9, 0.8, 2e-4, L50_HANGING},
+};
+
+/* Balancing with the designed gains (eq. 40 upright, 41 hanging), checked
+ * against data the code under test did not make:
+ * - A and both columns of B typed from MODEL.md eqs. (31)/(33): the
+ *   closed loop A - B[:, tau_phi] L of the code's gains has the requested
+ *   characteristic polynomial (s^2 + 2 zeta1 w1 s + w1^2)(s^2 + 2 zeta2 w2
+ *   s + w2^2), and the gains are the 50-digit ones;
+ * - the run from a small deviation follows the linear closed loop
+ *   x' = (A - B[:, tau_phi] L50 - b_theta B[:, tau_theta] e4^T) x built
+ *   from those independent gains, tau_theta = -b_theta thetadot (the
+ *   pendulum damping enters through B's tau_theta column), integrated by
+ *   RK4 in long double; so it converges at the requested rate. */
 static void test_balancing_rate(void)
 {
-    fu_scenario sc = feedback_scenario();
-    /* small enough that the nonlinear terms (relative size ~ x0) are
-     * negligible, large enough that the state stays far above atol over
-     * the horizon (it shrinks like e^(-4.5 t)) */
-    const double x0 = 1e-5;
-    sc.y0[2] = x0;
-    sc.t_end = 1.5;
-    sc.dt = 0.25;
-    /* eq. (31): A and the tau_phi column of B about upright */
-    const fu_params *p = &sc.p;
-    const long double k = (long double)p->alpha * p->beta
-                          - (long double)p->gamma * p->gamma;
-    const long double A[4][4] = {
-        {0, 1, 0, 0},
-        {0, 0, -p->delta * p->gamma / k, 0},
-        {0, 0, 0, 1},
-        {0, 0, p->alpha * p->delta / k, 0},
-    };
-    const long double B[4] = {0, p->beta / k, 0, -p->gamma / k};
-    long double M[4][4];
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++)
-            M[i][j] = A[i][j] - B[i] * sc.ctl.L[j];
-    recording r;
-    if (run(&sc, &r, "balancing") == 0) {
-        long double x[4] = {0, 0, x0, 0};
-        double worst = 0;
-        for (size_t i = 1; i < r.nrows; i++) {
-            rk4(M, x, 1e-5L, 25000);   /* 0.25 s */
-            double scale = 0;
-            for (int j = 0; j < 4; j++)
-                scale = fmax(scale, fabs((double)x[j]));
-            for (int j = 0; j < 4; j++)
-                worst = fmax(worst, fabs(r.rows[i].y[j] - (double)x[j]) / scale);
+    for (size_t c = 0; c < sizeof balance_cases / sizeof *balance_cases; c++) {
+        const balance_case *bc = &balance_cases[c];
+        const int up = bc->about == FU_ABOUT_UPRIGHT;
+        const char *name = up ? "upright" : "hanging";
+        fu_scenario sc = base_scenario();
+        sc.in.type = FU_INPUT_FEEDBACK;
+        sc.ctl.law = FU_LAW_FEEDBACK;
+        sc.ctl.about = bc->about;
+        fu_control_design(&sc.p, bc->about, bc->w1, bc->zeta1, bc->w2,
+                          bc->zeta2, sc.ctl.L);
+        sc.b_theta = bc->b_theta;
+        /* small enough that the nonlinear terms (relative size ~ x0) are
+         * negligible, large enough that the state stays far above atol
+         * over the horizon */
+        const double x0 = 1e-5, theta0 = up ? 0.0 : PI;
+        sc.y0[2] = theta0 + x0;
+        sc.t_end = 1.5;
+        sc.dt = 0.25;
+
+        /* eq. (31) about upright, (33) about hanging, typed from MODEL.md */
+        const fu_params *p = &sc.p;
+        const long double k = (long double)p->alpha * p->beta
+                              - (long double)p->gamma * p->gamma;
+        const long double sg = up ? 1 : -1;
+        const long double A[4][4] = {
+            {0, 1, 0, 0},
+            {0, 0, -p->delta * p->gamma / k, 0},
+            {0, 0, 0, 1},
+            {0, 0, sg * p->alpha * p->delta / k, 0},
+        };
+        const long double B[4][2] = {   /* columns tau_phi, tau_theta */
+            {0, 0},
+            {p->beta / k, -sg * p->gamma / k},
+            {0, 0},
+            {-sg * p->gamma / k, p->alpha / k},
+        };
+
+        /* the code's gains against the 50-digit ones */
+        double gain_err = 0, norm = 0;
+        for (int j = 0; j < 4; j++) {
+            gain_err = fmax(gain_err, fabs((double)(sc.ctl.L[j] - bc->L50[j])));
+            norm = fmax(norm, fabs((double)bc->L50[j]));
         }
-        printf("(3) balancing from theta = %g: largest departure from the "
-               "linear closed loop %.3g (relative to the state's size), "
-               "|theta(%g)| = %.3g\n", x0, worst, sc.t_end,
-               fabs(r.rows[r.nrows - 1].y[2]));
+        gain_err /= norm;
+
+        /* the closed loop of the code's gains has the requested polynomial,
+         * compared in the variable s / rho, rho the largest |pole| */
+        long double M[4][4], cp[4];
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                M[i][j] = A[i][j] - B[i][0] * sc.ctl.L[j];
+        charpoly4(M, cp);
+        const long double a1 = 2.0L * bc->zeta1 * bc->w1, b1 = (long double)bc->w1 * bc->w1;
+        const long double a2 = 2.0L * bc->zeta2 * bc->w2, b2 = (long double)bc->w2 * bc->w2;
+        const long double want[4] = {b1 * b2, a1 * b2 + a2 * b1,
+                                     b1 + b2 + a1 * a2, a1 + a2};
+        const long double rho = fmax(bc->w1, bc->w2);
+        double poly_err = 0;
+        for (int j = 0; j < 4; j++)
+            poly_err = fmax(poly_err,
+                            (double)(fabsl(cp[j] - want[j]) * powl(rho, j - 4)));
+
+        /* the linear closed loop from the independent gains, with the
+         * pendulum damping through B's tau_theta column */
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                M[i][j] = A[i][j] - B[i][0] * bc->L50[j]
+                          - (j == 3 ? B[i][1] * bc->b_theta : 0);
+        recording r;
+        double worst = INFINITY;
+        if (run(&sc, &r, name) == 0) {
+            long double x[4] = {0, 0, x0, 0};
+            worst = 0;
+            for (size_t i = 1; i < r.nrows; i++) {
+                rk4(M, x, 1e-5L, 25000);   /* 0.25 s */
+                double scale = 0;
+                for (int j = 0; j < 4; j++)
+                    scale = fmax(scale, fabs((double)x[j]));
+                for (int j = 0; j < 4; j++) {
+                    const double yj = j == 2 ? r.rows[i].y[2] - theta0
+                                             : r.rows[i].y[j];
+                    worst = fmax(worst, fabs(yj - (double)x[j]) / scale);
+                }
+            }
+        }
+        printf("(3) balancing %s (w1 %g zeta1 %g, w2 %g zeta2 %g), b_theta %g: gains "
+               "vs 50 digits %.3g, closed-loop polynomial vs requested %.3g, "
+               "run vs linear closed loop %.3g (relative to the state's "
+               "size), |theta - theta0|(%g) = %.3g\n", name, bc->w1,
+               bc->zeta1, bc->w2, bc->zeta2, bc->b_theta, gain_err, poly_err,
+               worst, sc.t_end,
+               r.nrows ? fabs(r.rows[r.nrows - 1].y[2] - theta0) : NAN);
+        CHECK(gain_err < 1e-13);
+        CHECK(poly_err < 1e-10);
         CHECK(worst < 1e-4);
+        rec_free(&r);
     }
-    rec_free(&r);
 }
 
 static void test_sampled(void)
