@@ -479,32 +479,40 @@ static int alloc_work(work *wk, size_t n)
     return 0;
 }
 
+void fu_ident_regressor(int row, double phidot, double phiddot, double theta,
+                        double thetadot, double thetaddot, double sgn,
+                        double tau_u, double a[FU_IDENT_NPAR], double *y)
+{
+    const double s = sin(theta), c = cos(theta);
+    if (row == 1) {
+        a[0] = phiddot;
+        a[1] = s * s * phiddot + 2.0 * c * s * phidot * thetadot;
+        a[2] = c * thetaddot - s * thetadot * thetadot;
+        a[3] = 0.0;
+        a[4] = sgn;
+        a[5] = phidot;
+        *y = tau_u;
+    } else {
+        a[0] = 0.0;
+        a[1] = thetaddot - c * s * phidot * phidot;
+        a[2] = c * phiddot;
+        a[3] = -s;
+        a[4] = 0.0;
+        a[5] = 0.0;
+        *y = 0.0;
+    }
+}
+
 /* Regressor row `row` (1 or 2) at sample i from the fits of `set`: a[0..5]
  * and y (eq. 44). sgn(phidot) and y always come from all samples. */
 static void regressor(const work *wk, int set, int row, size_t i, double *a,
                       double *y)
 {
     double *const *f = wk->s[set];
-    const double phid = f[S_PHID][i], phidd = f[S_PHIDD][i];
-    const double thd = f[S_THD][i], thdd = f[S_THDD][i];
-    const double s = sin(f[S_TH][i]), c = cos(f[S_TH][i]);
-    if (row == 1) {
-        a[0] = phidd;
-        a[1] = s * s * phidd + 2.0 * c * s * phid * thd;
-        a[2] = c * thdd - s * thd * thd;
-        a[3] = 0.0;
-        a[4] = wk->s[SET_ALL][S_PHID][i] > 0.0 ? 1.0 : -1.0;
-        a[5] = phid;
-        *y = wk->s[SET_ALL][S_TAU][i];
-    } else {
-        a[0] = 0.0;
-        a[1] = thdd - c * s * phid * phid;
-        a[2] = c * phidd;
-        a[3] = -s;
-        a[4] = 0.0;
-        a[5] = 0.0;
-        *y = 0.0;
-    }
+    const double sgn = wk->s[SET_ALL][S_PHID][i] > 0.0 ? 1.0 : -1.0;
+    fu_ident_regressor(row, f[S_PHID][i], f[S_PHIDD][i], f[S_TH][i],
+                       f[S_THD][i], f[S_THDD][i], sgn,
+                       wk->s[SET_ALL][S_TAU][i], a, y);
 }
 
 /* ---- the run ----------------------------------------------------------- */

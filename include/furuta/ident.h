@@ -199,6 +199,17 @@ fu_ident_status fu_ident_run(const fu_ident_data *d,
 int fu_ident_smooth(size_t n, const double *t, const double *x, double w,
                     double *v0, double *v1, double *v2, unsigned char *ok);
 
+/* Row `row` (1: the arm, 2: the pendulum) of eq. (44) at one sample, as
+ * written at the top of this header: the coefficients a[0..5] of
+ * p = (alpha, beta, gamma, delta, tau_c, tau_v) and the row's left-hand
+ * side *y (tau_u for row 1, 0 for row 2), from the sample's phidot,
+ * phiddot, theta, thetadot, thetaddot and tau_u. sgn stands for
+ * sgn(phidot) in row 1 (fu_ident_run passes +1 or -1 from the fit of all
+ * samples; row 1 is never used at rest). Pure arithmetic, no checks. */
+void fu_ident_regressor(int row, double phidot, double phiddot, double theta,
+                        double thetadot, double thetaddot, double sgn,
+                        double tau_u, double a[FU_IDENT_NPAR], double *y);
+
 /* "alpha", "beta", "gamma", "delta", "tau_c", "tau_v". */
 const char *fu_ident_param_name(int k);
 

@@ -6,7 +6,9 @@
  * cut by the ends), and fu_ident_run's refusals of options that do not fit
  * the data. */
 #include "check.h"
+#include "rng.h"
 #include "furuta/ident.h"
+#include "furuta/model.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -284,6 +286,124 @@ static void test_run_refusals(void)
     CHECK(strcmp(fu_ident_param_name(9), "?") == 0);
 }
 
+/* ---- the regressor rows of eq. (44) --------------------------------- */
+
+/* One sample's rows, written out by hand from MODEL.md (eqs. 44-46):
+ *   row 1: (phiddot, s^2 phiddot + 2 c s phidot thetadot,
+ *           c thetaddot - s thetadot^2, 0, sgn(phidot), phidot), y = tau_u
+ *   row 2: (0, thetaddot - c s phidot^2, c phiddot, -s, 0, 0), y = 0
+ * at states where s and c are simple: theta = 0, pi, pi/2, pi/6, -pi/3. */
+typedef struct regressor_case {
+    double phidot, phiddot, theta, thetadot, thetaddot, sgn, tau_u;
+    double row1[FU_IDENT_NPAR], row2[FU_IDENT_NPAR];
+} regressor_case;
+
+static void check_rows(const regressor_case *rc, const char *what)
+{
+    for (int row = 1; row <= 2; row++) {
+        double a[FU_IDENT_NPAR], y = NAN;
+        fu_ident_regressor(row, rc->phidot, rc->phiddot, rc->theta,
+                           rc->thetadot, rc->thetaddot, rc->sgn, rc->tau_u, a,
+                           &y);
+        const double *want = row == 1 ? rc->row1 : rc->row2;
+        for (int k = 0; k < FU_IDENT_NPAR; k++) {
+            /* sin, cos of a rounded angle: a few ulps of the largest term */
+            if (!(fabs(a[k] - want[k]) <= 1e-14 * (1 + fabs(want[k])))) {
+                fprintf(stderr, "%s: row %d column %d (%s) = %.17g, want "
+                        "%.17g\n", what, row, k, fu_ident_param_name(k), a[k],
+                        want[k]);
+                check_failures++;
+            }
+        }
+        CHECK(y == (row == 1 ? rc->tau_u : 0.0));
+    }
+}
+
+static void test_regressor_by_hand(void)
+{
+    const double r3 = sqrt(3.0);
+    /* phidot 2, phiddot 3, thetadot 5, thetaddot 7, tau_u 0.25 unless
+     * said otherwise */
+    const regressor_case cases[] = {
+        /* theta = 0: s = 0, c = 1 */
+        {2, 3, 0.0, 5, 7, 1, 0.25,
+         {3, 0, 7, 0, 1, 2},
+         {0, 7, 3, 0, 0, 0}},
+        /* theta = pi: s = 0, c = -1 */
+        {2, 3, PI, 5, 7, 1, 0.25,
+         {3, 0, -7, 0, 1, 2},
+         {0, 7, -3, 0, 0, 0}},
+        /* theta = pi/2: s = 1, c = 0 */
+        {2, 3, PI / 2, 5, 7, 1, 0.25,
+         {3, 3, -25, 0, 1, 2},
+         {0, 7, 0, -1, 0, 0}},
+        /* theta = pi/6: s = 1/2, c = sqrt(3)/2; backwards, phidot -2:
+         * 2 c s phidot thetadot = -5 sqrt(3), c s phidot^2 = sqrt(3) */
+        {-2, 3, PI / 6, 5, 7, -1, -0.125,
+         {3, 0.75 - 5 * r3, 3.5 * r3 - 12.5, 0, -1, -2},
+         {0, 7 - r3, 1.5 * r3, -0.5, 0, 0}},
+        /* theta = -pi/3: s = -sqrt(3)/2, c = 1/2; phidot 4, phiddot -1,
+         * thetadot -2, thetaddot 0.5:
+         * row 1: s^2 phiddot = -3/4, 2 c s phidot thetadot = 4 sqrt(3),
+         *        c thetaddot - s thetadot^2 = 1/4 + 2 sqrt(3)
+         * row 2: thetaddot - c s phidot^2 = 1/2 + 4 sqrt(3),
+         *        c phiddot = -1/2, -s = sqrt(3)/2 */
+        {4, -1, -PI / 3, -2, 0.5, 1, 0.03,
+         {-1, -0.75 + 4 * r3, 0.25 + 2 * r3, 0, 1, 4},
+         {0, 0.5 + 4 * r3, -0.5, r3 / 2, 0, 0}},
+    };
+    char what[64];
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        snprintf(what, sizeof what, "regressor case %zu", i);
+        check_rows(&cases[i], what);
+    }
+}
+
+/* The rows are eq. (18) with Coulomb + viscous friction, linear in p: at
+ * states whose accelerations come from eq. (24) (fu_model_accel, the
+ * simulator's right-hand side, written from D^-1 (tau - C qdot - G)) with
+ * tau_phi = tau_u - tau_c sgn(phidot) - tau_v phidot and tau_theta = 0,
+ * row 1 . p = tau_u and row 2 . p = 0, to rounding. */
+static void test_regressor_is_eq18(void)
+{
+    const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
+                            0.097624828125};
+    const double tau_c = 0.01, tau_v = 0.002;
+    const double p[FU_IDENT_NPAR] = {lund.alpha, lund.beta, lund.gamma,
+                                     lund.delta, tau_c, tau_v};
+    uint64_t state = 0x9E3779B97F4A7C15ull;
+    double worst[2] = {0, 0};
+    for (int i = 0; i < 2000; i++) {
+        double u[4];
+        for (int k = 0; k < 4; k++)
+            u[k] = rng_unit(rng_splitmix64(&state));
+        const double phidot = (u[0] - 0.5) * 20, theta = (u[1] - 0.5) * 14;
+        const double thetadot = (u[2] - 0.5) * 30, tau_u = (u[3] - 0.5) * 0.2;
+        if (phidot == 0.0)
+            continue;
+        const double sgn = phidot > 0 ? 1.0 : -1.0;
+        double phiddot, thetaddot;
+        fu_model_accel(&lund, phidot, theta, thetadot,
+                       tau_u - tau_c * sgn - tau_v * phidot, 0.0, &phiddot,
+                       &thetaddot);
+        for (int row = 1; row <= 2; row++) {
+            double a[FU_IDENT_NPAR], y, sum = 0, size = fabs(tau_u);
+            fu_ident_regressor(row, phidot, phiddot, theta, thetadot,
+                               thetaddot, sgn, tau_u, a, &y);
+            for (int k = 0; k < FU_IDENT_NPAR; k++) {
+                sum += a[k] * p[k];
+                size += fabs(a[k] * p[k]);
+            }
+            const double err = fabs(sum - y) / size;
+            worst[row - 1] = fmax(worst[row - 1], err);
+        }
+    }
+    printf("regressor rows against eq. (24): worst relative residual "
+           "row 1 %.3g, row 2 %.3g\n", worst[0], worst[1]);
+    CHECK(worst[0] < 1e-13);
+    CHECK(worst[1] < 1e-13);
+}
+
 int main(void)
 {
     test_read();
@@ -291,5 +411,7 @@ int main(void)
     test_smooth_polynomials();
     test_smooth_sine();
     test_run_refusals();
+    test_regressor_by_hand();
+    test_regressor_is_eq18();
     return check_done();
 }
