@@ -147,11 +147,32 @@ has gd.out "^period = 0.001$"
 [ "$(value gd.out gains)" = "$(value gd.out discrete.gains)" ] || fail "gains --period: [input] gains are not the discrete ones"
 below gd.out discrete.eig_max_rel_error 1e-9
 below gd.out discrete.charpoly_max_error 1e-9
-# the report's < 1 % does not hold for these poles: 1.39 %
-below gd.out discrete.max_rel_difference 0.0140
-awk -v v="$(value gd.out discrete.max_rel_difference)" 'BEGIN { exit !(v > 0.0138) }' \
-    || fail "gains --period: max_rel_difference moved from 0.0139"
-has gd.out "^# discrete.below_1_percent = no$"
+# The design against 50-digit references made independently by
+# tests/analysis/mp_reference.py (mpmath; its first case, test_analysis.c's
+# mp_cases[0]): the continuous and the discrete gains, and the relative
+# differences (ld - l) / |l|, their largest and the below_1_percent verdict
+# computed here from the references. (The report's < 1 % does not hold for
+# these poles: 1.39 %.)
+lc='-6.4335645044445500784e-1 -1.8764563137963271062e-1 -2.2212444723873509812 -3.6973845906902227451e-1'
+ld='-6.3440946104604819304e-1 -1.8535477782723658047e-1 -2.1958302302105863016 -3.6569781126656627324e-1'
+awk -v lc="$lc" -v ld="$ld" -v gc="$(value gd.out continuous.gains)" \
+    -v gd="$(value gd.out discrete.gains)" -v rd="$(value gd.out discrete.rel_difference)" \
+    -v mx="$(value gd.out discrete.max_rel_difference)" -v below="$(value gd.out discrete.below_1_percent)" '
+    function abs(x) { return x < 0 ? -x : x }
+    function rel(got, want) { return abs(got - want) / abs(want) }
+    BEGIN {
+        if (split(lc, c, " ") != 4 || split(ld, z, " ") != 4 || split(gc, pc, ", ") != 4 \
+            || split(gd, pd, ", ") != 4 || split(rd, pr, ", ") != 4) exit 1
+        most = 0
+        for (i = 1; i <= 4; i++) {
+            if (!(rel(pc[i], c[i]) < 1e-12 && rel(pd[i], z[i]) < 1e-11)) bad = 1
+            r = (z[i] - c[i]) / abs(c[i])
+            if (!(rel(pr[i], r) < 1e-9)) bad = 1
+            if (abs(r) > most) most = abs(r)
+        }
+        if (!(rel(mx, most) < 1e-9) || below != (most < 0.01 ? "yes" : "no")) bad = 1
+        exit bad
+    }' || fail "gains --period: not the 50-digit design: $(grep 'gains\|rel_difference\|below' "$tmp/gd.out")"
 run gd2 0 gains --about upright --omega1 3 --zeta1 0.7 --omega2 5 --zeta2 0.7 --period 0.001 "$sc"
 has gd2.out "^# discrete.below_1_percent = yes$"
 
