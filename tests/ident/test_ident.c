@@ -3,8 +3,9 @@
  * nothing left to free), unwrapping, the local polynomial fits (exact for
  * polynomials up to degree 6, on uniform and irregular time stamps; their
  * accuracy on a sine well below the cutoff; no estimate where the window is
- * cut by the ends), and fu_ident_run's refusals of options that do not fit
- * the data. */
+ * cut by the ends), fu_ident_run's refusals of options that do not fit
+ * the data, and the regressor rows of eq. (44) (by hand, and as eq. (18)
+ * at states of eq. (24)). */
 #include "check.h"
 #include "rng.h"
 #include "furuta/ident.h"
