@@ -871,7 +871,7 @@ cleanup:
 /* The estimates must make a scenario furuta-sim accepts. */
 static fu_ident_status check_estimates(fu_ident_result *r, fu_error *err)
 {
-    const fu_params p = { r->p[0], r->p[1], r->p[2], r->p[3] };
+    const fu_params p = { r->p[0], r->p[1], r->p[2], r->p[3], r->p[1] };
     const char *why = fu_model_check(&p);
     if (why != NULL) {
         fu_error_set(err, "the estimates alpha = %.6g, beta = %.6g, "

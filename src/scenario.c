@@ -710,6 +710,7 @@ static int finish_lumped(loader *ld, fu_scenario *sc)
     sc->p.beta = ld->val[KEY_BETA].real;
     sc->p.gamma = ld->val[KEY_GAMMA].real;
     sc->p.delta = ld->val[KEY_DELTA].real;
+    sc->p.beta_s = sc->p.beta;
     const char *why = fu_model_check(&sc->p);
     if (why != NULL) {
         char a[32], b[32], g[32], k[32];

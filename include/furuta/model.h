@@ -1,13 +1,22 @@
 /* The Furuta pendulum's equations of motion (Gäfvert 1998; ../shared/MODEL.md).
  *
- * Pure mathematics on the lumped parameters alpha..delta of eq. (17): no
+ * Pure mathematics on the lumped parameters alpha..delta of eq. (17) and
+ * beta_s of the general rigid-body model (Cazzolato & Prime 2011): no
  * solver, no friction modes, no I/O. theta is measured from the upward
- * vertical (theta = 0 upright, theta = pi hanging). */
+ * vertical (theta = 0 upright, theta = pi hanging).
+ *
+ * The mass matrix is D = [alpha + beta_s s^2, gamma c; gamma c, beta]
+ * (s = sin(theta), c = cos(theta)): beta is the pendulum's inertia about its
+ * own joint, beta_s the part of its inertia about the vertical axis that
+ * grows as sin^2(theta). Gäfvert's slender rods are the case beta_s = beta;
+ * every parameter set made from his physical set or from a lumped set
+ * without beta_s has beta_s = beta exactly. */
 #ifndef FURUTA_MODEL_H
 #define FURUTA_MODEL_H
 
 typedef struct fu_params {
     double alpha, beta, gamma, delta;   /* eq. (17) */
+    double beta_s;                      /* = beta for Gäfvert's model */
 } fu_params;
 
 typedef struct fu_physical {
@@ -22,12 +31,13 @@ void fu_model_lump(const fu_physical *ph, fu_params *p);
  * > 0), else a static string saying why not. */
 const char *fu_model_check_physical(const fu_physical *ph);
 
-/* NULL when p describes a pendulum (alpha, beta, delta > 0 and
- * alpha*beta - gamma^2 > 0, so that D(theta) is positive definite for every
- * theta), else a static string saying why not. */
+/* NULL when p describes a pendulum (alpha, beta, delta > 0,
+ * alpha + beta_s > 0 and alpha*beta - gamma^2 > 0, so that D(theta) is
+ * positive definite for every theta), else a static string saying why not. */
 const char *fu_model_check(const fu_params *p);
 
-/* Accelerations of eq. (24): (phiddot, thetaddot) = D^-1 (tau - C qdot - G)
+/* Accelerations of eq. (24), generalised to beta_s (see model.c):
+ * (phiddot, thetaddot) = D^-1 (tau - C qdot - G)
  * for generalised torques tau_phi (arm joint) and tau_theta (pendulum joint).
  * phi does not appear (it is cyclic). */
 void fu_model_accel(const fu_params *p, double phidot, double theta,
@@ -38,7 +48,7 @@ void fu_model_accel(const fu_params *p, double phidot, double theta,
 double fu_model_energy(const fu_params *p, double phidot, double theta,
                        double thetadot);
 
-/* Arm angular momentum p_phi = (alpha + beta s^2) phidot + gamma c thetadot. */
+/* Arm angular momentum p_phi = (alpha + beta_s s^2) phidot + gamma c thetadot. */
 double fu_model_p_phi(const fu_params *p, double phidot, double theta,
                       double thetadot);
 

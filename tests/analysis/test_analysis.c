@@ -28,7 +28,7 @@ static const double pi = 3.14159265358979323846;
 
 /* MODEL.md, Lund rig with g = 9.81 */
 static const fu_params lund = { 0.0033472, 0.003885234375, 0.002487890625,
-                                0.097624828125 };
+                                0.097624828125, 0.003885234375 };
 
 static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
 
@@ -62,6 +62,7 @@ static fu_params random_params(int i)
                   * sqrt(frac * p.alpha * p.beta);
         if (p.gamma == 0.0)
             p.gamma = 0.1 * sqrt(p.alpha * p.beta);
+        p.beta_s = p.beta;
     }
     CHECK(fu_model_check(&p) == NULL);
     return p;

@@ -16,7 +16,7 @@
 
 /* Table 2 (MODEL.md), the lumped Lund rig. */
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 typedef struct rec_event {
     double t;

@@ -41,7 +41,7 @@
 #include <string.h>
 
 static const fu_params block = {0.0033472, 0.003885234375, 0.0,
-                                0.097624828125};
+                                0.097624828125, 0.003885234375};
 
 #define REL 1e-9
 

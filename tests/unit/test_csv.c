@@ -15,7 +15,7 @@
 #include <string.h>
 
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 static void check_parse(const char *list, const fu_column *want, int nwant)
 {

@@ -26,7 +26,7 @@
 #define PI 3.14159265358979323846
 
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 static const fu_friction_model all_models[] = {
     FU_FRICTION_NONE, FU_FRICTION_VISCOUS, FU_FRICTION_COULOMB,

@@ -30,7 +30,7 @@
 #define PI 3.14159265358979323846
 
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 /* splitmix64: a fixed, portable sequence so that failures reproduce. */
 static uint64_t rng_state = 0x2545F4914F6CDD1DULL;
@@ -55,6 +55,7 @@ static fu_params random_params(void)
     p.beta = scale * uniform(0.2, 3.0);
     p.gamma = uniform(-0.99, 0.99) * sqrt(p.alpha * p.beta);
     p.delta = scale * uniform(0.1, 30.0);
+    p.beta_s = p.beta;
     return p;
 }
 
@@ -163,7 +164,8 @@ static void test_vectors(const char *path)
             continue;
         }
         rows++;
-        fu_params p = {v[V_ALPHA], v[V_BETA], v[V_GAMMA], v[V_DELTA]};
+        fu_params p = {v[V_ALPHA], v[V_BETA], v[V_GAMMA], v[V_DELTA],
+                       v[V_BETA]};
         double phiddot, thetaddot;
         fu_model_accel(&p, v[V_PHIDOT], v[V_THETA], v[V_THETADOT],
                        v[V_TAU_PHI], v[V_TAU_THETA], &phiddot, &thetaddot);
@@ -334,9 +336,9 @@ static void test_check(void)
         CHECK(fu_model_check(&p) == NULL);
     }
 
-    check_rejects((fu_params){1, 1, 1, 1}, "alpha=beta=gamma=delta=1");
-    check_rejects((fu_params){1, 1, -1, 1}, "gamma^2 = alpha beta (gamma < 0)");
-    check_rejects((fu_params){1, 4, 2.5, 1}, "gamma^2 > alpha beta");
+    check_rejects((fu_params){1, 1, 1, 1, 1}, "alpha=beta=gamma=delta=1");
+    check_rejects((fu_params){1, 1, -1, 1, 1}, "gamma^2 = alpha beta (gamma < 0)");
+    check_rejects((fu_params){1, 4, 2.5, 1, 4}, "gamma^2 > alpha beta");
     p = lund;
     p.gamma = sqrt(p.alpha * p.beta) * 1.0000001;
     check_rejects(p, "gamma just above sqrt(alpha beta)");
@@ -349,7 +351,7 @@ static void test_check(void)
     p = lund; p.alpha = NAN;   check_rejects(p, "alpha = NaN");
     p = lund; p.gamma = NAN;   check_rejects(p, "gamma = NaN");
     /* both negative: alpha beta > gamma^2, still not a pendulum */
-    check_rejects((fu_params){-1, -1, 0, 1}, "alpha, beta < 0");
+    check_rejects((fu_params){-1, -1, 0, 1, -1}, "alpha, beta < 0");
 
     CHECK(fu_model_check_physical(&table1) == NULL);
     fu_physical ph = table1;

@@ -13,7 +13,7 @@
 #include "furuta/npy.h"
 
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 static double get_le64(const unsigned char *b)
 {
