@@ -98,8 +98,8 @@ name one of these commands; each has its own *--help*.
 *describe* [*--set* ...] _SCENARIO_
 	Print the fully resolved scenario: every key with its value (defaults
 	filled in, numbers with 17 significant digits, a table's path made
-	absolute) and, for a physical parameter set, the derived *alpha*,
-	*beta*, *gamma* and *delta* as comments. The document is itself a
+	absolute) and, for a physical or rigid-body parameter set, the derived
+	*alpha*, *beta*, *beta_s*, *gamma* and *delta* as comments. The document is itself a
 	scenario that gives the identical run: *furuta-sim describe x.ini |
 	furuta-sim -* writes the same bytes as *furuta-sim x.ini*. The options
 	*-o*, *--events*, *--format*, *--stats* and *--max-rows* do not go with
@@ -197,12 +197,22 @@ the default (or "required") and the range.
 
 ## [model]
 
-Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
-*l_a*, *M*, *J*, optionally *g*) or the lumped one (*alpha*, *beta*,
-*gamma*, *delta*). Both, neither, or a partial set is an error.
+Exactly one of three parameter sets: Gäfvert's physical one (*m_p*, *l_p*,
+*m_a*, *l_a*, *M*, *J*, optionally *g*; slender rods), the rigid body
+(*J_arm*, *l_a*, *m_p*, *l_cm*, *J_px*, optionally *J_py*, *J_pz*, *g*) or
+the lumped one (*alpha*, *beta*, *gamma*, *delta*, optionally *beta_s*).
+*m_p*, *l_a* and *g* belong to the physical and the rigid-body set; every
+other key names its set. Two sets, none, or a partial set is an error.
+
+The model is the general rigid-body one (Cazzolato & Prime 2011): mass
+matrix D = [alpha + beta_s sin^2 theta, gamma cos theta; gamma cos theta,
+beta]. Gäfvert's eq. (24) is the case beta_s = beta, which the physical set
+and a lumped set without *beta_s* give.
 
 *m_p*
-	Pendulum rod mass (Table 1) [kg]. Required (physical set); >= 0.
+	Pendulum rod mass (Table 1) [kg]; for a rigid body the pendulum's whole
+	mass, tip mass included. Required (physical and rigid-body set); >= 0
+	(> 0 for a rigid body).
 
 *l_p*
 	Pendulum rod length [m]. Required (physical set); > 0.
@@ -211,7 +221,8 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	Arm mass [kg]. Required (physical set); >= 0.
 
 *l_a*
-	Arm length [m]. Required (physical set); > 0.
+	Arm length: from the vertical axis to the pendulum joint [m]. Required
+	(physical and rigid-body set); > 0.
 
 *M*
 	Point mass at the pendulum's end [kg]. Required (physical set); >= 0.
@@ -220,7 +231,27 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	Pillar inertia [kg m^2]. Required (physical set); >= 0.
 
 *g*
-	Gravity [m/s^2]. Default 9.81 (physical set only); > 0.
+	Gravity [m/s^2]. Default 9.81 (physical and rigid-body set); > 0.
+
+*J_arm*
+	Rigid body: inertia about the vertical axis of everything that turns
+	with the arm, the pendulum excluded [kg m^2]. Required (rigid-body
+	set); >= 0.
+
+*l_cm*
+	Rigid body: the distance from the pendulum joint to the pendulum's
+	centre of mass [m]. Required (rigid-body set); > 0.
+
+*J_px*, *J_py*, *J_pz*
+	Rigid body: the pendulum's principal moments of inertia about its
+	centre of mass [kg m^2]: about the axis parallel to the joint, the
+	third axis, and the pendulum's long axis. *J_px* required, *J_py*
+	default *J_px*, *J_pz* default 0; each >= 0, and they must obey the
+	triangle inequalities J_px <= J_py + J_pz (and cyclic), else no
+	physical body has them (use the lumped set for such a model). They give
+	alpha = J_arm + m_p l_a^2 + J_pz, beta = J_px + m_p l_cm^2,
+	beta_s = J_py + m_p l_cm^2 - J_pz, gamma = m_p l_a l_cm,
+	delta = m_p g l_cm.
 
 *alpha*, *beta*, *gamma*, *delta*
 	The lumped parameters of eq. (17) [kg m^2; delta in kg m^2/s^2].
@@ -228,6 +259,13 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	alpha\*beta - gamma^2 > 0: otherwise the mass matrix D(theta) is
 	singular at theta = 0 (the report's remark that alpha = beta = gamma =
 	delta = 1 "leads to instability" is this case).
+
+*beta_s*
+	Lumped set: the coefficient of sin^2 theta in the inertia about the
+	vertical axis, D11 = alpha + beta_s sin^2 theta [kg m^2]. Default
+	*beta* (Gäfvert's model); any sign, but alpha + beta_s > 0 (D11 > 0 at
+	every theta; with the conditions above D(theta) is then positive
+	definite for every theta).
 
 *b_theta*
 	Viscous damping of the pendulum joint [N m s/rad]:
@@ -519,7 +557,7 @@ The CSV has a header line naming its columns, then one row per output time.
 	The energy E: kinetic energy plus delta\*cos(theta) [J].
 
 *p_phi*
-	The arm's angular momentum (alpha + beta sin^2 theta) phidot + gamma
+	The arm's angular momentum (alpha + beta_s sin^2 theta) phidot + gamma
 	cos(theta) thetadot [kg m^2/s].
 
 # EVENTS

@@ -14,6 +14,44 @@ void fu_model_lump(const fu_physical *ph, fu_params *p)
     p->beta_s = p->beta;   /* slender rods */
 }
 
+void fu_model_lump_rigid(const fu_rigid *rb, fu_params *p)
+{
+    /* T of the arm, J_arm phidot^2 / 2, plus the pendulum's: its centre of
+     * mass at l_a along the arm and l_cm along the pendulum; its angular
+     * velocity thetadot about x (the joint) and phidot (-sin, cos) about
+     * the body's (y, z) axes, for theta measured from upright. Collecting
+     * phidot^2 / 2: J_arm + m l_a^2 + J_pz + (J_py + m l_cm^2 - J_pz) s^2;
+     * phidot thetadot: m l_a l_cm c; thetadot^2 / 2: J_px + m l_cm^2. */
+    const double ml = rb->m_p * rb->l_cm;
+    p->alpha = rb->J_arm + rb->m_p * rb->l_a * rb->l_a + rb->J_pz;
+    p->beta = rb->J_px + ml * rb->l_cm;
+    p->beta_s = rb->J_py + ml * rb->l_cm - rb->J_pz;
+    p->gamma = ml * rb->l_a;
+    p->delta = ml * rb->g;
+}
+
+const char *fu_model_check_rigid(const fu_rigid *rb)
+{
+    if (!(rb->J_arm >= 0))
+        return "the arm inertia J_arm must be >= 0";
+    if (!(rb->l_a > 0 && rb->l_cm > 0))
+        return "lengths l_a and l_cm must be > 0";
+    if (!(rb->m_p > 0))
+        return "the pendulum mass m_p must be > 0";
+    if (!(rb->g > 0))
+        return "g must be > 0";
+    if (!(rb->J_px >= 0 && rb->J_py >= 0 && rb->J_pz >= 0))
+        return "principal moments of inertia must be >= 0";
+    if (!(rb->J_px <= rb->J_py + rb->J_pz && rb->J_py <= rb->J_pz + rb->J_px
+          && rb->J_pz <= rb->J_px + rb->J_py))
+        return "the principal moments violate the triangle inequality "
+               "(J_px <= J_py + J_pz, J_py <= J_pz + J_px, "
+               "J_pz <= J_px + J_py): no physical body has them; give the "
+               "lumped set alpha beta beta_s gamma delta for a model that "
+               "needs them";
+    return NULL;
+}
+
 const char *fu_model_check_physical(const fu_physical *ph)
 {
     if (!(ph->m_p >= 0 && ph->m_a >= 0 && ph->M >= 0))

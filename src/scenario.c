@@ -33,7 +33,8 @@ static const char *const section_names[SEC_COUNT] = {
 
 typedef enum key_id {
     KEY_M_P, KEY_L_P, KEY_M_A, KEY_L_A, KEY_M, KEY_J, KEY_G,
-    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA, KEY_B_THETA,
+    KEY_J_ARM, KEY_L_CM, KEY_J_PX, KEY_J_PY, KEY_J_PZ,
+    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA, KEY_BETA_S, KEY_B_THETA,
     KEY_FRICTION_MODEL, KEY_TAU_C, KEY_TAU_S, KEY_TAU_V, KEY_PHIDOT_EPS,
     KEY_PHI, KEY_PHIDOT, KEY_THETA, KEY_THETADOT,
     KEY_TYPE, KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE,
@@ -85,10 +86,16 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_M] = { SEC_MODEL, "M", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_J] = { SEC_MODEL, "J", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_G] = { SEC_MODEL, "g", KIND_REAL, RANGE_POSITIVE },
+    [KEY_J_ARM] = { SEC_MODEL, "J_arm", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_L_CM] = { SEC_MODEL, "l_cm", KIND_REAL, RANGE_POSITIVE },
+    [KEY_J_PX] = { SEC_MODEL, "J_px", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_J_PY] = { SEC_MODEL, "J_py", KIND_REAL, RANGE_NONNEGATIVE },
+    [KEY_J_PZ] = { SEC_MODEL, "J_pz", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_ALPHA] = { SEC_MODEL, "alpha", KIND_REAL, RANGE_POSITIVE },
     [KEY_BETA] = { SEC_MODEL, "beta", KIND_REAL, RANGE_POSITIVE },
     [KEY_GAMMA] = { SEC_MODEL, "gamma", KIND_REAL, RANGE_ANY },
     [KEY_DELTA] = { SEC_MODEL, "delta", KIND_REAL, RANGE_POSITIVE },
+    [KEY_BETA_S] = { SEC_MODEL, "beta_s", KIND_REAL, RANGE_ANY },
     [KEY_B_THETA] = { SEC_MODEL, "b_theta", KIND_REAL, RANGE_NONNEGATIVE },
     [KEY_FRICTION_MODEL] = { SEC_FRICTION, "model", KIND_FRICTION, RANGE_ANY },
     [KEY_TAU_C] = { SEC_FRICTION, "tau_c", KIND_REAL, RANGE_NONNEGATIVE },
@@ -147,15 +154,34 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_SEED] = { SEC_OUTPUT, "seed", KIND_LONG, RANGE_NONNEGATIVE },
 };
 
-/* The physical set (g last: it is optional) and the lumped set. */
+/* The three parameter sets of [model], required keys first, then the
+ * optional ones: Gäfvert's physical set, the rigid body and the lumped set.
+ * m_p, l_a and g belong to both the physical and the rigid-body set; the
+ * other keys name their set. */
 static const key_id physical_keys[] = {
     KEY_M_P, KEY_L_P, KEY_M_A, KEY_L_A, KEY_M, KEY_J, KEY_G,
 };
 #define N_PHYSICAL_REQUIRED 6
-static const key_id lumped_keys[] = {
-    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA,
+#define N_PHYSICAL 7
+static const key_id rigid_keys[] = {
+    KEY_J_ARM, KEY_L_A, KEY_M_P, KEY_L_CM, KEY_J_PX, KEY_J_PY, KEY_J_PZ, KEY_G,
 };
-#define N_LUMPED 4
+#define N_RIGID_REQUIRED 5
+#define N_RIGID 8
+static const key_id lumped_keys[] = {
+    KEY_ALPHA, KEY_BETA, KEY_GAMMA, KEY_DELTA, KEY_BETA_S,
+};
+#define N_LUMPED_REQUIRED 4
+#define N_LUMPED 5
+static const key_id physical_only_keys[] = { KEY_L_P, KEY_M_A, KEY_M, KEY_J };
+static const key_id rigid_only_keys[] = {
+    KEY_J_ARM, KEY_L_CM, KEY_J_PX, KEY_J_PY, KEY_J_PZ,
+};
+static const key_id shared_keys[] = { KEY_M_P, KEY_L_A, KEY_G };
+#define N_ELEMS(a) (sizeof (a) / sizeof (a)[0])
+#define SETS_TEXT "the physical set m_p l_p m_a l_a M J (optional g), the " \
+    "rigid-body set J_arm l_a m_p l_cm J_px (optional J_py J_pz g) or the " \
+    "lumped set alpha beta gamma delta (optional beta_s)"
 
 /* Which keys each friction model and each input type reads. A key a
  * variant does not use is an error, not silently ignored: it would mean the
@@ -677,8 +703,8 @@ static int finish_physical(loader *ld, fu_scenario *sc)
                     missing);
     }
     const where *last = &ld->given[given_at_end(ld, physical_keys,
-                                                N_PHYSICAL_REQUIRED + 1, 0)];
-    sc->physical = 1;
+                                                N_PHYSICAL, 0)];
+    sc->model_set = FU_SET_PHYSICAL;
     sc->ph.m_p = ld->val[KEY_M_P].real;
     sc->ph.l_p = ld->val[KEY_L_P].real;
     sc->ph.m_a = ld->val[KEY_M_A].real;
@@ -697,23 +723,65 @@ static int finish_physical(loader *ld, fu_scenario *sc)
     return 0;
 }
 
+static int finish_rigid(loader *ld, fu_scenario *sc)
+{
+    char missing[128];
+    if (list_missing(ld, rigid_keys, N_RIGID_REQUIRED, missing,
+                     sizeof missing) > 0) {
+        const where w = section_where(ld, SEC_MODEL);
+        return fail(ld, &w, "[model] incomplete rigid-body set: missing %s",
+                    missing);
+    }
+    const where *last = &ld->given[given_at_end(ld, rigid_keys, N_RIGID, 0)];
+    sc->model_set = FU_SET_RIGID;
+    sc->rb.J_arm = ld->val[KEY_J_ARM].real;
+    sc->rb.l_a = ld->val[KEY_L_A].real;
+    sc->rb.m_p = ld->val[KEY_M_P].real;
+    sc->rb.l_cm = ld->val[KEY_L_CM].real;
+    sc->rb.J_px = ld->val[KEY_J_PX].real;
+    sc->rb.J_py = real_or(ld, KEY_J_PY, sc->rb.J_px);
+    sc->rb.J_pz = real_or(ld, KEY_J_PZ, 0.0);
+    sc->rb.g = real_or(ld, KEY_G, 9.81);
+    const char *why = fu_model_check_rigid(&sc->rb);
+    if (why != NULL)
+        return fail(ld, last, "[model] not a rigid body: %s", why);
+    fu_model_lump_rigid(&sc->rb, &sc->p);
+    why = fu_model_check(&sc->p);
+    if (why != NULL)
+        return fail(ld, last, "[model] the lumped parameters of this rigid "
+                    "body are not a pendulum: %s", why);
+    return 0;
+}
+
 static int finish_lumped(loader *ld, fu_scenario *sc)
 {
     char missing[128];
-    if (list_missing(ld, lumped_keys, N_LUMPED, missing, sizeof missing) > 0) {
+    if (list_missing(ld, lumped_keys, N_LUMPED_REQUIRED, missing,
+                     sizeof missing) > 0) {
         const where w = section_where(ld, SEC_MODEL);
         return fail(ld, &w, "[model] incomplete lumped set: missing %s",
                     missing);
     }
-    sc->physical = 0;
+    sc->model_set = FU_SET_LUMPED;
     sc->p.alpha = ld->val[KEY_ALPHA].real;
     sc->p.beta = ld->val[KEY_BETA].real;
     sc->p.gamma = ld->val[KEY_GAMMA].real;
     sc->p.delta = ld->val[KEY_DELTA].real;
-    sc->p.beta_s = sc->p.beta;
+    sc->p.beta_s = real_or(ld, KEY_BETA_S, sc->p.beta);
+    char a[32], b[32], g[32], k[32];
+    if (!(sc->p.alpha + sc->p.beta_s > 0)) {
+        /* D11 = alpha + beta_s sin^2(theta) <= 0 at theta = pi/2 */
+        static const key_id ab[] = { KEY_ALPHA, KEY_BETA_S };
+        const where *last = &ld->given[given_at_end(ld, ab, 2, 0)];
+        return fail(ld, last, "[model] alpha = %s, beta_s = %s give "
+                    "alpha + beta_s = %s: the inertia about the vertical "
+                    "axis, alpha + beta_s sin^2(theta), must be > 0 at "
+                    "every theta", real_text(sc->p.alpha, a),
+                    real_text(sc->p.beta_s, b),
+                    real_text(sc->p.alpha + sc->p.beta_s, k));
+    }
     const char *why = fu_model_check(&sc->p);
     if (why != NULL) {
-        char a[32], b[32], g[32], k[32];
         /* blame the one of alpha, beta, gamma given last */
         const where *last = &ld->given[given_at_end(ld, lumped_keys, 3, 0)];
         const double det0 = sc->p.alpha * sc->p.beta - sc->p.gamma * sc->p.gamma;
@@ -727,26 +795,45 @@ static int finish_lumped(loader *ld, fu_scenario *sc)
 
 static int finish_model(loader *ld, fu_scenario *sc)
 {
-    const int phys = given_at_end(ld, physical_keys,
-                                  N_PHYSICAL_REQUIRED + 1, 1);
+    /* which set: the keys that belong to one set only decide */
+    const int phys = given_at_end(ld, physical_only_keys,
+                                  N_ELEMS(physical_only_keys), 1);
+    const int rigid = given_at_end(ld, rigid_only_keys,
+                                   N_ELEMS(rigid_only_keys), 1);
     const int lump = given_at_end(ld, lumped_keys, N_LUMPED, 1);
-    if (phys >= 0 && lump >= 0) {
-        const int later = ld->given[phys].seq > ld->given[lump].seq ? phys
-                                                                    : lump;
-        const int other = later == phys ? lump : phys;
-        return fail(ld, &ld->given[later], "[model] %s given together with "
-                    "%s: give either the physical set (m_p l_p m_a l_a M J, "
-                    "optional g) or the lumped set (alpha beta gamma delta), "
-                    "not both", keys[later].name, keys[other].name);
+    const int shared = given_at_end(ld, shared_keys, N_ELEMS(shared_keys), 1);
+    /* the first key of another set than the lumped one, shared or not */
+    int body = phys;
+    if (body < 0 || (rigid >= 0 && ld->given[rigid].seq < ld->given[body].seq))
+        body = rigid;
+    if (body < 0 || (shared >= 0 && ld->given[shared].seq < ld->given[body].seq))
+        body = shared;
+    int x = -1, y = -1;   /* two keys of different sets */
+    if (lump >= 0 && body >= 0) {
+        x = lump;
+        y = body;
+    } else if (phys >= 0 && rigid >= 0) {
+        x = phys;
+        y = rigid;
     }
-    if (phys < 0 && lump < 0) {
+    if (x >= 0) {
+        const int later = ld->given[x].seq > ld->given[y].seq ? x : y;
+        const int other = later == x ? y : x;
+        return fail(ld, &ld->given[later], "[model] %s given together with "
+                    "%s: give exactly one of " SETS_TEXT,
+                    keys[later].name, keys[other].name);
+    }
+    if (phys < 0 && rigid < 0 && lump < 0) {
         const where w = section_where(ld, SEC_MODEL);
-        return fail(ld, &w, "[model] no model parameters: give the physical "
-                    "set m_p l_p m_a l_a M J (optional g) or the lumped set "
-                    "alpha beta gamma delta");
+        if (shared >= 0)
+            return fail(ld, &w, "[model] incomplete model: %s alone does not "
+                        "say which set; give " SETS_TEXT, keys[shared].name);
+        return fail(ld, &w, "[model] no model parameters: give " SETS_TEXT);
     }
     sc->b_theta = real_or(ld, KEY_B_THETA, 0.0);
-    return phys >= 0 ? finish_physical(ld, sc) : finish_lumped(ld, sc);
+    if (phys >= 0)
+        return finish_physical(ld, sc);
+    return rigid >= 0 ? finish_rigid(ld, sc) : finish_lumped(ld, sc);
 }
 
 /* Checks the keys ks[0..n-1] of a section against uses[] of the variant
@@ -1202,10 +1289,22 @@ static void put_variant_keys(FILE *out, const fu_scenario *sc,
     }
 }
 
+/* The lumped parameters a physical or rigid-body set gives, as comments:
+ * keys would clash with the set. */
+static void describe_derived(FILE *out, const fu_scenario *sc,
+                             const char *source)
+{
+    fprintf(out, "# derived lumped parameters, %s:\n", source);
+    fprintf(out, "# alpha = %.17g\n# beta = %.17g\n# beta_s = %.17g\n"
+            "# gamma = %.17g\n# delta = %.17g\n", sc->p.alpha, sc->p.beta,
+            sc->p.beta_s, sc->p.gamma, sc->p.delta);
+}
+
 static void describe_model(FILE *out, const fu_scenario *sc)
 {
     fputs("[model]\n", out);
-    if (sc->physical) {
+    switch (sc->model_set) {
+    case FU_SET_PHYSICAL:
         put_real(out, "m_p", sc->ph.m_p);
         put_real(out, "l_p", sc->ph.l_p);
         put_real(out, "m_a", sc->ph.m_a);
@@ -1213,16 +1312,26 @@ static void describe_model(FILE *out, const fu_scenario *sc)
         put_real(out, "M", sc->ph.M);
         put_real(out, "J", sc->ph.J);
         put_real(out, "g", sc->ph.g);
-        /* as comments: keys would clash with the physical set */
-        fputs("# derived lumped parameters, eq. (17):\n", out);
-        fprintf(out, "# alpha = %.17g\n# beta = %.17g\n# gamma = %.17g\n"
-                "# delta = %.17g\n", sc->p.alpha, sc->p.beta, sc->p.gamma,
-                sc->p.delta);
-    } else {
+        describe_derived(out, sc, "eq. (17)");
+        break;
+    case FU_SET_RIGID:
+        put_real(out, "J_arm", sc->rb.J_arm);
+        put_real(out, "l_a", sc->rb.l_a);
+        put_real(out, "m_p", sc->rb.m_p);
+        put_real(out, "l_cm", sc->rb.l_cm);
+        put_real(out, "J_px", sc->rb.J_px);
+        put_real(out, "J_py", sc->rb.J_py);
+        put_real(out, "J_pz", sc->rb.J_pz);
+        put_real(out, "g", sc->rb.g);
+        describe_derived(out, sc, "rigid body");
+        break;
+    case FU_SET_LUMPED:
         put_real(out, "alpha", sc->p.alpha);
         put_real(out, "beta", sc->p.beta);
         put_real(out, "gamma", sc->p.gamma);
         put_real(out, "delta", sc->p.delta);
+        put_real(out, "beta_s", sc->p.beta_s);
+        break;
     }
     put_real(out, "b_theta", sc->b_theta);
 }

@@ -24,8 +24,34 @@ typedef struct fu_physical {
     double g;                           /* gravitational acceleration */
 } fu_physical;
 
-/* Lumped parameters from physical ones, eq. (17). No validation. */
+/* A rigid body on a rigid arm (issue 13; Cazzolato & Prime 2011 without
+ * products of inertia), SI units. */
+typedef struct fu_rigid {
+    double J_arm;   /* arm and all that turns with it, about the vertical
+                     * axis, the pendulum excluded */
+    double l_a;     /* from the vertical axis to the pendulum joint */
+    double m_p;     /* pendulum mass, tip mass included */
+    double l_cm;    /* from the pendulum joint to its centre of mass */
+    double J_px;    /* principal moments about the centre of mass: about */
+    double J_py;    /* the axis parallel to the joint, the third axis, */
+    double J_pz;    /* and the pendulum's long axis */
+    double g;       /* gravitational acceleration */
+} fu_rigid;
+
+/* Lumped parameters from physical ones, eq. (17), beta_s = beta. No
+ * validation. */
 void fu_model_lump(const fu_physical *ph, fu_params *p);
+
+/* Lumped parameters of a rigid body:
+ *   alpha = J_arm + m_p l_a^2 + J_pz    beta = J_px + m_p l_cm^2
+ *   beta_s = J_py + m_p l_cm^2 - J_pz   gamma = m_p l_a l_cm
+ *   delta = m_p g l_cm.  No validation. */
+void fu_model_lump_rigid(const fu_rigid *rb, fu_params *p);
+
+/* NULL when rb is a rigid body (J_arm >= 0, l_a, m_p, l_cm, g > 0,
+ * principal moments >= 0 obeying the triangle inequalities J_px <= J_py +
+ * J_pz and its cyclic versions), else a static string saying why not. */
+const char *fu_model_check_rigid(const fu_rigid *rb);
 
 /* NULL when ph is a physical parameter set (masses and J >= 0, lengths and g
  * > 0), else a static string saying why not. */

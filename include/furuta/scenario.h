@@ -18,11 +18,19 @@
 
 typedef enum fu_method { FU_METHOD_ADAMS, FU_METHOD_BDF } fu_method;
 
+/* The parameter set [model] was given as. */
+typedef enum fu_model_set {
+    FU_SET_LUMPED,            /* alpha beta gamma delta (beta_s) */
+    FU_SET_PHYSICAL,          /* Gäfvert's m_p l_p m_a l_a M J (g) */
+    FU_SET_RIGID              /* J_arm l_a m_p l_cm J_px (J_py J_pz g) */
+} fu_model_set;
+
 typedef struct fu_scenario {
     /* [model] */
-    int physical;             /* 1: given as m_p l_p m_a l_a M J (g) */
-    fu_physical ph;           /* valid when physical */
-    fu_params p;              /* always valid (derived when physical) */
+    fu_model_set model_set;
+    fu_physical ph;           /* valid when FU_SET_PHYSICAL */
+    fu_rigid rb;              /* valid when FU_SET_RIGID */
+    fu_params p;              /* always valid (derived from ph or rb) */
     double b_theta;           /* pendulum joint damping [N m s/rad] */
     /* [friction] */
     fu_friction fr;

@@ -78,7 +78,7 @@ static fu_scenario base_scenario(void)
 {
     fu_scenario sc;
     memset(&sc, 0, sizeof sc);
-    sc.physical = 0;
+    sc.model_set = FU_SET_LUMPED;
     sc.p = lund;
     sc.b_theta = 0.0;
     sc.fr.model = FU_FRICTION_NONE;

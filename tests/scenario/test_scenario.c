@@ -166,7 +166,7 @@ static void test_lund(void)
         check_failures++;
         return;
     }
-    CHECK(sc.physical == 1);
+    CHECK(sc.model_set == FU_SET_PHYSICAL);
     CHECK(sc.ph.m_p == 0.00775 && sc.ph.l_p == 0.4125 && sc.ph.m_a == 0.072);
     CHECK(sc.ph.l_a == 0.250 && sc.ph.M == 0.02025 && sc.ph.J == 0.0000972);
     CHECK(sc.ph.g == 9.81);
@@ -192,9 +192,9 @@ static void test_defaults(void)
         check_failures++;
         return;
     }
-    CHECK(sc.physical == 0);
+    CHECK(sc.model_set == FU_SET_LUMPED);
     CHECK(sc.p.alpha == 1 && sc.p.beta == 2 && sc.p.gamma == 0.5
-          && sc.p.delta == 3);
+          && sc.p.delta == 3 && sc.p.beta_s == 2);
     CHECK(sc.b_theta == 0);
     CHECK(sc.fr.model == FU_FRICTION_NONE);
     CHECK(sc.fr.tau_c == 0 && sc.fr.tau_s == 0 && sc.fr.tau_v == 0
@@ -338,7 +338,27 @@ static void test_model_rules(void)
     REJECT("[model]\nm_p = 1\nl_p = 1\nm_a = 1\nM = 1\n" SOLVER,
            "case.ini:1: [model] incomplete physical set: missing l_a, J");
     REJECT("[model]\ng = 9.8\n" SOLVER,
-           "incomplete physical set: missing m_p, l_p, m_a, l_a, M, J");
+           "case.ini:1: [model] incomplete model: g alone does not say "
+           "which set");
+    REJECT("[model]\nl_a = 1\nm_p = 1\nl_cm = 0.5\n" SOLVER,
+           "case.ini:1: [model] incomplete rigid-body set: missing J_arm, "
+           "J_px");
+    REJECT("[model]\nJ_arm = 1\nl_a = 1\nm_p = 1\nl_cm = 0.5\n"
+           "J_px = 1\nJ_py = 0.1\nJ_pz = 0.2\n" SOLVER,
+           "case.ini:8: [model] not a rigid body: the principal moments "
+           "violate the triangle inequality");
+    REJECT("[model]\nJ_arm = 1\nl_a = 1\nm_p = 1\nl_cm = 0.5\n"
+           "J_px = 0.1\nJ_pz = 0.3\n" SOLVER,
+           "case.ini:7: [model] not a rigid body: the principal moments "
+           "violate the triangle inequality");
+    REJECT("[model]\nJ_arm = 1\nl_a = 1\nm_p = 1\nl_cm = 0.5\n"
+           "J_px = 0.1\nM = 0\n" SOLVER,
+           "case.ini:7: [model] M given together with J_arm");
+    REJECT(LUMPED "J_px = 1\n" SOLVER,
+           "case.ini:6: [model] J_px given together with alpha");
+    REJECT(LUMPED "beta_s = -1\n" SOLVER,
+           "case.ini:6: [model] alpha = 1, beta_s = -1 give alpha + beta_s "
+           "= 0: the inertia about the vertical axis");
     REJECT("[model]\nalpha = 1\nbeta = 1\n" SOLVER,
            "case.ini:1: [model] incomplete lumped set: missing gamma, delta");
     REJECT(LUMPED "m_p = 1\n" SOLVER,
@@ -634,13 +654,24 @@ static int same_input(const fu_input *a, const fu_input *b)
 
 static int same_scenario(const fu_scenario *a, const fu_scenario *b)
 {
-    if (a->physical != b->physical || !same_real(a->p.alpha, b->p.alpha)
+    if (a->model_set != b->model_set || !same_real(a->p.alpha, b->p.alpha)
         || !same_real(a->p.beta, b->p.beta)
+        || !same_real(a->p.beta_s, b->p.beta_s)
         || !same_real(a->p.gamma, b->p.gamma)
         || !same_real(a->p.delta, b->p.delta)
         || !same_real(a->b_theta, b->b_theta))
         return 0;
-    if (a->physical
+    if (a->model_set == FU_SET_RIGID
+        && (!same_real(a->rb.J_arm, b->rb.J_arm)
+            || !same_real(a->rb.l_a, b->rb.l_a)
+            || !same_real(a->rb.m_p, b->rb.m_p)
+            || !same_real(a->rb.l_cm, b->rb.l_cm)
+            || !same_real(a->rb.J_px, b->rb.J_px)
+            || !same_real(a->rb.J_py, b->rb.J_py)
+            || !same_real(a->rb.J_pz, b->rb.J_pz)
+            || !same_real(a->rb.g, b->rb.g)))
+        return 0;
+    if (a->model_set == FU_SET_PHYSICAL
         && (!same_real(a->ph.m_p, b->ph.m_p) || !same_real(a->ph.l_p, b->ph.l_p)
             || !same_real(a->ph.m_a, b->ph.m_a)
             || !same_real(a->ph.l_a, b->ph.l_a) || !same_real(a->ph.M, b->ph.M)
@@ -785,6 +816,52 @@ static void test_describe(void)
     free(round_trip_at(__LINE__, "lund.ini", sets, 3));
 }
 
+/* The rigid-body set: its defaults (J_py = J_px, J_pz = 0, g = 9.81) and
+ * the lumped values it gives, against the formulas computed here with
+ * numbers whose products are exact in binary (powers of two); and a lumped
+ * set's beta_s. */
+static void test_rigid(void)
+{
+    fu_scenario sc;
+    fu_error err;
+    if (load_text("[model]\nJ_arm = 0.25\nl_a = 0.5\nm_p = 2\nl_cm = 0.25\n"
+                  "J_px = 0.125\n" SOLVER, NULL, 0, &sc, &err) != 0) {
+        fprintf(stderr, "rigid: %s\n", err.msg);
+        check_failures++;
+        return;
+    }
+    CHECK(sc.model_set == FU_SET_RIGID);
+    CHECK(sc.rb.J_py == 0.125 && sc.rb.J_pz == 0 && sc.rb.g == 9.81);
+    CHECK(sc.p.alpha == 0.25 + 2 * 0.25);          /* J_arm + m l_a^2 */
+    CHECK(sc.p.beta == 0.125 + 2 * 0.0625);        /* J_px + m l_cm^2 */
+    CHECK(sc.p.beta_s == sc.p.beta);               /* J_py = J_px, J_pz = 0 */
+    CHECK(sc.p.gamma == 2 * 0.5 * 0.25);
+    CHECK(sc.p.delta == 2 * 0.25 * 9.81);
+    fu_scenario_free(&sc);
+
+    if (load_text("[model]\nJ_arm = 0.25\nl_a = 0.5\nm_p = 2\nl_cm = 0.25\n"
+                  "J_px = 0.125\nJ_py = 0.0625\nJ_pz = 0.09375\ng = 8\n"
+                  SOLVER, NULL, 0, &sc, &err) != 0) {
+        fprintf(stderr, "rigid: %s\n", err.msg);
+        check_failures++;
+        return;
+    }
+    CHECK(sc.p.alpha == 0.25 + 0.5 + 0.09375);
+    CHECK(sc.p.beta == 0.125 + 0.125);
+    CHECK(sc.p.beta_s == 0.0625 + 0.125 - 0.09375);
+    CHECK(sc.p.delta == 2 * 0.25 * 8);
+    fu_scenario_free(&sc);
+
+    if (load_text(LUMPED "beta_s = -0.5\n" SOLVER, NULL, 0, &sc, &err) != 0) {
+        fprintf(stderr, "beta_s: %s\n", err.msg);
+        check_failures++;
+        return;
+    }
+    CHECK(sc.model_set == FU_SET_LUMPED && sc.p.beta == 2
+          && sc.p.beta_s == -0.5);
+    fu_scenario_free(&sc);
+}
+
 int main(void)
 {
     snprintf(temp_dir, sizeof temp_dir, "%s/fu-scenario-XXXXXX",
@@ -802,6 +879,7 @@ int main(void)
     test_nul_byte();
     test_values_rejected();
     test_model_rules();
+    test_rigid();
     test_friction_rules();
     test_input_rules();
     test_solver_rules();

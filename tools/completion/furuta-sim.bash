@@ -14,7 +14,8 @@
 
 _furuta_sim_keys='
 model.m_p model.l_p model.m_a model.l_a model.M model.J model.g
-model.alpha model.beta model.gamma model.delta model.b_theta
+model.J_arm model.l_cm model.J_px model.J_py model.J_pz
+model.alpha model.beta model.gamma model.delta model.beta_s model.b_theta
 friction.model friction.tau_c friction.tau_s friction.tau_v
 friction.phidot_eps
 initial.phi initial.phidot initial.theta initial.thetadot
