@@ -33,7 +33,8 @@ const char *fu_analysis_eq_kind_name(fu_eq_kind kind)
 
 double fu_analysis_spin_threshold(const fu_params *p)
 {
-    return sqrt(p->delta / p->beta);
+    /* infinite for beta_s = 0: no spinning equilibrium */
+    return sqrt(p->delta / fabs(p->beta_s));
 }
 
 int fu_analysis_equilibria(const fu_params *p, double phidot0,
@@ -42,16 +43,22 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
     int n = 0;
     eq[n++] = (fu_equilibrium){ FU_EQ_HANGING, phidot0, pi };
     eq[n++] = (fu_equilibrium){ FU_EQ_UPRIGHT, phidot0, 0.0 };
-    /* eq. (26): cos(theta0) = -delta / (beta phidot0^2), |.| <= 1; at the
-     * threshold itself (phidot0 = sqrt(delta/beta) rounded) the ratio may
-     * come out a few ulps above 1 */
-    double ratio = p->delta / (p->beta * phidot0 * phidot0);
+    /* eq. (26) of the general model: cos(theta0) = -delta / (beta_s
+     * phidot0^2), |.| <= 1. beta_s > 0 (every physical pendulum): the
+     * pendulum flung outwards below the horizontal, theta0 = pi -
+     * arccos(delta / (beta_s phidot0^2)); beta_s < 0 (a lumped set only):
+     * above it, theta0 = arccos(delta / (-beta_s phidot0^2)); beta_s = 0:
+     * none. At the threshold itself (phidot0 = sqrt(delta/|beta_s|)
+     * rounded) the ratio may come out a few ulps above 1. */
+    if (p->beta_s == 0.0)
+        return n;
+    double ratio = p->delta / (fabs(p->beta_s) * phidot0 * phidot0);
     if (ratio > 1.0 && ratio <= 1.0 + 4 * DBL_EPSILON)
         ratio = 1.0;
     if (ratio <= 1.0) {
-        const double theta0 = pi - acos(ratio);
+        const double theta0 = p->beta_s > 0.0 ? pi - acos(ratio) : acos(ratio);
         eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, theta0 };
-        if (theta0 < pi)
+        if (theta0 < pi && theta0 > 0.0)
             eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, -theta0 };
     }
     return n;
@@ -60,7 +67,8 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
 double fu_analysis_eq25_residual(const fu_params *p, double phidot0,
                                  double theta)
 {
-    return sin(theta) * (p->beta * cos(theta) * phidot0 * phidot0 + p->delta);
+    return sin(theta) * (p->beta_s * cos(theta) * phidot0 * phidot0
+                         + p->delta);
 }
 
 /* ---- linearisation ---------------------------------------------------------- */
@@ -74,6 +82,9 @@ double fu_analysis_omega(const fu_params *p)
 void fu_analysis_linearize(const fu_params *p, fu_about about,
                            fu_linear *lin)
 {
+    /* beta_s does not enter: about theta = 0 or pi at rest, every term of
+     * eq. (24) that holds it carries sin^2(theta), phidot^2 or phidot
+     * thetadot, whose derivatives vanish there */
     const double k = p->alpha * p->beta - p->gamma * p->gamma;
     /* upright: theta'' gains +alpha delta/k theta, hanging -; the coupling
      * through cos(theta) flips the sign of the gamma entries of B */
@@ -168,15 +179,16 @@ static void ridders(const fu_params *p, const double x0[4],
 /* The first step of Ridders' method for component j: within the radius
  * in which f is well approximated by its Taylor series. f is a polynomial
  * of degree <= 2 in phidot, thetadot and the torques, so there any step
- * would do; in theta, den = k + (beta^2 + gamma^2) sin^2(theta) vanishes at
- * a complex distance ~ sqrt(k / (beta^2 + gamma^2)) from the real axis,
- * which is the length over which f changes when k is small. */
+ * would do; in theta, den = k + (beta beta_s + gamma^2) sin^2(theta)
+ * vanishes at a complex distance ~ sqrt(k / |beta beta_s + gamma^2|) from
+ * the real axis, which is the length over which f changes when k is
+ * small. */
 static double first_step(const fu_params *p, int j, double xj)
 {
     if (j != 2)
         return 0.25 * fmax(1.0, fabs(xj));
     const double k = p->alpha * p->beta - p->gamma * p->gamma;
-    const double b2g2 = p->beta * p->beta + p->gamma * p->gamma;
+    const double b2g2 = fabs(p->beta * p->beta_s + p->gamma * p->gamma);
     return 0.25 * fmin(1.0, sqrt(k / b2g2));
 }
 

@@ -67,15 +67,15 @@ double fu_control_pendulum_energy(const fu_params *p, const double y[4])
     const double s = sin(y[Y_THETA]);
     return 0.5 * p->beta * y[Y_THETADOT] * y[Y_THETADOT]
            + p->delta * (cos(y[Y_THETA]) - 1.0)
-           - 0.5 * p->beta * s * s * y[Y_PHIDOT] * y[Y_PHIDOT];
+           - 0.5 * p->beta_s * s * s * y[Y_PHIDOT] * y[Y_PHIDOT];
 }
 
 /* Åström & Furuta's energy control, for the pendulum seen from the arm.
  * With the arm spinning at a constant rate, the pendulum conserves
- * E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2 theta phidot^2/2
- * (second row of (18) with phiddot = 0, times thetadot); E_p = 0 upright at
- * rest. In general dE_p/dt = -phiddot w with
- * w = gamma thetadot cos theta + beta sin^2 theta phidot, so pushing the arm
+ * E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2
+ * (second row of (18), general in beta_s (model.c), with phiddot = 0, times
+ * thetadot); E_p = 0 upright at rest. In general dE_p/dt = -phiddot w with
+ * w = gamma thetadot cos theta + beta_s sin^2 theta phidot, so pushing the arm
  * with phiddot = a = k E_p w / w_ref drives E_p to 0 monotonically
  * (dE_p/dt = -k E_p w^2 / w_ref). As in the paper, the law commands the
  * pivot's acceleration a; the torque that gives it follows from eq. (24),
@@ -93,7 +93,7 @@ static double pump_direction(const fu_params *p, const double y[4])
 {
     const double s = sin(y[Y_THETA]);
     const double w = p->gamma * y[Y_THETADOT] * cos(y[Y_THETA])
-                     + p->beta * s * s * y[Y_PHIDOT];
+                     + p->beta_s * s * s * y[Y_PHIDOT];
     return w / (p->beta * sqrt(p->delta / p->beta));
 }
 
@@ -113,7 +113,7 @@ static double swingup(const fu_control *c, const fu_params *p,
                      * pump_direction(p, y);
     const double s = sin(y[Y_THETA]);
     const double den = p->alpha * p->beta - p->gamma * p->gamma
-                       + (p->beta * p->beta + p->gamma * p->gamma) * s * s;
+                       + (p->beta * p->beta_s + p->gamma * p->gamma) * s * s;
     /* eq. (24): phiddot = beta (tau_phi - hold) / den */
     const double tau = fu_model_hold_torque(p, y[Y_PHIDOT], y[Y_THETA],
                                             y[Y_THETADOT], -c->b_theta
@@ -317,6 +317,8 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
 void fu_control_design(const fu_params *p, fu_about about, double w1,
                        double zeta1, double w2, double zeta2, double L[4])
 {
+    /* the linearisation at rest does not contain beta_s (analysis.c), nor
+     * do these gains */
     const double a = p->alpha, b = p->beta, g = p->gamma, d = p->delta;
     const double k = a * b - g * g;
     const double w1w2 = w1 * w1 * w2 * w2;

@@ -108,8 +108,9 @@ name one of these commands; each has its own *--help*.
 *equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
 	The equilibria of eq. (26) for the scenario's parameters with the arm
 	spinning steadily at _W_ rad/s (default 0): hanging (theta = pi),
-	upright (theta = 0) and, when |_W_| >= sqrt(delta/beta), the spinning
-	pair ±theta0, theta0 = pi - arccos(delta / (beta _W_^2)). CSV (the
+	upright (theta = 0) and, when |_W_| >= sqrt(delta/|beta_s|), the
+	spinning pair ±theta0, cos(theta0) = -delta / (beta_s _W_^2) (theta0 =
+	pi - arccos(delta / (beta _W_^2)) in Gäfvert's model). CSV (the
 	default) has the columns *phidot,theta,kind*; INI has one section per
 	equilibrium.
 

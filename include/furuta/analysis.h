@@ -29,7 +29,7 @@ void fu_analysis_x0(fu_about about, double x0[4]);
 typedef enum fu_eq_kind {
     FU_EQ_HANGING,    /* theta = pi */
     FU_EQ_UPRIGHT,    /* theta = 0 */
-    FU_EQ_SPINNING    /* cos(theta) = -delta / (beta phidot^2) */
+    FU_EQ_SPINNING    /* cos(theta) = -delta / (beta_s phidot^2) */
 } fu_eq_kind;
 
 /* "hanging", "upright" or "spinning". */
@@ -41,22 +41,25 @@ typedef struct fu_equilibrium {
     double theta;     /* in (-pi, pi] */
 } fu_equilibrium;
 
-/* sqrt(delta / beta): the least |phidot0| with a spinning equilibrium. */
+/* sqrt(delta / |beta_s|): the least |phidot0| with a spinning equilibrium
+ * (infinite when beta_s = 0). */
 double fu_analysis_spin_threshold(const fu_params *p);
 
 /* The equilibria with the arm spinning steadily at phidot0 (thetadot = 0,
  * no torque), in this order: hanging (theta = pi), upright (theta = 0) and,
- * when |phidot0| >= sqrt(delta/beta), the spinning pair
- * theta0 = pi - arccos(delta / (beta phidot0^2)) and its mirror image
- * -theta0 (which solves eq. (25) as well: sin(theta) changes sign, cos does
- * not; the pendulum is flung out to either side). At
- * |phidot0| = sqrt(delta/beta) exactly the
- * pair coincides with hanging and one spinning entry (theta = pi) is given.
+ * when |phidot0| >= sqrt(delta/|beta_s|), the spinning pair of eq. (26),
+ * cos(theta0) = -delta / (beta_s phidot0^2): for beta_s > 0
+ * theta0 = pi - arccos(delta / (beta_s phidot0^2)), for beta_s < 0 (lumped
+ * sets only) theta0 = arccos(delta / (-beta_s phidot0^2)), and its mirror
+ * image -theta0 (which solves eq. (25) as well: sin(theta) changes sign,
+ * cos does not; the pendulum is flung out to either side). At the
+ * threshold exactly the pair coincides with hanging (upright for
+ * beta_s < 0) and one spinning entry (theta = pi, or 0) is given.
  * Fills eq[0..n-1] and returns n (2, 3 or 4). */
 int fu_analysis_equilibria(const fu_params *p, double phidot0,
                            fu_equilibrium eq[4]);
 
-/* The left-hand side of eq. (25), sin(theta) (beta cos(theta) phidot0^2 +
+/* The left-hand side of eq. (25), sin(theta) (beta_s cos(theta) phidot0^2 +
  * delta): zero at an equilibrium. */
 double fu_analysis_eq25_residual(const fu_params *p, double phidot0,
                                  double theta);
@@ -80,7 +83,7 @@ void fu_analysis_linearize(const fu_params *p, fu_about about,
  * input u0 (any point, not only an equilibrium), by Ridders' method:
  * central differences at steps h0, h0/2, h0/4, ... extrapolated to h = 0
  * (Richardson) until the error estimate stops falling. h0 is a quarter of
- * max(1, |x0_j|), in theta of min(1, sqrt(k / (beta^2 + gamma^2))), the
+ * max(1, |x0_j|), in theta of min(1, sqrt(k / |beta beta_s + gamma^2|)), the
  * length over which f varies when the mass matrix is nearly singular. About
  * upright and hanging it agrees with the closed forms to a few ulps (about
  * 1e-15 relative, normwise). */

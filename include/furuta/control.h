@@ -111,7 +111,7 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const double y[4]);
 
 /* The pendulum's energy seen from the arm, relative to upright at rest:
- * beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2 theta phidot^2/2. */
+ * beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2. */
 double fu_control_pendulum_energy(const fu_params *p, const double y[4]);
 
 /* The gains of eqs. (40) (upright) and (41) (hanging) that place the

@@ -33,8 +33,9 @@ static const char *const usage_equilibria =
     "\n"
     "The equilibria of eq. (26) for the scenario's parameters with the arm\n"
     "spinning steadily at W rad/s (default 0): hanging (theta = pi),\n"
-    "upright (theta = 0) and, when |W| >= sqrt(delta/beta), the spinning\n"
-    "pair +-theta0, theta0 = pi - arccos(delta / (beta W^2)).\n"
+    "upright (theta = 0) and, when |W| >= sqrt(delta/beta_s), the spinning\n"
+    "pair +-theta0, theta0 = pi - arccos(delta / (beta_s W^2)) (for\n"
+    "beta_s < 0: arccos(delta / (-beta_s W^2))).\n"
     "CSV (default): phidot,theta,kind. INI: one section per equilibrium.\n";
 
 static const char *const usage_linearize =
