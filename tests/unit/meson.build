@@ -1,8 +1,21 @@
 # Unit tests, one program per module (suite 'unit'). test_model reads the
-# 40-digit eq. (24) vectors, a copy of ../shared/vectors/eq24.csv.
+# 40-digit eq. (24) vectors, a copy of ../shared/vectors/eq24.csv, and those
+# of the general model (beta_s != beta), data/eq24_general.csv, which
+# gen_eq24_general.py makes; the test model-general-symbolic checks the
+# general equations symbolically and that the file is what the generator
+# makes (it skips without python3-sympy and python3-mpmath).
 unit_model = executable('unit_model', 'test_model.c',
   dependencies : furuta_dep, include_directories : test_inc)
-test('model', unit_model, args : [files('data/eq24.csv')], suite : 'unit')
+test('model', unit_model,
+  args : [files('data/eq24.csv'), files('data/eq24_general.csv')],
+  suite : 'unit')
+unit_python = find_program('/usr/bin/python3', 'python3', required : false)
+if unit_python.found()
+  test('model-general-symbolic', unit_python,
+    args : [files('gen_eq24_general.py'), '--check',
+            files('data/eq24_general.csv')],
+    suite : 'unit', timeout : 600)
+endif
 
 foreach name : ['friction', 'input', 'csv', 'npy', 'nvec']
   exe = executable('unit_' + name, 'test_' + name + '.c',

@@ -14,7 +14,14 @@
  *     rule from fu_model_accel (follows from the skew symmetry (21-22)).
  * (f) the stuck-mode torque and pendulum acceleration against an affine
  *     solve of eq. (24) for the tau_phi that gives phiddot = 0;
- * (g) the holding torque at any phidot, the same way. */
+ * (g) the holding torque at any phidot, the same way;
+ * (h) the general model (beta_s != beta): eq. (24), E, p_phi, the holding
+ *     torque, the stuck pendulum's thetaddot and the stick torque against
+ *     data/eq24_general.csv (argv[2]; tests/unit/gen_eq24_general.py makes
+ *     it from the Lagrangian with sympy and 40-digit mpmath), with the
+ *     tolerance of (a).
+ * (b), (e), (f), (g) run on random sets with beta_s != beta too: half of
+ * random_params()'s sets have beta_s anywhere in (-alpha, 3 beta). */
 #include "check.h"
 #include "rng.h"
 #include "furuta/model.h"
@@ -55,7 +62,10 @@ static fu_params random_params(void)
     p.beta = scale * uniform(0.2, 3.0);
     p.gamma = uniform(-0.99, 0.99) * sqrt(p.alpha * p.beta);
     p.delta = scale * uniform(0.1, 30.0);
-    p.beta_s = p.beta;
+    /* half Gäfvert's model, half the general one, beta_s of either sign
+     * (alpha + beta_s > 0) */
+    p.beta_s = rnd() < 0.5 ? p.beta
+                           : uniform(-0.95 * p.alpha, 3.0 * p.beta);
     return p;
 }
 
@@ -101,15 +111,17 @@ static void eq24_term_scale(const fu_params *p, double phidot, double theta,
                             long double *scale1, long double *scale2)
 {
     long double a = p->alpha, b = p->beta, g = p->gamma, d = p->delta;
+    long double bs = p->beta_s;
     long double s = sinl(theta), c = cosl(theta), s2 = s * s;
     long double w = phidot, v = thetadot;
-    long double den = a * b - g * g + (b * b + g * g) * s2;
-    long double inertia = a + b * s2;
-    long double t1[6] = {b * g * (s2 - 1) * s * w * w, 2 * b * b * c * s * w * v,
+    long double den = a * b - g * g + (b * bs + g * g) * s2;
+    long double inertia = a + bs * s2;
+    long double t1[6] = {bs * g * (s2 - 1) * s * w * w,
+                         2 * b * bs * c * s * w * v,
                          b * g * s * v * v, g * d * c * s, b * tau_phi,
                          g * c * tau_theta};
-    long double t2[6] = {b * inertia * c * s * w * w,
-                         2 * b * g * (1 - s2) * s * w * v, g * g * c * s * v * v,
+    long double t2[6] = {bs * inertia * c * s * w * w,
+                         2 * bs * g * (1 - s2) * s * w * v, g * g * c * s * v * v,
                          d * inertia * s, g * c * tau_phi, inertia * tau_theta};
     *scale1 = *scale2 = 0;
     for (int i = 0; i < 6; i++) {
@@ -124,6 +136,8 @@ static void eq24_term_scale(const fu_params *p, double phidot, double theta,
 
 /* Error in ulps of want; prints and counts a failure past 8 ulps of want
  * plus 8 ulps of `scale`. */
+static const char *vector_file = "eq24.csv";
+
 static double check_ulps(const char *what, int row, double got, double want,
                          double scale, double *worst, double *worst_scale)
 {
@@ -131,8 +145,9 @@ static double check_ulps(const char *what, int row, double got, double want,
     double ulps = err / ulp(want);
     double tol = 8.0 * ulp(want) + 8.0 * ulp(scale);
     if (!(err <= tol)) {
-        fprintf(stderr, "eq24.csv row %d: %s = %.17g, want %.17g "
-                "(%.1f ulps, tolerance %.3g)\n", row, what, got, want, ulps, tol);
+        fprintf(stderr, "%s row %d: %s = %.17g, want %.17g "
+                "(%.1f ulps, tolerance %.3g)\n", vector_file, row, what, got,
+                want, ulps, tol);
         check_failures++;
     }
     if (ulps > *worst)
@@ -203,6 +218,113 @@ static void test_vectors(const char *path)
            worst_scale[0], worst_scale[1], worst_scale[2], worst_scale[3]);
 }
 
+/* ---- (h) the general model's vectors ----------------------------------- */
+
+enum { G_ALPHA, G_BETA, G_BETA_S, G_GAMMA, G_DELTA, G_PHIDOT, G_THETA,
+       G_THETADOT, G_TAU_PHI, G_TAU_THETA, G_PHIDDOT, G_THETADDOT, G_ENERGY,
+       G_P_PHI, G_HOLD, G_STUCK, G_STICK, G_NCOLS };
+
+static int parse_numbers(char *line, double *v, int n)
+{
+    char *p = line;
+    for (int i = 0; i < n; i++) {
+        char *end;
+        v[i] = strtod(p, &end);
+        if (end == p || *end != (i < n - 1 ? ',' : *end))
+            return -1;
+        p = end + 1;
+        if (i == n - 1) {
+            while (*end == '\r' || *end == '\n' || *end == ' ')
+                end++;
+            if (*end != '\0')
+                return -1;
+        }
+    }
+    return 0;
+}
+
+static void test_general_vectors(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        fprintf(stderr, "%s: cannot open\n", path);
+        check_failures++;
+        return;
+    }
+    vector_file = "eq24_general.csv";
+    char line[2048];
+    int lineno = 0, rows = 0, general = 0;
+    double worst[7] = {0}, worst_scale[7] = {0};
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        if (line[0] == '#' || line[0] == '\n' || strncmp(line, "alpha,", 6) == 0)
+            continue;
+        double v[G_NCOLS];
+        if (parse_numbers(line, v, G_NCOLS) != 0) {
+            fprintf(stderr, "%s:%d: malformed vector line\n", path, lineno);
+            check_failures++;
+            continue;
+        }
+        rows++;
+        const fu_params p = {v[G_ALPHA], v[G_BETA], v[G_GAMMA], v[G_DELTA],
+                             v[G_BETA_S]};
+        general += p.beta_s != p.beta;
+        CHECK(fu_model_check(&p) == NULL);
+        const double w = v[G_PHIDOT], th = v[G_THETA], dth = v[G_THETADOT];
+        const double tp = v[G_TAU_PHI], tt = v[G_TAU_THETA];
+        double phiddot, thetaddot;
+        fu_model_accel(&p, w, th, dth, tp, tt, &phiddot, &thetaddot);
+        long double sc1, sc2;
+        eq24_term_scale(&p, w, th, dth, tp, tt, &sc1, &sc2);
+        check_ulps("phiddot", lineno, phiddot, v[G_PHIDDOT], (double)sc1,
+                   &worst[0], &worst_scale[0]);
+        check_ulps("thetaddot", lineno, thetaddot, v[G_THETADDOT], (double)sc2,
+                   &worst[1], &worst_scale[1]);
+
+        const double s = sin(th), c = cos(th);
+        const double d11 = p.alpha + p.beta_s * s * s;
+        const double escale = fmax(fmax(fabs(0.5 * d11 * w * w),
+                                        fabs(p.gamma * c * w * dth)),
+                                   fmax(fabs(0.5 * p.beta * dth * dth),
+                                        fabs(p.delta * c)));
+        const double pscale = fmax(fabs(d11 * w), fabs(p.gamma * c * dth));
+        check_ulps("energy", lineno, fu_model_energy(&p, w, th, dth),
+                   v[G_ENERGY], escale, &worst[2], &worst_scale[2]);
+        check_ulps("p_phi", lineno, fu_model_p_phi(&p, w, th, dth), v[G_P_PHI],
+                   pscale, &worst[3], &worst_scale[3]);
+
+        /* the holding torque: the numerator of phiddot without beta
+         * tau_phi, over beta; its terms scaled the same way */
+        const double hscale = (double)sc1 * fabs(
+            (p.alpha * p.beta - p.gamma * p.gamma
+             + (p.beta * p.beta_s + p.gamma * p.gamma) * s * s) / p.beta);
+        check_ulps("hold", lineno, fu_model_hold_torque(&p, w, th, dth, tt),
+                   v[G_HOLD], hscale, &worst[4], &worst_scale[4]);
+        const double stuck = fu_model_stuck_thetaddot(&p, th, tt);
+        check_ulps("stuck_thetaddot", lineno, stuck, v[G_STUCK],
+                   fmax(fabs(p.delta * s), fabs(tt)) / p.beta, &worst[5],
+                   &worst_scale[5]);
+        const double kscale = fmax(fmax(fabs(tp), fabs(p.gamma * c * stuck)),
+                                   fabs(p.gamma * s * dth * dth));
+        check_ulps("stick", lineno, fu_model_stick_torque(&p, th, dth, tp, tt),
+                   v[G_STICK], kscale, &worst[6], &worst_scale[6]);
+    }
+    fclose(f);
+    CHECK(rows == 48);
+    CHECK(general == rows);
+    printf("eq24_general.csv: %d rows, beta_s != beta; worst error in ulps "
+           "of the expected value: phiddot %.1f, thetaddot %.1f, energy %.1f, "
+           "p_phi %.1f, hold %.1f, stuck_thetaddot %.1f, stick %.1f\n", rows,
+           worst[0], worst[1], worst[2], worst[3], worst[4], worst[5],
+           worst[6]);
+    printf("eq24_general.csv: worst error in ulps of max(|expected|, largest "
+           "term): phiddot %.2f, thetaddot %.2f, energy %.2f, p_phi %.2f, "
+           "hold %.2f, stuck_thetaddot %.2f, stick %.2f\n", worst_scale[0],
+           worst_scale[1], worst_scale[2], worst_scale[3], worst_scale[4],
+           worst_scale[5], worst_scale[6]);
+    vector_file = "eq24.csv";
+}
+
 /* ---- (b) eq. (24) against D^-1 (tau - C qdot - G) of (19) ---------------- */
 
 /* Solves (19) by Cramer's rule in long double. scale1/scale2 bound the
@@ -213,18 +335,19 @@ static void matrix_form_accel(const fu_params *p, double phidot, double theta,
                               long double *scale1, long double *scale2)
 {
     long double a = p->alpha, b = p->beta, g = p->gamma, d = p->delta;
+    long double bs = p->beta_s;
     long double s = sinl(theta), c = cosl(theta);
     long double w = phidot, v = thetadot;
-    /* D(theta) */
-    long double d11 = a + b * s * s, d12 = g * c, d22 = b;
-    /* C(theta, phidot, thetadot) */
-    long double c11 = b * c * s * v, c12 = b * c * s * w - g * s * v;
-    long double c21 = -b * c * s * w, c22 = 0;
+    /* D(theta), general: D11 = alpha + beta_s s^2 */
+    long double d11 = a + bs * s * s, d12 = g * c, d22 = b;
+    /* C(theta, phidot, thetadot): the terms of d D11 / d theta take beta_s */
+    long double c11 = bs * c * s * v, c12 = bs * c * s * w - g * s * v;
+    long double c21 = -bs * c * s * w, c22 = 0;
     /* G(theta) */
     long double g1 = 0, g2 = -d * s;
     long double r1 = tau_phi - (c11 * w + c12 * v) - g1;
     long double r2 = tau_theta - (c21 * w + c22 * v) - g2;
-    long double r1abs = fabsl(tau_phi) + fabsl(c11 * w) + fabsl(b * c * s * w * v)
+    long double r1abs = fabsl(tau_phi) + fabsl(c11 * w) + fabsl(bs * c * s * w * v)
                         + fabsl(g * s * v * v);
     long double r2abs = fabsl(tau_theta) + fabsl(c21 * w) + fabsl(g2);
     long double det = d11 * d22 - d12 * d12;
@@ -264,9 +387,10 @@ static void test_matrix_form(void)
         if (!(err1 <= 1e-12) || !(err2 <= 1e-12)) {
             fprintf(stderr, "matrix form, case %d: params %.17g %.17g %.17g "
                     "%.17g state %.17g %.17g %.17g tau %.17g %.17g: "
-                    "phiddot %.17g want %.17Lg, thetaddot %.17g want %.17Lg\n",
+                    "phiddot %.17g want %.17Lg, thetaddot %.17g want %.17Lg "
+                    "(beta_s %.17g)\n",
                     i, p.alpha, p.beta, p.gamma, p.delta, w, th, v, tp, tt,
-                    phiddot, e1, thetaddot, e2);
+                    phiddot, e1, thetaddot, e2, p.beta_s);
             check_failures++;
         }
         worst_scaled = fmax(worst_scaled, fmax(err1, err2));
@@ -388,11 +512,12 @@ static void test_energy_balance(void)
         matrix_form_accel(&p, w, th, v, tp, tt, &e1, &e2, &sc1, &sc2);
 
         long double a = p.alpha, b = p.beta, g = p.gamma, d = p.delta;
+        long double bs = p.beta_s;
         long double s = sinl(th), c = cosl(th);
         /* partial derivatives of E */
-        long double dE_dphidot = (a + b * s * s) * w + g * c * v;
+        long double dE_dphidot = (a + bs * s * s) * w + g * c * v;
         long double dE_dthetadot = g * c * w + b * v;
-        long double dE_dtheta = b * s * c * w * w - g * s * w * v - d * s;
+        long double dE_dtheta = bs * s * c * w * w - g * s * w * v - d * s;
         long double dEdt = dE_dphidot * phiddot + dE_dtheta * v
                            + dE_dthetadot * thetaddot;
         long double power = (long double)w * tp + (long double)v * tt;
@@ -430,7 +555,7 @@ static void test_stick(void)
         long double s = sinl(th);
         long double den = (long double)p.alpha * p.beta
                           - (long double)p.gamma * p.gamma
-                          + ((long double)p.beta * p.beta
+                          + ((long double)p.beta * p.beta_s
                              + (long double)p.gamma * p.gamma) * s * s;
         long double slope = p.beta / den;
         long double tau_phi_hold = -a0 / slope;
@@ -501,7 +626,7 @@ static void test_hold(void)
         long double s = sinl(th);
         long double den = (long double)p.alpha * p.beta
                           - (long double)p.gamma * p.gamma
-                          + ((long double)p.beta * p.beta
+                          + ((long double)p.beta * p.beta_s
                              + (long double)p.gamma * p.gamma) * s * s;
         long double want = -a0 * den / p.beta;
         long double scale = sc1 * den / p.beta;   /* the terms, as torques */
@@ -529,11 +654,12 @@ static void test_hold(void)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        fprintf(stderr, "usage: %s EQ24.CSV\n", argv[0]);
+    if (argc != 3) {
+        fprintf(stderr, "usage: %s EQ24.CSV EQ24_GENERAL.CSV\n", argv[0]);
         return 2;
     }
     test_vectors(argv[1]);
+    test_general_vectors(argv[2]);
     test_matrix_form();
     test_lump();
     test_check();
