@@ -675,9 +675,122 @@ static void test_poles(void)
     CHECK_CLOSE(zre[3], exp(-0.4), 1e-15, 0);
 }
 
+/* ---- the general model, beta_s != beta ---- */
+
+/* A random set of the general model: a rigid body (even i: a pendulum
+ * with J_pz up to half of J_px, J_py within the triangle inequalities) or a
+ * lumped set with beta_s in (-alpha, 3 beta), of either sign. */
+static fu_params random_general(int i)
+{
+    fu_params p;
+    if (i % 2 == 0) {
+        fu_rigid rb;
+        rb.m_p = uniform(0.01, 0.5);
+        rb.l_cm = uniform(0.03, 0.5);
+        rb.l_a = uniform(0.05, 0.5);
+        rb.J_arm = uniform(0.0, 0.01);
+        rb.J_px = rb.m_p * rb.l_cm * rb.l_cm * uniform(0.05, 1.0);
+        rb.J_pz = rb.J_px * uniform(0.0, 0.5);
+        /* |J_px - J_pz| <= J_py <= J_px + J_pz: the triangle inequalities */
+        rb.J_py = rb.J_px + rb.J_pz * uniform(-1.0, 1.0);
+        rb.g = 9.81;
+        CHECK(fu_model_check_rigid(&rb) == NULL);
+        fu_model_lump_rigid(&rb, &p);
+    } else {
+        p = random_params(i);
+        p.beta_s = uniform(-0.95 * p.alpha, 3.0 * p.beta);
+    }
+    CHECK(fu_model_check(&p) == NULL);
+    return p;
+}
+
+/* Equilibria against eq. (26) of the general model, cos(theta0) =
+ * -delta / (beta_s phidot0^2); accelerations of eq. (24) zero there; the
+ * linearisation at rest (closed forms without beta_s) against the Jacobian
+ * of the general eq. (24); Quanser's workbook set written out. */
+static void test_general(void)
+{
+    fu_equilibrium eq[4];
+    double worst_cos = 0.0, worst_acc = 0.0, worst_jac = 0.0;
+    int below = 0, above = 0;
+    for (int i = 0; i < 400; i++) {
+        const fu_params p = random_general(i);
+        const double t = fu_analysis_spin_threshold(&p);
+        CHECK_CLOSE(t, sqrt(p.delta / fabs(p.beta_s)), 1e-15, 0);
+        CHECK(fu_analysis_equilibria(&p, 0.999 * t, eq) == 2);
+        const double w = (i % 3 ? -1 : 1) * t * uniform(1.0001, 10.0);
+        const int n = fu_analysis_equilibria(&p, w, eq);
+        CHECK(n == 4);
+        CHECK(eq[3].theta == -eq[2].theta);
+        /* which side of the horizontal: below (beta_s > 0), above */
+        if (p.beta_s > 0) {
+            CHECK(eq[2].theta > pi / 2 && eq[2].theta < pi);
+            below++;
+        } else {
+            CHECK(eq[2].theta > 0 && eq[2].theta < pi / 2);
+            above++;
+        }
+        const double want = -p.delta / (p.beta_s * w * w);
+        worst_cos = fmax(worst_cos, fabs(cos(eq[2].theta) - want));
+        CHECK_CLOSE(cos(eq[2].theta), want, 0, 1e-14);
+        for (int k = 2; k < 4; k++) {
+            double pdd, tdd;
+            fu_model_accel(&p, w, eq[k].theta, 0.0, 0.0, 0.0, &pdd, &tdd);
+            /* relative to the terms that cancel: |beta_s| w^2 ~ delta */
+            const double sn = fabs(sin(eq[k].theta));
+            const double den = p.alpha * p.beta - p.gamma * p.gamma
+                               + (p.beta * p.beta_s + p.gamma * p.gamma)
+                                 * sn * sn;
+            const double terms = (fabs(p.gamma) + p.alpha + fabs(p.beta_s))
+                                 * sn * (fabs(p.beta_s) * w * w + p.delta)
+                                 / den;
+            const double acc = fmax(fabs(pdd), fabs(tdd)) / terms;
+            worst_acc = fmax(worst_acc, acc);
+            CHECK(acc < 1e-14);
+            CHECK(fabs(fu_analysis_eq25_residual(&p, w, eq[k].theta))
+                  < 1e-14 * (p.delta + fabs(p.beta_s) * w * w));
+        }
+        worst_jac = fmax(worst_jac, jacobian_error(&p, FU_ABOUT_UPRIGHT));
+        worst_jac = fmax(worst_jac, jacobian_error(&p, FU_ABOUT_HANGING));
+    }
+    CHECK(below > 100 && above > 50);
+    CHECK(worst_jac < 1e-9);
+    printf("general model, 400 sets (%d with beta_s > 0, %d < 0): spinning "
+           "|cos(theta0) - eq. (26)| %.3g, eq. (24) accelerations there %.3g "
+           "of their terms, Jacobian at rest vs closed form %.3g\n", below,
+           above, worst_cos, worst_acc, worst_jac);
+
+    /* beta_s = 0: no spinning equilibrium at any speed */
+    fu_params flat = lund;
+    flat.beta_s = 0.0;
+    CHECK(fu_analysis_equilibria(&flat, 1e6, eq) == 2);
+    CHECK(isinf(fu_analysis_spin_threshold(&flat)));
+
+    /* Quanser's workbook model of the QUBE-Servo 2 (scenario
+     * qube-servo2-quanser.ini): beta_s = m_p L_p^2 / 4 = 3/4 beta, so the
+     * threshold is sqrt(4/3) times Gäfvert's sqrt(delta / beta), and at
+     * 30 rad/s cos(theta0) = -delta / (beta_s 30^2) */
+    const double m_r = 0.095, L_r = 0.085, m_p = 0.024, L_p = 0.129;
+    fu_params q;
+    q.alpha = m_r * L_r * L_r / 12 + m_p * L_r * L_r;
+    q.beta = m_p * L_p * L_p / 12 + m_p * L_p * L_p / 4;
+    q.beta_s = m_p * L_p * L_p / 4;
+    q.gamma = m_p * L_p * L_r / 2;
+    q.delta = m_p * 9.81 * L_p / 2;
+    CHECK(fu_model_check(&q) == NULL);
+    CHECK_CLOSE(fu_analysis_spin_threshold(&q),
+                sqrt(4.0 / 3.0) * sqrt(q.delta / q.beta), 1e-15, 0);
+    /* sqrt(2 g / L_p) = sqrt(delta / beta_s): 12.3329... rad/s */
+    CHECK_CLOSE(fu_analysis_spin_threshold(&q), sqrt(2 * 9.81 / L_p), 1e-15,
+                0);
+    CHECK(fu_analysis_equilibria(&q, 30.0, eq) == 4);
+    CHECK_CLOSE(cos(eq[2].theta), -2 * 9.81 / (L_p * 900.0), 1e-15, 0);
+}
+
 int main(void)
 {
     test_equilibria();
+    test_general();
     test_linearisation();
     test_eigenvalues();
     test_zoh();

@@ -1,6 +1,7 @@
 /* Invariants of the integrated trajectory (MODEL.md, "Invariants"), through
  * the library's driver fu_sim_run:
- * - no friction, no input, b_theta = 0: E and p_phi are constant. Over
+ * - no friction, no input, b_theta = 0: E and p_phi are constant (also in
+ *   the general model, beta_s != beta). Over
  *   100 s their largest drift, relative to the scale of their terms, stays
  *   below 100 rtol = 1e-8 at the default rtol = 1e-10 released from
  *   horizontal, and below 1000 rtol from an energetic state (phidot0 = 3,
@@ -27,7 +28,7 @@ static void drift(const fu_params *p, const recording *r, double *e_drift,
     for (size_t i = 0; i < r->nrows; i++) {
         const double *y = r->rows[i].y;
         double s = sin(y[2]), c = cos(y[2]);
-        double kin_arm = (p->alpha + p->beta * s * s) * y[1];
+        double kin_arm = (p->alpha + p->beta_s * s * s) * y[1];
         double kin_pend = p->gamma * c * y[3];
         e_scale = fmax(e_scale, 0.5 * fabs(kin_arm * y[1])
                                 + fabs(kin_pend * y[1])
@@ -40,11 +41,13 @@ static void drift(const fu_params *p, const recording *r, double *e_drift,
     *p_drift = dp / p_scale;
 }
 
-static void conservation_run(const double y0[4], fu_method method, double rtol,
-                             double atol, double t_end, double *e_drift,
-                             double *p_drift, const char *what)
+static void conservation_run_p(const fu_params *p, const double y0[4],
+                               fu_method method, double rtol, double atol,
+                               double t_end, double *e_drift, double *p_drift,
+                               const char *what)
 {
     fu_scenario sc = base_scenario();
+    sc.p = *p;
     memcpy(sc.y0, y0, sizeof sc.y0);
     sc.method = method;
     sc.rtol = rtol;
@@ -61,6 +64,60 @@ static void conservation_run(const double y0[4], fu_method method, double rtol,
                what, t_end, *e_drift, *p_drift, r.stats.steps);
     }
     rec_free(&r);
+}
+
+static void conservation_run(const double y0[4], fu_method method, double rtol,
+                             double atol, double t_end, double *e_drift,
+                             double *p_drift, const char *what)
+{
+    conservation_run_p(&lund, y0, method, rtol, atol, t_end, e_drift, p_drift,
+                       what);
+}
+
+/* The general model (beta_s != beta): E and p_phi of the general form are
+ * conserved as tightly as Gäfvert's; the same trajectory measured with
+ * beta_s = beta drifts by orders of magnitude more, so the runs do use
+ * beta_s. Quanser's workbook QUBE-Servo 2 (beta_s = 3/4 beta) and a lumped
+ * set with beta_s < 0 (the Lund rig's alpha, beta, gamma, delta). */
+static void test_conservation_general(void)
+{
+    const double m_r = 0.095, L_r = 0.085, m_p = 0.024, L_p = 0.129;
+    fu_params qube;
+    qube.alpha = m_r * L_r * L_r / 12 + m_p * L_r * L_r;
+    qube.beta = m_p * L_p * L_p / 12 + m_p * L_p * L_p / 4;
+    qube.beta_s = m_p * L_p * L_p / 4;
+    qube.gamma = m_p * L_p * L_r / 2;
+    qube.delta = m_p * 9.81 * L_p / 2;
+    fu_params neg = lund;
+    neg.beta_s = -0.5 * lund.alpha;
+    const fu_params *sets[2] = { &qube, &neg };
+    const char *names[2] = { "general model, Quanser's QUBE, energetic",
+                             "general model, beta_s < 0, energetic" };
+    const double energetic[4] = {0.4, 3.0, 2.0, -5.0};
+    for (int k = 0; k < 2; k++) {
+        double e, pp;
+        conservation_run_p(sets[k], energetic, FU_METHOD_ADAMS, 1e-10, 1e-12,
+                           20.0, &e, &pp, names[k]);
+        CHECK(e < 1000 * 1e-10);
+        CHECK(pp < 1000 * 1e-10);
+        /* the same run, its invariants taken with beta_s = beta */
+        fu_scenario sc = base_scenario();
+        sc.p = *sets[k];
+        memcpy(sc.y0, energetic, sizeof sc.y0);
+        sc.t_end = 20.0;
+        sc.dt = 0.01;
+        recording r;
+        if (run(&sc, &r, names[k]) == 0) {
+            fu_params wrong = *sets[k];
+            wrong.beta_s = wrong.beta;
+            double ew, pw;
+            drift(&wrong, &r, &ew, &pw);
+            printf("%s: with beta_s = beta instead, drift of E %.3g, of "
+                   "p_phi %.3g\n", names[k], ew, pw);
+            CHECK(ew > 1e4 * e && pw > 1e4 * pp);
+        }
+        rec_free(&r);
+    }
 }
 
 static void test_conservation(void)
@@ -210,6 +267,7 @@ static void test_sine_input(void)
 int main(void)
 {
     test_conservation();
+    test_conservation_general();
     test_viscous_balance();
     test_sine_input();
     return check_done();

@@ -159,14 +159,15 @@ def rows():
     for i in range(ROWS):
         kind = i % 4
         if kind == 0:
-            # a rigid body: a rod of radius r with a tip disc (bench scale)
+            # a rigid body of bench scale, its principal moments within the
+            # triangle inequalities (|J_px - J_pz| <= J_py <= J_px + J_pz)
             m = rng.uniform(0.01, 0.3)
             l_cm = rng.uniform(0.03, 0.3)
             l_a = rng.uniform(0.05, 0.4)
             J_arm = rng.uniform(0.0, 1e-3)
             Jx = m * l_cm**2 * rng.uniform(0.05, 0.5)
             Jz = Jx * rng.uniform(0.0, 0.5)
-            Jy = Jx * rng.uniform(0.6, 1.0)
+            Jy = Jx + Jz * rng.uniform(-1.0, 1.0)
             a = J_arm + m * l_a**2 + Jz
             b = Jx + m * l_cm**2
             b_s = Jy + m * l_cm**2 - Jz
