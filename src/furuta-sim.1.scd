@@ -633,7 +633,9 @@ behaviour, which no finite run resolves), and once more than
 	*table-input.ini* (with *data/torque.csv*), *lund-balance.ini*,
 	*lund-balance-sampled.ini*, *lund-balance-stiction.ini*,
 	*lund-swingup.ini*, *lund-spinning.ini*, *qube-servo2.ini* (the Quanser
-	QUBE-Servo 2 driven by its motor), *identification.ini* (recording
+	QUBE-Servo 2 driven by its motor, a rigid body from the published
+	masses and lengths), *qube-servo2-quanser.ini* (the same rig as
+	Quanser's workbook models it), *identification.ini* (recording
 	data for *identify*: a chirp, encoders and noise) and
 	*viscous-spin.ini*. Each file's
 	comments say what it shows. Copy one to start a scenario of your own

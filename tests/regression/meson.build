@@ -20,6 +20,7 @@ shipped_scenarios = [
   'lund-spinning',
   'lund-swingup',
   'qube-servo2',
+  'qube-servo2-quanser',
   'ramp-breakaway',
   'sine-stickslip',
   'table-input',
