@@ -14,8 +14,11 @@ delta cos(theta) (s = sin(theta), c = cos(theta), theta from upright).
    body with principal moments J_px, J_py, J_pz on an arm (3-D kinematics,
    rotation matrices) is that Lagrangian's with alpha = J_arm + m l_a^2 +
    J_pz, beta = J_px + m l_cm^2, beta_s = J_py + m l_cm^2 - J_pz,
-   gamma = m l_a l_cm, delta = m g l_cm; and that the spinning equilibrium
-   solves cos(theta0) = -delta / (beta_s phidot0^2).
+   gamma = m l_a l_cm, delta = m g l_cm; that the spinning equilibrium
+   solves cos(theta0) = -delta / (beta_s phidot0^2); and that Quanser's
+   workbook equations of the QUBE-Servo 2 (pendulum angle from hanging) are
+   the general model's with the lumped values and the angle mapping that
+   scenarios/qube-servo2-quanser.ini gives.
 2. Numerically (mpmath, 40 digits): at random parameter sets with
    beta_s != beta (rigid bodies, and lumped sets with beta_s of either sign
    and zero) and random states, phiddot and thetaddot by solving
@@ -112,7 +115,34 @@ def symbolic_checks():
                                  + de * c)) == 0
     assert sp.simplify(p_phi - (I * w + ga * c * v)) == 0
     rigid_body_check()
+    quanser_check(res)
     print("symbolic checks passed", file=sys.stderr)
+
+
+def quanser_check(res):
+    """scenarios/qube-servo2-quanser.ini: Quanser's workbook equations, in
+    its angles (alpha_Q = 0 hanging, theta_Q the arm), are the general
+    model's with phi = theta_Q, theta = alpha_Q + pi and the lumped values
+    written in that file's comments."""
+    m_r, L_r, m_p, L_p, g = sp.symbols("m_r L_r m_p L_p g", positive=True)
+    a, ad, add = sp.symbols("alpha_Q alphadot_Q alphaddot_Q", real=True)
+    J_r = m_r * L_r**2 / 12
+    J_p = m_p * L_p**2 / 12
+    lump = {al: J_r + m_p * L_r**2, be: J_p + m_p * L_p**2 / 4,
+            bs: m_p * L_p**2 / 4, ga: m_p * L_p * L_r / 2,
+            de: m_p * g * L_p / 2}
+    to_q = {thv: a + sp.pi, v: ad, vd: add}
+    ours = [sp.simplify(r.subs(lump).subs(to_q)) for r in res]
+    ca, sa = sp.cos(a), sp.sin(a)
+    q1 = ((m_p * L_r**2 + m_p * L_p**2 / 4 - m_p * L_p**2 / 4 * ca**2 + J_r) * wd
+          - (m_p * L_p * L_r / 2) * ca * add
+          + (m_p * L_p**2 / 2) * sa * ca * w * ad
+          + (m_p * L_p * L_r / 2) * sa * ad**2 - tq)
+    q2 = (-(m_p * L_p * L_r / 2) * ca * wd + (J_p + m_p * L_p**2 / 4) * add
+          - (m_p * L_p**2 / 4) * ca * sa * w**2
+          + (m_p * g * L_p / 2) * sa - tf)
+    assert sp.simplify(ours[0] - q1) == 0, ("Quanser row 1", ours[0] - q1)
+    assert sp.simplify(ours[1] - q2) == 0, ("Quanser row 2", ours[1] - q2)
 
 
 def rigid_body_check():
