@@ -432,8 +432,8 @@ Continuous feedback's saturation corners and the wrap of the angle error at
 ±pi are roots located by CVODE (*saturate*, *desaturate* events). The
 swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
 at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
-arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2(theta)
-phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta
+arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta)
+phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta_s
 sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
 saturated at *limit*. Hanging exactly at rest there is no direction to push
 in: start with a small *thetadot*. Every controller works with every
