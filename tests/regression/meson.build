@@ -31,6 +31,7 @@ test_scenarios = [
   'bdf-release',
   'events-all-columns',
   'karnopp-sine-events',
+  'karnopp-viscous-edges',
   'lumped-upright-fall',
   'step-coulomb',
 ]
