@@ -479,7 +479,8 @@ static void test_coulomb_ignores_tau_s(void)
  * tau_u with no rounding, so tau_u = +-level is the tie. */
 static void test_tie_sticks(void)
 {
-    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625};
+    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625,
+                                        0.00390625};
     fu_friction_model models[2] = {FU_FRICTION_COULOMB, FU_FRICTION_STICTION};
     const fu_params *params[2] = {&lund, &uncoupled};
     char what[128];
