@@ -26,7 +26,7 @@
 #define PI 3.14159265358979323846
 
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 static const fu_friction_model all_models[] = {
     FU_FRICTION_NONE, FU_FRICTION_VISCOUS, FU_FRICTION_COULOMB,
@@ -479,7 +479,8 @@ static void test_coulomb_ignores_tau_s(void)
  * tau_u with no rounding, so tau_u = +-level is the tie. */
 static void test_tie_sticks(void)
 {
-    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625};
+    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625,
+                                        0.00390625};
     fu_friction_model models[2] = {FU_FRICTION_COULOMB, FU_FRICTION_STICTION};
     const fu_params *params[2] = {&lund, &uncoupled};
     char what[128];
