@@ -1,41 +1,57 @@
 #!/usr/bin/python3
 """scipy_furuta.py: the Furuta pendulum with exact stick-slip friction,
-solved with SciPy's solve_ivp (DOP853 and its event location).
+solved with SciPy's solve_ivp (DOP853, or --method) and its event location.
 
-An independent implementation, written from ../shared/MODEL.md and the
-README's description of the scenario and CSV formats (not from furuta-sim's
-C code). It is what a user would write instead of furuta-sim, and tools/bench
-runs it side by side with furuta-sim: for the speed ratio, and as a
-cross-check of the event times and the trajectory.
+An independent implementation, written from ../shared/MODEL.md, the
+README's description of the scenario and CSV formats and the man page (not
+from furuta-sim's C code). tools/bench runs it side by side with
+furuta-sim (speed, and a cross-check of the events and the trajectory); the
+suite `independent` (tests/independent/) checks every regression reference
+it supports against it at tight tolerances.
 
     /usr/bin/python3 tools/scipy_furuta.py [--set SECTION.KEY=VALUE ...]
-        [--events FILE] [--stats] SCENARIO.ini > out.csv
+        [--events FILE] [--stats] [--method DOP853|Radau] SCENARIO.ini > out.csv
 
 The right-hand side is D(theta)^-1 (tau - C qdot - G) of eq. (19), solved as
 a 2x2 system (not eq. (24) typed in again: a second route to the same
-equations). The arm joint's friction is the hybrid model of MODEL.md
-("Exact stick-slip"): modes slipping forward (+1), backward (-1) and stuck
-(0), each with its smooth right-hand side; solve_ivp is restarted at each
-switch, which a terminal event locates:
+equations). The arm joint's friction is a hybrid system; each mode has a
+smooth right-hand side, solve_ivp is restarted at every switch, which a
+terminal event locates, and at every instant where the input is not smooth
+(a step, a ramp's start, a table breakpoint, a sine's extremum, a sampling
+instant), so that no step straddles a kink.
+
+Exact stick-slip (stiction, coulomb; MODEL.md): modes slipping forward
+(+1), backward (-1) and stuck (0):
   - slipping, phidot reaches 0: phidot is set to exactly 0; the arm sticks if
     |tau_stick| <= tau_s, else slips on the way tau_stick pushes (cause
     `reversal` when that is the other way);
-  - stuck, |tau_stick| reaches tau_s: breakaway the way tau_stick pushes.
-  - at t = 0 with phidot = 0, the arm starts stuck only if |tau_stick| < tau_s
-    (strictly).
+  - stuck, |tau_stick| reaches tau_s: breakaway the way tau_stick pushes;
+  - at t = 0 or at a restart where the input jumps, a stuck arm (phidot = 0)
+    stays stuck only if |tau_stick| < tau_s (strictly).
 While stuck phidot = phiddot = 0, the pendulum swings alone,
 thetaddot = (delta sin(theta) + tau_theta) / beta, and the friction torque is
 the constraint torque tau_stick = tau_u - gamma cos(theta) thetaddot
 + gamma sin(theta) thetadot^2.
 
-Supported: [model] physical or lumped set and b_theta; [friction] none,
-viscous, coulomb (breakaway at tau_c), stiction; [input] none, constant;
-[solver] t_end, rtol, atol, max_step (method is ignored: always DOP853);
-[output] dt, columns, precision. Anything else is an error (exit 2).
+Karnopp (eq. 43, README "[friction]"): outside the band |phidot| < eps the
+friction is +-tau_c + tau_v phidot (codes +-1); inside it (code 0) it is
+tau_u clipped to +-tau_s (crossings of |tau_u| = tau_s: band_push,
+band_hold). At an edge phidot = +-eps where the field inside pushes out and
+the field outside pushes in, the Filippov solution slides along the edge
+(code +-1, cause `slide`) with the friction F that holds phiddot = 0; it
+ends when F reaches the outside friction (`slide_end`, out of the band) or
+the inside one (`band_enter`).
+
+Inputs: none, constant, step, ramp, sine, table, and `feedback` (gains, or
+poles by eq. 40/41; continuous without `limit`, or sampled with zero-order
+hold and `limit`). Not supported (exit 2, saying so): chirp, multisine,
+swingup, [motor], continuous feedback with a limit, [output] encoder_counts
+and noise_std. [solver] method, max_steps and max_events are ignored.
 Exit status: 0 ok, 2 bad scenario or command line, 3 solver failure.
 """
 
 import math
+import os
 import sys
 
 import numpy as np
@@ -64,13 +80,17 @@ DEFAULTS = {
 }
 
 IGNORED = {("solver", "method"), ("solver", "max_steps"),
-           ("solver", "max_events")}
+           ("solver", "max_events"), ("output", "seed")}
 
-COLUMNS = ("t", "phi", "phidot", "theta", "thetadot", "tau_u", "tau_f",
+COLUMNS = ("t", "phi", "phidot", "theta", "thetadot", "u", "tau_u", "tau_f",
            "mode", "energy", "p_phi")
 
 
 class ScenarioError(Exception):
+    pass
+
+
+class Chatter(Exception):
     pass
 
 
@@ -87,7 +107,7 @@ def read_ini(path):
     section = None
     text = sys.stdin.read() if path == "-" else open(path, encoding="utf-8").read()
     for n, line in enumerate(text.splitlines(), 1):
-        line = line.strip()
+        line = line.strip().lstrip("\ufeff")
         if not line or line[0] in "#;":
             continue
         if line.startswith("["):
@@ -111,14 +131,43 @@ def apply_sets(keys, sets):
         keys[(section.strip(), key.strip())] = value.strip()
 
 
+def read_table(path):
+    """A CSV of t,tau_u rows; a first line that is not numbers is a header,
+    `#` lines and blank lines are skipped."""
+    ts, us = [], []
+    with open(path, encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            fields = line.split(",")
+            try:
+                t, u = (float(x) for x in fields)
+            except ValueError:
+                if not ts and n == 1:
+                    continue
+                raise ScenarioError(f"{path}:{n}: expected t,tau_u")
+            ts.append(t)
+            us.append(u)
+    if not ts:
+        raise ScenarioError(f"{path}: no rows")
+    return ts, us
+
+
 class Scenario:
-    def __init__(self, keys):
+    def __init__(self, keys, base_dir="."):
         self.keys = dict(DEFAULTS)
         self.keys.update(keys)
         self.used = set(DEFAULTS)
+        self.base_dir = base_dir
+        if any(s == "motor" for s, _ in self.keys):
+            raise ScenarioError("[motor] is not supported here")
+        for k in ("encoder_counts", "noise_std"):
+            if ("output", k) in self.keys and float(self.keys[("output", k)]) != 0:
+                raise ScenarioError(f"[output] {k} is not supported here")
+            self.used.add(("output", k))
         self._params()
         self._friction()
-        self._input()
         y = [self.num("initial", k) for k in ("phi", "phidot", "theta", "thetadot")]
         self.y0 = y
         self.t_end = self.num("solver", "t_end")
@@ -127,12 +176,15 @@ class Scenario:
         self.max_step = self.num("solver", "max_step")
         self.dt = self.num("output", "dt")
         self.precision = int(self.get("output", "precision"))
+        self._input()
         self.columns = [c.strip() for c in self.get("output", "columns").split(",")]
         for c in self.columns:
             if c not in COLUMNS:
                 raise ScenarioError(f"[output] columns: unknown column {c}")
-        if self.get("output", "events") != "false":
-            raise ScenarioError("[output] events = true is not supported here")
+        ev = self.get("output", "events")
+        if ev not in ("true", "false"):
+            raise ScenarioError("[output] events must be true or false")
+        self.event_rows = ev == "true"
         if not (self.t_end > 0 and self.dt > 0):
             raise ScenarioError("t_end and dt must be > 0")
         unknown = [k for k in self.keys if k not in self.used and k not in IGNORED]
@@ -140,14 +192,16 @@ class Scenario:
             raise ScenarioError("unsupported keys: " + ", ".join(
                 f"[{s}] {k}" for s, k in sorted(unknown)))
 
-    def get(self, section, key):
+    def get(self, section, key, default=None):
         if (section, key) not in self.keys:
+            if default is not None:
+                return default
             raise ScenarioError(f"[{section}] {key} is required")
         self.used.add((section, key))
         return self.keys[(section, key)]
 
-    def num(self, section, key):
-        v = float(self.get(section, key))
+    def num(self, section, key, default=None):
+        v = float(self.get(section, key, default))
         if not math.isfinite(v):
             raise ScenarioError(f"[{section}] {key} must be finite")
         return v
@@ -169,142 +223,359 @@ class Scenario:
 
     def _friction(self):
         self.friction = self.get("friction", "model")
-        self.tau_c = self.tau_s = 0.0
+        self.tau_c = self.tau_s = self.eps = 0.0
         self.tau_v = self.num("friction", "tau_v")
-        if self.friction in ("coulomb", "stiction"):
+        if self.friction in ("coulomb", "stiction", "karnopp"):
             self.tau_c = self.num("friction", "tau_c")
             # coulomb breaks away at tau_c
-            self.tau_s = (self.num("friction", "tau_s")
-                          if self.friction == "stiction" else self.tau_c)
+            self.tau_s = (self.tau_c if self.friction == "coulomb"
+                          else self.num("friction", "tau_s"))
+            if self.friction == "karnopp":
+                self.eps = self.num("friction", "phidot_eps")
         elif self.friction not in ("none", "viscous"):
             raise ScenarioError(f"[friction] model = {self.friction} is not supported here")
 
     def _input(self):
-        kind = self.get("input", "type")
+        self.kind = kind = self.get("input", "type")
+        self.breaks = []          # instants where tau_u is not smooth
+        self.period = 0.0
+        self.limit = 0.0
         if kind == "none":
-            self.tau_u = 0.0
+            self.open_loop = lambda t, side: 0.0
         elif kind == "constant":
-            self.tau_u = self.num("input", "value")
+            v = self.num("input", "value")
+            self.open_loop = lambda t, side: v
+        elif kind == "step":
+            t0, v = self.num("input", "time"), self.num("input", "value")
+            self.open_loop = lambda t, side: v if side >= t0 else 0.0
+            self.breaks = [t0]
+        elif kind == "ramp":
+            t0, slope = self.num("input", "start"), self.num("input", "slope")
+            self.open_loop = lambda t, side: slope * (t - t0) if side > t0 else 0.0
+            self.breaks = [t0]
+        elif kind == "sine":
+            a, f = self.num("input", "amplitude"), self.num("input", "frequency")
+            ph = self.num("input", "phase", "0")
+            off = self.num("input", "offset", "0")
+            w = 2.0 * math.pi * f
+            self.open_loop = lambda t, side: off + a * math.sin(w * t + ph)
+            # extrema: w t + ph = pi/2 + k pi, so that tau_u is monotonic
+            # within a segment and no breakaway is stepped over
+            k0 = math.ceil((ph - math.pi / 2) / math.pi)
+            k = k0
+            while True:
+                t = (math.pi / 2 + k * math.pi - ph) / w
+                if t > self.t_end:
+                    break
+                if t > 0:
+                    self.breaks.append(t)
+                k += 1
+        elif kind == "table":
+            path = self.get("input", "file")
+            if not os.path.isabs(path):
+                path = os.path.join(self.base_dir, path)
+            ts, us = read_table(path)
+            self.open_loop = lambda t, side: float(np.interp(t, ts, us))
+            self.breaks = list(ts)
+        elif kind == "feedback":
+            self._feedback()
+            self.open_loop = None
         else:
             raise ScenarioError(f"[input] type = {kind} is not supported here")
+        self.breaks = sorted(t for t in self.breaks if 0 < t < self.t_end)
+
+    def _feedback(self):
+        about = self.get("input", "about", "upright")
+        if about not in ("upright", "hanging"):
+            raise ScenarioError("[input] about must be upright or hanging")
+        self.theta0 = 0.0 if about == "upright" else math.pi
+        if ("input", "gains") in self.keys:
+            g = [float(x) for x in self.get("input", "gains").split(",")]
+            if len(g) != 4:
+                raise ScenarioError("[input] gains: four numbers")
+            self.gains = g
+        else:
+            w1, z1, w2, z2 = (self.num("input", n)
+                              for n in ("omega1", "zeta1", "omega2", "zeta2"))
+            self.gains = pole_gains(self, about, w1, z1, w2, z2)
+        self.period = self.num("input", "period", "0")
+        self.limit = self.num("input", "limit", "0")
+        if self.period == 0 and self.limit > 0:
+            raise ScenarioError("continuous feedback with a limit is not supported here")
+
+
+def pole_gains(sc, about, w1, z1, w2, z2):
+    """L of eq. (40) (upright) or (41) (hanging), as MODEL.md writes them."""
+    a, b, g, d = sc.alpha, sc.beta, sc.gamma, sc.delta
+    k = a * b - g * g
+    p = w1 * w1 * w2 * w2
+    if about == "upright":
+        return [-(k / d) * p,
+                -2.0 * (k / d) * w1 * w2 * (w1 * z2 + w2 * z1),
+                -a * d / g - (k / g) * ((b / d) * p + w1 * w1 + w2 * w2
+                                        + 4.0 * w1 * w2 * z1 * z2),
+                -2.0 * (k / g) * ((b / d) * w1 * w1 * w2 * z2
+                                  + (b / d) * w1 * w2 * w2 * z1 + w1 * z1 + w2 * z2)]
+    return [(k / d) * p,
+            2.0 * (k / d) * w1 * w2 * (w1 * z2 + w2 * z1),
+            -a * d / g + (k / g) * (-(b / d) * p + w1 * w1 + w2 * w2
+                                    + 4.0 * w1 * w2 * z1 * z2),
+            2.0 * (k / g) * (-(b / d) * w1 * w1 * w2 * z2
+                             - (b / d) * w1 * w2 * w2 * z1 + w1 * z1 + w2 * z2)]
 
 
 # ------------------------------------------------------------------- model
 
-FORWARD, BACKWARD, STUCK, SMOOTH = 1, -1, 0, 2
+# Modes: (kind, sign). kind "smooth" (no switching friction), "slip" (sign
+# +-1), "stuck", "band" (karnopp inside; sign: which |tau_u| >= tau_s side
+# pushes, 0 none), "out" (karnopp outside, sign +-1), "slide" (on the edge
+# phidot = sign * eps).
+SMOOTH = ("smooth", 0)
+STUCK = ("stuck", 0)
 
 
 class Model:
     def __init__(self, sc):
         self.sc = sc
         self.a, self.b, self.g, self.d = sc.alpha, sc.beta, sc.gamma, sc.delta
+        self.held = 0.0        # sampled feedback: the value held
+        # which piece of a piecewise input applies: a time inside the
+        # segment being integrated (its middle), or the instant of a row or
+        # restart at a break (the piece from there on)
+        self.side = 0.0
+        self.branch = 0        # continuous feedback: 2 pi branch of theta error
 
-    def friction(self, mode, y):
-        """tau_F in mode `mode` at state y (while stuck: tau_stick)."""
+    # ---------------------------------------------------------- the input
+    def tau_u(self, t, y):
         sc = self.sc
-        if mode == STUCK:
-            return self.tau_stick(y[2], y[3])
-        if mode == SMOOTH:
+        if sc.open_loop is not None:
+            return sc.open_loop(t, self.side)
+        if sc.period > 0:
+            return self.held
+        return self.law(y, self.branch)
+
+    def law(self, y, branch):
+        """-L (x - x0), the theta error taken on its 2 pi branch."""
+        sc = self.sc
+        e = y[2] - sc.theta0 - 2.0 * math.pi * branch
+        L = sc.gains
+        return -(L[0] * y[0] + L[1] * y[1] + L[2] * e + L[3] * y[3])
+
+    @staticmethod
+    def wrap_branch(e):
+        """The k with e - 2 pi k in (-pi, pi]."""
+        return math.ceil((e - math.pi) / (2.0 * math.pi))
+
+    def sample(self, y):
+        sc = self.sc
+        e = y[2] - sc.theta0
+        u = self.law(y, self.wrap_branch(e))
+        if sc.limit > 0:
+            u = min(max(u, -sc.limit), sc.limit)
+        self.held = u
+
+    # ---------------------------------------------------- the mechanics
+    def parts(self, t, y):
+        """(r1 without friction, r2, d11, d12): D qddot = (r1 - F, r2),
+        eq. (19) with tau = tau_u - tau_F (23)."""
+        a, b, g, d = self.a, self.b, self.g, self.d
+        phd, th, thd = y[1], y[2], y[3]
+        s, c = math.sin(th), math.cos(th)
+        r1 = (self.tau_u(t, y)
+              - (b * c * s * thd * phd + (b * c * s * phd - g * s * thd) * thd))
+        r2 = -self.sc.b_theta * thd + b * c * s * phd * phd + d * s
+        return r1, r2, a + b * s * s, g * c
+
+    def accel(self, t, y, F):
+        r1, r2, d11, d12 = self.parts(t, y)
+        r1 -= F
+        det = d11 * self.b - d12 * d12
+        return (self.b * r1 - d12 * r2) / det, (d11 * r2 - d12 * r1) / det
+
+    def hold_force(self, t, y):
+        """The friction F that makes phiddot = 0 (first row of D qddot with
+        phiddot = 0): the stuck arm's tau_stick, the sliding edge's F."""
+        r1, r2, _, d12 = self.parts(t, y)
+        return r1 - d12 * r2 / self.b
+
+    def tau_stick(self, t, y):
+        """MODEL.md: tau_u - gamma cos(theta) thetaddot + gamma sin(theta)
+        thetadot^2 with phidot = 0 (its own formula, not hold_force)."""
+        th, thd = y[2], y[3]
+        thdd = (self.d * math.sin(th) - self.sc.b_theta * thd) / self.b
+        return (self.tau_u(t, y) - self.g * math.cos(th) * thdd
+                + self.g * math.sin(th) * thd * thd)
+
+    def friction(self, mode, t, y):
+        """tau_F in `mode` (stuck: tau_stick; sliding: the holding force)."""
+        sc = self.sc
+        kind, sign = mode
+        if kind == "stuck":
+            return self.tau_stick(t, y)
+        if kind == "smooth":
             return sc.tau_v * y[1]
-        return mode * sc.tau_c + sc.tau_v * y[1]   # eq. (42), per direction
-
-    def stuck_thetaddot(self, theta, thetadot):
-        return (self.d * math.sin(theta) - self.sc.b_theta * thetadot) / self.b
-
-    def tau_stick(self, theta, thetadot):
-        """The constraint torque that holds the arm (MODEL.md): first row of
-        (18) with phidot = phiddot = 0."""
-        thdd = self.stuck_thetaddot(theta, thetadot)
-        return (self.sc.tau_u - self.g * math.cos(theta) * thdd
-                + self.g * math.sin(theta) * thetadot * thetadot)
+        if kind in ("slip", "out"):
+            return sign * sc.tau_c + sc.tau_v * y[1]   # eq. (42), per direction
+        if kind == "band":
+            return min(max(self.tau_u(t, y), -sc.tau_s), sc.tau_s)
+        return self.hold_force(t, y)                   # slide
 
     def rhs_factory(self, mode):
-        a, b, g, d = self.a, self.b, self.g, self.d
-        sc = self.sc
-        tau_u, b_theta, tau_v = sc.tau_u, sc.b_theta, sc.tau_v
-        sin, cos = math.sin, math.cos
-        if mode == STUCK:
+        kind = mode[0]
+        if kind == "stuck":
+            b, d, bt = self.b, self.d, self.sc.b_theta
+
             def rhs_stuck(t, y):
-                th, thd = y[2], y[3]
-                return [0.0, 0.0, thd, (d * sin(th) - b_theta * thd) / b]
+                return [0.0, 0.0, y[3], (d * math.sin(y[2]) - bt * y[3]) / b]
             return rhs_stuck
-        coulomb = 0.0 if mode == SMOOTH else mode * sc.tau_c
+        if kind == "slide":
+            b = self.b
+
+            def rhs_slide(t, y):
+                _, r2, _, _ = self.parts(t, y)
+                return [y[1], 0.0, y[3], r2 / b]
+            return rhs_slide
 
         def rhs(t, y):
-            phd, th, thd = y[1], y[2], y[3]
-            s, c = sin(th), cos(th)
-            # D qddot = tau - C qdot - G, eq. (19), tau = tau_u - tau_F (23)
-            r1 = (tau_u - coulomb - tau_v * phd
-                  - (b * c * s * thd * phd + (b * c * s * phd - g * s * thd) * thd))
-            r2 = -b_theta * thd + b * c * s * phd * phd + d * s
-            d11 = a + b * s * s
-            d12 = g * c
-            det = d11 * b - d12 * d12
-            return [phd, (b * r1 - d12 * r2) / det, thd, (d11 * r2 - d12 * r1) / det]
+            phdd, thdd = self.accel(t, y, self.friction(mode, t, y))
+            return [y[1], phdd, y[3], thdd]
         return rhs
 
+    # ------------------------------------------------------------ events
     def events_of(self, mode):
-        """Terminal events of `mode`, each with the mode it leads to (None:
-        decided at the event)."""
-        if mode in (FORWARD, BACKWARD):
-            def stop(t, y):
-                return y[1]
-            stop.terminal = True
-            stop.direction = -mode   # forward: phidot falls to 0
-            return [stop]
-        if mode == STUCK:
-            lim = self.sc.tau_s
+        """Terminal events of `mode`: (function, direction, name)."""
+        sc = self.sc
+        kind, sign = mode
+        evs = []
+        if kind == "slip":
+            evs.append((lambda t, y: y[1], -sign, "stop"))
+        elif kind == "stuck":
+            lim = sc.tau_s
+            evs.append((lambda t, y: self.tau_stick(t, y) - lim, 1, "break+"))
+            evs.append((lambda t, y: self.tau_stick(t, y) + lim, -1, "break-"))
+        elif kind == "out":
+            eps = sc.eps
+            evs.append((lambda t, y: y[1] - sign * eps, -sign, "enter"))
+        elif kind == "band":
+            eps, lim = sc.eps, sc.tau_s
+            evs.append((lambda t, y: y[1] - eps, 1, "edge+"))
+            evs.append((lambda t, y: y[1] + eps, -1, "edge-"))
+            if sign == 0:
+                evs.append((lambda t, y: self.tau_u(t, y) - lim, 1, "push+"))
+                evs.append((lambda t, y: self.tau_u(t, y) + lim, -1, "push-"))
+            else:
+                evs.append((lambda t, y: self.tau_u(t, y) - sign * lim, -sign, "hold"))
+        elif kind == "slide":
+            evs.append((lambda t, y: sign * (self.hold_force(t, y)
+                                             - self.out_force(sign, y)), 1, "slide_end"))
+            evs.append((lambda t, y: sign * (self.hold_force(t, y)
+                                             - self.in_force(t, y)), -1, "band_enter"))
+        sc_fb = sc.open_loop is None and sc.period == 0
+        if sc_fb:   # the wrap of the theta error at +-pi
+            th0 = sc.theta0 + 2.0 * math.pi * self.branch
+            evs.append((lambda t, y: y[2] - th0 - math.pi, 1, "wrap+"))
+            evs.append((lambda t, y: y[2] - th0 + math.pi, -1, "wrap-"))
+        return evs
 
-            def up(t, y):
-                return self.tau_stick(y[2], y[3]) - lim
-            up.terminal = True
-            up.direction = 1
+    def out_force(self, sign, y):
+        return sign * self.sc.tau_c + self.sc.tau_v * y[1]
 
-            def down(t, y):
-                return self.tau_stick(y[2], y[3]) + lim
-            down.terminal = True
-            down.direction = -1
-            return [up, down]
-        return []
+    def in_force(self, t, y):
+        lim = self.sc.tau_s
+        return min(max(self.tau_u(t, y), -lim), lim)
 
-    def initial_mode(self, y):
-        if self.sc.friction in ("none", "viscous"):
+    def band_sign(self, t, y):
+        u, lim = self.tau_u(t, y), self.sc.tau_s
+        return 1 if u >= lim else (-1 if u <= -lim else 0)
+
+    def initial_mode(self, t, y):
+        sc = self.sc
+        if sc.friction in ("none", "viscous"):
             return SMOOTH
+        if sc.friction == "karnopp":
+            if y[1] >= sc.eps:
+                return ("out", 1)
+            if y[1] <= -sc.eps:
+                return ("out", -1)
+            return ("band", self.band_sign(t, y))
         if y[1] > 0:
-            return FORWARD
+            return ("slip", 1)
         if y[1] < 0:
-            return BACKWARD
-        ts = self.tau_stick(y[2], y[3])
-        if abs(ts) < self.sc.tau_s:   # strictly: at the threshold it breaks away
+            return ("slip", -1)
+        ts = self.tau_stick(t, y)
+        if abs(ts) < sc.tau_s:   # strictly: at the threshold it breaks away
             return STUCK
-        return FORWARD if ts > 0 else BACKWARD
+        return ("slip", 1 if ts > 0 else -1)
 
-    def switch(self, mode, which, y):
-        """The mode after event `which` of `mode` fired at y (y may be
-        adjusted: phidot = 0 exactly at a stop). Returns (mode, cause)."""
-        if mode == STUCK:
-            return (FORWARD if which == 0 else BACKWARD), "breakaway"
-        y[1] = 0.0
-        ts = self.tau_stick(y[2], y[3])
-        if abs(ts) <= self.sc.tau_s:
-            return STUCK, "stick"
-        nxt = FORWARD if ts > 0 else BACKWARD
-        return nxt, ("reversal" if nxt != mode else None)
+    def restart(self, mode, t, y):
+        """At an input break: the mode that holds now (a jump of tau_u may
+        break a stuck arm away, or push inside the band). (mode, cause)."""
+        kind, sign = mode
+        if kind == "stuck":
+            ts = self.tau_stick(t, y)
+            if abs(ts) >= self.sc.tau_s:
+                return ("slip", 1 if ts > 0 else -1), "breakaway"
+        elif kind == "band":
+            s = self.band_sign(t, y)
+            if s != sign:
+                return ("band", s), ("band_push" if s != 0 else "band_hold")
+        return mode, None
 
-    def energy(self, phd, th, thd):
-        s, c = np.sin(th), np.cos(th)
-        return 0.5 * ((self.a + self.b * s * s) * phd * phd
-                      + 2.0 * self.g * c * phd * thd + self.b * thd * thd) + self.d * c
+    def switch(self, mode, name, t, y):
+        """The mode after event `name` of `mode` at (t, y) (y adjusted: the
+        velocity exactly on its switching value). Returns (mode, cause)."""
+        sc = self.sc
+        kind, sign = mode
+        if name.startswith("wrap"):
+            self.branch += 1 if name == "wrap+" else -1
+            return mode, None
+        if kind == "stuck":
+            return ("slip", 1 if name == "break+" else -1), "breakaway"
+        if kind == "slip":
+            y[1] = 0.0
+            ts = self.tau_stick(t, y)
+            if abs(ts) <= sc.tau_s:
+                return STUCK, "stick"
+            nxt = 1 if ts > 0 else -1
+            return ("slip", nxt), ("reversal" if nxt != sign else None)
+        if kind == "out":
+            y[1] = sign * sc.eps
+            # inside, the arm would be pushed out again: slide on the edge
+            if sign * (self.hold_force(t, y) - self.in_force(t, y)) > 0:
+                return ("slide", sign), "slide"
+            return ("band", self.band_sign(t, y)), "band_enter"
+        if kind == "band":
+            if name in ("edge+", "edge-"):
+                s = 1 if name == "edge+" else -1
+                y[1] = s * sc.eps
+                # outside, it would be pushed back in: slide on the edge
+                if s * (self.hold_force(t, y) - self.out_force(s, y)) < 0:
+                    return ("slide", s), "slide"
+                return ("out", s), "band_exit"
+            if name == "hold":
+                return ("band", 0), "band_hold"
+            return ("band", 1 if name == "push+" else -1), "band_push"
+        # slide
+        if name == "slide_end":
+            return ("out", sign), "slide_end"
+        return ("band", self.band_sign(t, y)), "band_enter"
 
-    def p_phi(self, phd, th, thd):
-        s, c = np.sin(th), np.cos(th)
-        return (self.a + self.b * s * s) * phd + self.g * c * thd
+    def code(self, mode, phidot):
+        kind, sign = mode
+        if kind == "smooth":
+            return (phidot > 0) - (phidot < 0)
+        if kind == "band":
+            return 0
+        return sign
 
+    def energy(self, y):
+        s, c = math.sin(y[2]), math.cos(y[2])
+        return 0.5 * ((self.a + self.b * s * s) * y[1] * y[1]
+                      + 2.0 * self.g * c * y[1] * y[3] + self.b * y[3] * y[3]) + self.d * c
 
-def mode_code(mode, phidot):
-    if mode == SMOOTH:
-        return (phidot > 0) - (phidot < 0)
-    return mode
+    def p_phi(self, y):
+        s, c = math.sin(y[2]), math.cos(y[2])
+        return (self.a + self.b * s * s) * y[1] + self.g * c * y[3]
 
 
 # ------------------------------------------------------------------ output
@@ -330,51 +601,91 @@ class Writer:
         out.write(",".join(sc.columns) + "\n")
         self.rows = 0
 
+    def row(self, mode, t, y):
+        m = self.model
+        vals = []
+        for c in self.sc.columns:
+            if c == "t":
+                vals.append(t)
+            elif c in ("phi", "phidot", "theta", "thetadot"):
+                vals.append(y[("phi", "phidot", "theta", "thetadot").index(c)])
+            elif c in ("u", "tau_u"):
+                vals.append(m.tau_u(t, y))
+            elif c == "tau_f":
+                vals.append(m.friction(mode, t, y))
+            elif c == "mode":
+                vals.append(m.code(mode, y[1]))
+            elif c == "energy":
+                vals.append(m.energy(y))
+            else:
+                vals.append(m.p_phi(y))
+        self.out.write(self.fmt % tuple(vals))
+        self.rows += 1
+
     def rows_in_mode(self, mode, ts, ys):
-        """Rows at times ts (array) with states ys (4 x n) in `mode`."""
-        if len(ts) == 0:
-            return
-        m, sc = self.model, self.sc
-        phi, phd, th, thd = ys
-        cols = {"t": ts, "phi": phi, "phidot": phd, "theta": th, "thetadot": thd}
-        n = len(ts)
-        if "tau_u" in sc.columns:
-            cols["tau_u"] = np.full(n, sc.tau_u)
-        if "tau_f" in sc.columns:
-            cols["tau_f"] = [m.friction(mode, (phi[i], phd[i], th[i], thd[i]))
-                             for i in range(n)]
-        if "mode" in sc.columns:
-            cols["mode"] = [mode_code(mode, v) for v in phd.tolist()]
-        if "energy" in sc.columns:
-            cols["energy"] = m.energy(phd, th, thd)
-        if "p_phi" in sc.columns:
-            cols["p_phi"] = m.p_phi(phd, th, thd)
-        lists = [cols[c].tolist() if isinstance(cols[c], np.ndarray) else cols[c]
-                 for c in sc.columns]
-        fmt = self.fmt
-        self.out.write("".join(fmt % row for row in zip(*lists)))
-        self.rows += n
+        for i in range(len(ts)):
+            self.row(mode, float(ts[i]), [float(v) for v in ys[:, i]])
 
 
 # -------------------------------------------------------------------- run
 
-def simulate(sc, out, events_out):
+def simulate(sc, out, events_out, method="DOP853"):
     model = Model(sc)
     times, t_stop = output_times(sc.t_end, sc.dt)
+    samples = set()
+    if sc.period > 0:
+        n = int(math.floor(sc.t_end / sc.period))
+        samples = set(float(k) * sc.period for k in range(1, n + 1))
+    breaks = sorted(set(sc.breaks) | set(v for v in samples if v < sc.t_end))
     writer = Writer(sc, model, out)
     y = list(map(float, sc.y0))
     t = 0.0
-    mode = model.initial_mode(y)
+    if sc.period > 0:
+        model.sample(y)
+    if sc.open_loop is None and sc.period == 0:
+        model.branch = model.wrap_branch(y[2] - sc.theta0)
+    mode = model.initial_mode(t, y)
     nxt = 0                  # index of the next row to write
+    nb = 0                   # index of the next input break
     nfev = nevents = segments = 0
     opts = {"rtol": sc.rtol, "atol": sc.atol}
     if sc.max_step > 0:
         opts["max_step"] = sc.max_step
+
+    burst = [0, -1.0]        # switches in a row within 1e-9 of each other
+
+    def log(t, frm, to, cause, y):
+        nonlocal nevents
+        nevents += 1
+        burst[0] = burst[0] + 1 if t - burst[1] <= 1e-9 * max(1.0, abs(t)) else 0
+        burst[1] = t
+        if burst[0] >= 100:
+            raise Chatter(t)
+        if events_out is not None:
+            events_out.write("%.17g,%d,%d,%s\n" % (t, frm, to, cause))
+        if sc.event_rows:
+            writer.row(mode, t, y)
+
     while True:
         segments += 1
-        evs = model.events_of(mode)
-        sol = solve_ivp(model.rhs_factory(mode), (t, t_stop), y, method="DOP853",
-                        t_eval=times[nxt:], events=evs or None, **opts)
+        while nb < len(breaks) and breaks[nb] <= t:
+            nb += 1
+        t_next = breaks[nb] if nb < len(breaks) else t_stop
+        last = t_next >= t_stop
+        # rows strictly before the segment's end; those at its end are
+        # written after what happens there (a sample, a switch)
+        end = int(np.searchsorted(times, t_next, "left"))
+        evs, names = [], []
+        for fn, direction, name in model.events_of(mode):
+            fn.terminal = True
+            fn.direction = direction
+            evs.append(fn)
+            names.append(name)
+        model.side = 0.5 * (t + t_next)
+        # the segment's end is the last evaluation point: the state there
+        t_eval = np.append(times[nxt:end], t_next)
+        sol = solve_ivp(model.rhs_factory(mode), (t, t_next), y, method=method,
+                        t_eval=t_eval, events=evs or None, **opts)
         nfev += sol.nfev
         if sol.status < 0:
             print(f"scipy_furuta: t = {t:.17g}: solve_ivp failed: {sol.message}",
@@ -384,49 +695,60 @@ def simulate(sc, out, events_out):
         # inside the segment
         st = np.asarray(sol.t, dtype=float)
         sy = np.asarray(sol.y, dtype=float).reshape(4, len(st))
-        which, t_ev = None, t_stop
+        which, t_ev = None, t_next
         if sol.status == 1:
             for i, te in enumerate(sol.t_events):
                 if len(te) and (which is None or te[0] < t_ev):
                     which, t_ev = i, float(te[0])
-        if which is None:    # reached t_stop: every remaining row is in sol
-            writer.rows_in_mode(mode, st, sy)
-            nxt += len(st)
-            break
-        keep = st < t_ev  # rows at the event instant come after the switch
-        writer.rows_in_mode(mode, st[keep], sy[:, keep])
-        nxt += int(np.count_nonzero(keep))
-        y = [float(v) for v in sol.y_events[which][0]]
-        t = t_ev
-        frm = mode_code(mode, y[1])
-        new, cause = model.switch(mode, which, y)
-        mode = new
-        if cause is not None:
-            nevents += 1
-            if events_out is not None:
-                events_out.write("%.17g,%d,%d,%s\n"
-                                 % (t, frm, mode_code(mode, y[1]), cause))
+        if which is None:    # reached the segment's end
+            writer.rows_in_mode(mode, st[:-1], sy[:, :-1])
+            nxt += len(st) - 1
+            y = [float(v) for v in sy[:, -1]]
+            t = t_next
+            model.side = t
+            if mode == STUCK:
+                y[1] = 0.0
+            if last:
+                writer.rows_in_mode(mode, times[nxt:], np.array([y] * (len(times) - nxt)).T)
+                nxt = len(times)
+                break
+            if t in samples:
+                model.sample(y)
+            frm = model.code(mode, y[1])
+            mode, cause = model.restart(mode, t, y)
+            if cause is not None:
+                log(t, frm, model.code(mode, y[1]), cause, y)
+        else:
+            keep = st < t_ev  # rows at the event instant come after the switch
+            writer.rows_in_mode(mode, st[keep], sy[:, keep])
+            nxt += int(np.count_nonzero(keep))
+            y = [float(v) for v in sol.y_events[which][0]]
+            t = t_ev
+            frm = model.code(mode, y[1])
+            mode, cause = model.switch(mode, names[which], t, y)
+            if cause is not None:
+                log(t, frm, model.code(mode, y[1]), cause, y)
         at = nxt
         while at < len(times) and times[at] <= t:
             at += 1
-        if at > nxt:
-            n = at - nxt
-            writer.rows_in_mode(mode, times[nxt:at],
-                                np.array([[v] * n for v in y]))
-            nxt = at
+        for i in range(nxt, at):
+            writer.row(mode, float(times[i]), y)
+        nxt = at
         if t >= t_stop:
             break
     return 0, (nfev, nevents, segments, writer.rows)
 
 
 def main(argv):
-    sets, events_path, stats, scenario = [], None, False, None
+    sets, events_path, stats, scenario, method = [], None, False, None, "DOP853"
     i = 1
     while i < len(argv):
         a = argv[i]
-        if a in ("--set", "--events") and i + 1 < len(argv):
+        if a in ("--set", "--events", "--method") and i + 1 < len(argv):
             if a == "--set":
                 sets.append(argv[i + 1])
+            elif a == "--method":
+                method = argv[i + 1]
             else:
                 events_path = argv[i + 1]
             i += 2
@@ -445,10 +767,14 @@ def main(argv):
     if scenario is None:
         print("scipy_furuta: no scenario given", file=sys.stderr)
         return 2
+    if method not in ("DOP853", "Radau", "RK45", "LSODA", "BDF"):
+        print(f"scipy_furuta: --method {method}: unknown", file=sys.stderr)
+        return 2
     try:
         keys = read_ini(scenario)
         apply_sets(keys, sets)
-        sc = Scenario(keys)
+        base = "." if scenario == "-" else os.path.dirname(scenario) or "."
+        sc = Scenario(keys, base)
     except (ScenarioError, OSError, ValueError) as e:
         print(f"scipy_furuta: {e}", file=sys.stderr)
         return 2
@@ -457,7 +783,11 @@ def main(argv):
         events_out = open(events_path, "w")
         events_out.write("t,from_mode,to_mode,cause\n")
     out = sys.stdout
-    status, (nfev, nevents, segments, rows) = simulate(sc, out, events_out)
+    try:
+        status, (nfev, nevents, segments, rows) = simulate(sc, out, events_out, method)
+    except Chatter as e:
+        print(f"scipy_furuta: t = {e.args[0]:.17g}: the modes chatter", file=sys.stderr)
+        status, nfev, nevents, segments, rows = 3, 0, 0, 0, 0
     out.flush()
     if events_out:
         events_out.close()
