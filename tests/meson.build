@@ -9,6 +9,7 @@ subdir('scenario')
 subdir('analytic')
 subdir('bad')
 subdir('regression')
+subdir('independent')  # references against SciPy; accuracy regression
 subdir('cli')
 subdir('analysis')   # equilibria, linearisation, gains; linalg
 subdir('install')  # install, man page, completion; tools/plot, tools/sweep
