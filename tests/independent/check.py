@@ -27,7 +27,8 @@ independent: runs SCENARIO through tools/scipy_furuta.py (an independent
   unsupported (the reason in the file): the list stays true.
 
 tight: the accuracy regression. Runs furuta-sim on SCENARIO with
-  --set solver.rtol=1e-12 --set solver.atol=1e-14 and compares with the
+  --set solver.rtol=1e-12 --set solver.atol=1e-14 (or the scenario's own
+  tolerances where they are tighter) and compares with the
   stored reference at rtol 0, atol 1e-9 (events by csvcmp --events against
   the stored run's own): a loss of solver accuracy fails, where the
   regression suite's 1e-6 lets a 10x loss through. Only for references that
@@ -44,7 +45,6 @@ import sys
 STATES = ("phi", "phidot", "theta", "thetadot")
 FLOOR = 1e-10
 SCIPY_TOL = ["--set", "solver.rtol=1e-12", "--set", "solver.atol=1e-14"]
-TIGHT_TOL = ["--set", "solver.rtol=1e-12", "--set", "solver.atol=1e-14"]
 ACCURACY = "tests/independent/accuracy"
 
 
@@ -196,6 +196,26 @@ def truncate(files, t_end):
     return paths
 
 
+def tight_tolerances(scenario):
+    """rtol 1e-12, atol 1e-14, or the scenario's own where they are tighter
+    (lumped-upright-fall's reference is made at 1e-13: then the run is the
+    reference's own, and the check a regression test at 1e-9)."""
+    rtol, atol = 1e-12, 1e-14
+    section = None
+    with open(scenario) as f:
+        for line in f:
+            line = line.split("#", 1)[0].split(";", 1)[0].strip()
+            if line.startswith("["):
+                section = line.strip("[]").strip()
+            elif section == "solver" and "=" in line:
+                key, value = (x.strip() for x in line.split("=", 1))
+                if key == "rtol":
+                    rtol = min(rtol, float(value))
+                elif key == "atol":
+                    atol = min(atol, float(value))
+    return ["--set", f"solver.rtol={rtol:g}", "--set", f"solver.atol={atol:g}"]
+
+
 def tight(sim, csvcmp, name, scenario, outdir):
     table = read_accuracy()
     kind, value, _ = table.get(name, ("none", None, None))
@@ -209,9 +229,10 @@ def tight(sim, csvcmp, name, scenario, outdir):
     status, err = run([sim, "--events", r_ev, "-o", os.devnull] + ov + [scenario])
     if status != 0:
         fail(f"furuta-sim {scenario} exited with status {status}: {err.strip()}")
-    status, err = run([sim, "--events", t_ev, "-o", t_csv] + ov + TIGHT_TOL + [scenario])
+    tol = tight_tolerances(scenario)
+    status, err = run([sim, "--events", t_ev, "-o", t_csv] + ov + tol + [scenario])
     if status != 0:
-        fail(f"furuta-sim {' '.join(TIGHT_TOL)} {scenario} exited with status "
+        fail(f"furuta-sim {' '.join(tol)} {scenario} exited with status "
              f"{status}: {err.strip()}")
     cmd = [csvcmp, "--rtol", "0", "--atol", "1e-9", "--events", r_ev, t_ev,
            "--event-tol", "1e-9", "--verbose", ref, t_csv]

@@ -9,14 +9,18 @@
 # listed in ./accuracy with the reason; their test checks that the reason
 # still holds. Skips (77) only when no Python with SciPy is found.
 #
-# tight-NAME: the accuracy regression: furuta-sim at rtol 1e-12 against the
-# stored reference at 1e-9, for references accurate to better than 1e-9
-# (./accuracy): a smooth run, continuous feedback, a breakaway on a ramp
-# and at an input step, and stick-slip cycles (events-all-columns: 9
-# switches). Not lumped-upright-fall: its reference is made at rtol 1e-13,
-# tighter than the check's run.
-# Debian's python3 first: python3-scipy installs for it (a python3 earlier
-# on PATH, e.g. pyenv's, may lack it; check.py looks for SciPy itself too).
+# tight-NAME: the accuracy regression: furuta-sim at rtol 1e-12 (or the
+# scenario's own tolerance where it is tighter) against the stored
+# reference at 1e-9, for references accurate to better than 1e-9
+# (./accuracy): the unstable fall lumped-upright-fall (reference at rtol
+# 1e-13; at 1e-12 it is 3.7e-9 off), continuous feedback, a breakaway on a
+# ramp and at an input step, and stick-slip cycles (events-all-columns, 9
+# switches). What it catches (measured by scaling the rtol CVODE is given
+# in src/sim.c): a 10x loss of accuracy fails tight-lumped-upright-fall,
+# a 100x loss three of the five, 1000x all. The others' stored references
+# (rtol 1e-10 or 1e-11) are 2e-10 .. 9e-10 off the converged run, which
+# hides a smaller loss of a run whose own error is 2e-11 .. 1e-10.
+
 py3 = find_program('/usr/bin/python3', 'python3')
 check_py = files('check.py')
 out_dir = meson.current_build_dir()
@@ -33,7 +37,7 @@ foreach group : [['scenarios', shipped_scenarios],
   endforeach
 endforeach
 
-foreach scenario : ['scenarios/lund-spinning.ini',
+foreach scenario : ['tests/regression/lumped-upright-fall.ini',
                     'scenarios/lund-balance.ini',
                     'scenarios/ramp-breakaway.ini',
                     'tests/regression/step-coulomb.ini',
