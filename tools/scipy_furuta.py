@@ -602,6 +602,10 @@ class Writer:
         self.rows = 0
 
     def row(self, mode, t, y):
+        self.out.write(self.format(mode, t, y))
+        self.rows += 1
+
+    def format(self, mode, t, y):
         m = self.model
         vals = []
         for c in self.sc.columns:
@@ -619,12 +623,13 @@ class Writer:
                 vals.append(m.energy(y))
             else:
                 vals.append(m.p_phi(y))
-        self.out.write(self.fmt % tuple(vals))
-        self.rows += 1
+        return self.fmt % tuple(vals)
 
     def rows_in_mode(self, mode, ts, ys):
-        for i in range(len(ts)):
-            self.row(mode, float(ts[i]), [float(v) for v in ys[:, i]])
+        cols = ys.T.tolist()
+        self.out.write("".join(self.format(mode, t, y)
+                               for t, y in zip(ts.tolist(), cols)))
+        self.rows += len(cols)
 
 
 # -------------------------------------------------------------------- run

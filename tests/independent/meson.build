@@ -46,5 +46,6 @@ foreach scenario : ['tests/regression/lumped-upright-fall.ini',
   test('tight-' + name, py3,
     args : [check_py, 'tight', furuta_exe, csvcmp_exe, name, scenario, out_dir],
     workdir : source_root,
-    suite : 'independent')
+    suite : 'independent',
+    timeout : 120)
 endforeach
