@@ -189,7 +189,7 @@ class Scenario:
             raise ScenarioError("t_end and dt must be > 0")
         unknown = [k for k in self.keys if k not in self.used and k not in IGNORED]
         if unknown:
-            raise ScenarioError("unsupported keys: " + ", ".join(
+            raise ScenarioError("keys not supported here: " + ", ".join(
                 f"[{s}] {k}" for s, k in sorted(unknown)))
 
     def get(self, section, key, default=None):

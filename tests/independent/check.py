@@ -54,9 +54,12 @@ def fail(msg):
 
 
 def scipy_python():
-    """An interpreter that imports scipy: $FURUTA_SCIPY_PYTHON, Debian's
-    /usr/bin/python3 (where python3-scipy installs), or this one."""
-    cands = [os.environ.get("FURUTA_SCIPY_PYTHON"), "/usr/bin/python3", sys.executable]
+    """An interpreter that imports scipy: $FURUTA_SCIPY_PYTHON when set
+    (only it), else Debian's /usr/bin/python3 (where python3-scipy
+    installs) or this one."""
+    cands = [os.environ.get("FURUTA_SCIPY_PYTHON")]
+    if not cands[0]:
+        cands = ["/usr/bin/python3", sys.executable]
     for py in cands:
         if py and os.path.exists(py) and subprocess.run(
                 [py, "-c", "import scipy.integrate, numpy"],
