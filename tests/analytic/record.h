@@ -16,7 +16,7 @@
 
 /* Table 2 (MODEL.md), the lumped Lund rig. */
 static const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                               0.097624828125};
+                               0.097624828125, 0.003885234375};
 
 typedef struct rec_event {
     double t;
@@ -78,7 +78,7 @@ static fu_scenario base_scenario(void)
 {
     fu_scenario sc;
     memset(&sc, 0, sizeof sc);
-    sc.physical = 0;
+    sc.model_set = FU_SET_LUMPED;
     sc.p = lund;
     sc.b_theta = 0.0;
     sc.fr.model = FU_FRICTION_NONE;

@@ -14,7 +14,8 @@
 
 _furuta_sim_keys='
 model.m_p model.l_p model.m_a model.l_a model.M model.J model.g
-model.alpha model.beta model.gamma model.delta model.b_theta
+model.J_arm model.l_cm model.J_px model.J_py model.J_pz
+model.alpha model.beta model.gamma model.delta model.beta_s model.b_theta
 friction.model friction.tau_c friction.tau_s friction.tau_v
 friction.phidot_eps
 initial.phi initial.phidot initial.theta initial.thetadot
@@ -22,6 +23,7 @@ input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
 input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
+input.interpolation input.delay
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
@@ -38,6 +40,7 @@ _furuta_sim_values() {
         input.type) echo none constant step ramp sine chirp multisine table \
                          feedback swingup ;;
         input.about) echo upright hanging ;;
+        input.interpolation) echo linear hold ;;
         solver.method) echo adams bdf ;;
         output.events) echo true false ;;
     esac
