@@ -42,11 +42,16 @@ the field outside pushes in, the Filippov solution slides along the edge
 ends when F reaches the outside friction (`slide_end`, out of the band) or
 the inside one (`band_enter`).
 
-Inputs: none, constant, step, ramp, sine, table, and `feedback` (gains, or
-poles by eq. 40/41; continuous without `limit`, or sampled with zero-order
-hold and `limit`). Not supported (exit 2, saying so): chirp, multisine,
-swingup, [motor], continuous feedback with a limit, [output] encoder_counts
-and noise_std. [solver] method, max_steps and max_events are ignored.
+Model: the physical, rigid-body or lumped set (with beta_s: the general
+model's D11 = alpha + beta_s sin^2 theta, README [model]; its equations
+derived here from that D by Lagrange's equations).
+Inputs: none, constant, step, ramp, sine, chirp, table, and `feedback`
+(gains, or poles by eq. 40/41; continuous without `limit`, or sampled with
+zero-order hold and `limit`); a [motor] with an open-loop input
+(tau_u = k_t (u - k_m phidot) / R_m) while u stays within u_max. Not
+supported (exit 2, saying so): multisine, swingup, feedback through a
+motor, continuous feedback with a limit, a motor's voltage reaching u_max,
+[output] encoder_counts and noise_std. [solver] method, max_steps and max_events are ignored.
 Exit status: 0 ok, 2 bad scenario or command line, 3 solver failure.
 """
 
@@ -91,6 +96,10 @@ class ScenarioError(Exception):
 
 
 class Chatter(Exception):
+    pass
+
+
+class Unsupported(Exception):
     pass
 
 
@@ -160,8 +169,10 @@ class Scenario:
         self.keys.update(keys)
         self.used = set(DEFAULTS)
         self.base_dir = base_dir
+        self.motor = None
         if any(s == "motor" for s, _ in self.keys):
-            raise ScenarioError("[motor] is not supported here")
+            self.motor = tuple(self.num("motor", n) for n in ("R_m", "k_t", "k_m")) + (
+                self.num("motor", "u_max", "0"),)
         for k in ("encoder_counts", "noise_std"):
             if ("output", k) in self.keys and float(self.keys[("output", k)]) != 0:
                 raise ScenarioError(f"[output] {k} is not supported here")
@@ -177,6 +188,9 @@ class Scenario:
         self.dt = self.num("output", "dt")
         self.precision = int(self.get("output", "precision"))
         self._input()
+        if self.motor and ("output", "columns") not in keys:   # the default gains u
+            self.keys[("output", "columns")] = \
+                "t,phi,phidot,theta,thetadot,u,tau_u,tau_f,mode,energy"
         self.columns = [c.strip() for c in self.get("output", "columns").split(",")]
         for c in self.columns:
             if c not in COLUMNS:
@@ -211,6 +225,20 @@ class Scenario:
         if ("model", "alpha") in k:
             self.alpha, self.beta, self.gamma, self.delta = (
                 self.num("model", n) for n in ("alpha", "beta", "gamma", "delta"))
+            self.beta_s = (self.num("model", "beta_s") if ("model", "beta_s") in k
+                           else self.beta)
+        elif ("model", "J_arm") in k or ("model", "l_cm") in k:
+            # the rigid body (README, [model])
+            J_arm, l_a, m_p, l_cm, g = (
+                self.num("model", n) for n in ("J_arm", "l_a", "m_p", "l_cm", "g"))
+            J_px = self.num("model", "J_px")
+            J_py = self.num("model", "J_py") if ("model", "J_py") in k else J_px
+            J_pz = self.num("model", "J_pz") if ("model", "J_pz") in k else 0.0
+            self.alpha = J_arm + m_p * l_a * l_a + J_pz
+            self.beta = J_px + m_p * l_cm * l_cm
+            self.beta_s = J_py + m_p * l_cm * l_cm - J_pz
+            self.gamma = m_p * l_a * l_cm
+            self.delta = m_p * g * l_cm
         else:
             m_p, l_p, m_a, l_a, M, J, g = (
                 self.num("model", n) for n in ("m_p", "l_p", "m_a", "l_a", "M", "J", "g"))
@@ -219,6 +247,7 @@ class Scenario:
             self.beta = (M + m_p / 3.0) * l_p * l_p
             self.gamma = (M + m_p / 2.0) * l_a * l_p
             self.delta = (M + m_p / 2.0) * g * l_p
+            self.beta_s = self.beta
         self.b_theta = self.num("model", "b_theta")
 
     def _friction(self):
@@ -277,12 +306,44 @@ class Scenario:
             ts, us = read_table(path)
             self.open_loop = lambda t, side: float(np.interp(t, ts, us))
             self.breaks = list(ts)
+        elif kind == "chirp":
+            self._chirp()
         elif kind == "feedback":
+            if self.motor:
+                raise ScenarioError("feedback through a [motor] is not supported here")
             self._feedback()
             self.open_loop = None
         else:
             raise ScenarioError(f"[input] type = {kind} is not supported here")
         self.breaks = sorted(t for t in self.breaks if 0 < t < self.t_end)
+
+    def _chirp(self):
+        f0, f1 = self.num("input", "f0"), self.num("input", "f1")
+        a = self.num("input", "amplitude")
+        dur = self.num("input", "duration", repr(self.t_end))
+        off = self.num("input", "offset", "0")
+        c2 = (f1 - f0) / (2.0 * dur)
+        p_end = f0 * dur + c2 * dur * dur      # the phase at duration, in turns
+
+        def turns(t):   # the phase / (2 pi)
+            return f0 * t + c2 * t * t if t <= dur else p_end + f1 * (t - dur)
+        self.open_loop = lambda t, side: off + a * math.sin(2.0 * math.pi * turns(t))
+        # extrema: turns = 1/4 + k/2; and duration, where the frequency's
+        # slope jumps
+        k = 0
+        while True:
+            q = 0.25 + 0.5 * k
+            if q > p_end:
+                t = dur + (q - p_end) / f1
+            elif c2 == 0:
+                t = q / f0
+            else:       # c2 t^2 + f0 t = q, the root in [0, duration]
+                t = 2.0 * q / (f0 + math.sqrt(f0 * f0 + 4.0 * c2 * q))
+            if t > self.t_end:
+                break
+            self.breaks.append(t)
+            k += 1
+        self.breaks.append(dur)
 
     def _feedback(self):
         about = self.get("input", "about", "upright")
@@ -338,6 +399,7 @@ class Model:
     def __init__(self, sc):
         self.sc = sc
         self.a, self.b, self.g, self.d = sc.alpha, sc.beta, sc.gamma, sc.delta
+        self.bs = sc.beta_s     # D11 = alpha + beta_s sin^2 (README, [model])
         self.held = 0.0        # sampled feedback: the value held
         # which piece of a piecewise input applies: a time inside the
         # segment being integrated (its middle), or the instant of a row or
@@ -346,8 +408,18 @@ class Model:
         self.branch = 0        # continuous feedback: 2 pi branch of theta error
 
     # ---------------------------------------------------------- the input
+    def u(self, t, y):
+        """The actuator signal: the motor's voltage, or tau_u."""
+        return self.sc.open_loop(t, self.side) if self.sc.open_loop else self.tau_u(t, y)
+
     def tau_u(self, t, y):
         sc = self.sc
+        if sc.motor is not None:   # tau_u = k_t (u - k_m phidot) / R_m
+            R_m, k_t, k_m, u_max = sc.motor
+            u = sc.open_loop(t, self.side)
+            if u_max > 0 and abs(u) > u_max:
+                raise Unsupported(t, "the motor's voltage limit u_max is reached")
+            return k_t * (u - k_m * y[1]) / R_m
         if sc.open_loop is not None:
             return sc.open_loop(t, self.side)
         if sc.period > 0:
@@ -378,13 +450,14 @@ class Model:
     def parts(self, t, y):
         """(r1 without friction, r2, d11, d12): D qddot = (r1 - F, r2),
         eq. (19) with tau = tau_u - tau_F (23)."""
-        a, b, g, d = self.a, self.b, self.g, self.d
+        a, bs, g, d = self.a, self.bs, self.g, self.d
         phd, th, thd = y[1], y[2], y[3]
         s, c = math.sin(th), math.cos(th)
+        # C qdot: C = [bs c s thd, bs c s phd - g s thd; -bs c s phd, 0]
         r1 = (self.tau_u(t, y)
-              - (b * c * s * thd * phd + (b * c * s * phd - g * s * thd) * thd))
-        r2 = -self.sc.b_theta * thd + b * c * s * phd * phd + d * s
-        return r1, r2, a + b * s * s, g * c
+              - (bs * c * s * thd * phd + (bs * c * s * phd - g * s * thd) * thd))
+        r2 = -self.sc.b_theta * thd + bs * c * s * phd * phd + d * s
+        return r1, r2, a + bs * s * s, g * c
 
     def accel(self, t, y, F):
         r1, r2, d11, d12 = self.parts(t, y)
@@ -570,12 +643,12 @@ class Model:
 
     def energy(self, y):
         s, c = math.sin(y[2]), math.cos(y[2])
-        return 0.5 * ((self.a + self.b * s * s) * y[1] * y[1]
+        return 0.5 * ((self.a + self.bs * s * s) * y[1] * y[1]
                       + 2.0 * self.g * c * y[1] * y[3] + self.b * y[3] * y[3]) + self.d * c
 
     def p_phi(self, y):
         s, c = math.sin(y[2]), math.cos(y[2])
-        return (self.a + self.b * s * s) * y[1] + self.g * c * y[3]
+        return (self.a + self.bs * s * s) * y[1] + self.g * c * y[3]
 
 
 # ------------------------------------------------------------------ output
@@ -613,7 +686,9 @@ class Writer:
                 vals.append(t)
             elif c in ("phi", "phidot", "theta", "thetadot"):
                 vals.append(y[("phi", "phidot", "theta", "thetadot").index(c)])
-            elif c in ("u", "tau_u"):
+            elif c == "u":
+                vals.append(m.u(t, y))
+            elif c == "tau_u":
                 vals.append(m.tau_u(t, y))
             elif c == "tau_f":
                 vals.append(m.friction(mode, t, y))
@@ -793,6 +868,10 @@ def main(argv):
     except Chatter as e:
         print(f"scipy_furuta: t = {e.args[0]:.17g}: the modes chatter", file=sys.stderr)
         status, nfev, nevents, segments, rows = 3, 0, 0, 0, 0
+    except Unsupported as e:
+        print(f"scipy_furuta: t = {e.args[0]:.17g}: {e.args[1]}: not supported here",
+              file=sys.stderr)
+        status, nfev, nevents, segments, rows = 2, 0, 0, 0, 0
     out.flush()
     if events_out:
         events_out.close()
