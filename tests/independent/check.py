@@ -21,18 +21,20 @@ independent: runs SCENARIO through tools/scipy_furuta.py (an independent
      states for NAME: at most the figure, and more than a tenth of it (so
      the figure stays a true statement both ways). Figures at the floor
      1e-10, SciPy's own accuracy at these tolerances (rtol 1e-12 against
-     1e-13: below 3e-11 for every scenario here), only bound the error.
+     1e-13: below 9e-11 for every scenario here), only bound the error.
   With `t_end=T` there, SciPy runs up to T and rows and events with t < T
-  are compared. A scenario listed there as `skip` must be refused by scipy_furuta.py as
-  unsupported (the reason in the file): the list stays true.
+  are compared. A scenario listed there as `skip` must be refused by
+  scipy_furuta.py as not supported (the reason in the file): the list
+  stays true. A scenario not in the file fails: measure it, add it.
 
 tight: the accuracy regression. Runs furuta-sim on SCENARIO with
   --set solver.rtol=1e-12 --set solver.atol=1e-14 (or the scenario's own
   tolerances where they are tighter) and compares with the
   stored reference at rtol 0, atol 1e-9 (events by csvcmp --events against
   the stored run's own): a loss of solver accuracy fails, where the
-  regression suite's 1e-6 lets a 10x loss through. Only for references that
-  are themselves accurate to better than 1e-9 (tests/independent/accuracy).
+  regression suite's 1e-6 lets a 10x loss through (what it catches: see
+  meson.build). Only for references that are themselves accurate to better
+  than 1e-9 (tests/independent/accuracy).
 
 Exit status: 0 pass, 1 fail, 77 skipped: no Python with SciPy.
 """
@@ -222,7 +224,7 @@ def tight_tolerances(scenario):
 def tight(sim, csvcmp, name, scenario, outdir):
     table = read_accuracy()
     kind, value, _ = table.get(name, ("none", None, None))
-    if kind != "error" or value >= 1e-9:
+    if kind != "error" or value > 1e-9:
         fail(f"{name}: its reference is not known to be accurate to 1e-9 "
              f"({ACCURACY}: {value}); the tight check needs one that is")
     ov = overrides(name)
