@@ -1,0 +1,51 @@
+# Suite 'independent': the stored references checked against computations
+# that do not trust furuta-sim (tests/independent/check.py says how).
+#
+# independent-NAME, for every regression scenario (the lists of
+# ../regression/meson.build, so a new scenario is covered as soon as it is
+# listed there): the reference against tools/scipy_furuta.py, an independent
+# SciPy implementation, at rtol 1e-12 (states and events to 1e-6, and the
+# accuracy figure of ./accuracy). Scenarios SciPy does not reproduce are
+# listed in ./accuracy with the reason; their test checks that the reason
+# still holds. Skips (77) only when no Python with SciPy is found.
+#
+# tight-NAME: the accuracy regression: furuta-sim at rtol 1e-12 (or the
+# scenario's own tolerance where it is tighter) against the stored
+# reference at 1e-9, for references accurate to better than 1e-9
+# (./accuracy): the unstable fall lumped-upright-fall (reference at rtol
+# 1e-13; at 1e-12 it is 3.7e-9 off), continuous feedback, a breakaway on a
+# ramp and at an input step, and stick-slip cycles (events-all-columns, 9
+# switches). What it catches (measured by scaling the rtol CVODE is given
+# in src/sim.c): a 10x loss of accuracy fails tight-lumped-upright-fall,
+# a 100x loss three of the five, 1000x all. The others' stored references
+# (rtol 1e-10 or 1e-11) are 2e-10 .. 9e-10 off the converged run, which
+# hides a smaller loss of a run whose own error is 2e-11 .. 1e-10.
+
+py3 = find_program('/usr/bin/python3', 'python3')
+check_py = files('check.py')
+out_dir = meson.current_build_dir()
+
+foreach group : [['scenarios', shipped_scenarios],
+                 ['tests/regression', test_scenarios]]
+  foreach name : group[1]
+    test('independent-' + name, py3,
+      args : [check_py, 'independent', furuta_exe, csvcmp_exe, name,
+              group[0] / name + '.ini', out_dir],
+      workdir : source_root,
+      suite : 'independent',
+      timeout : 300)
+  endforeach
+endforeach
+
+foreach scenario : ['tests/regression/lumped-upright-fall.ini',
+                    'scenarios/lund-balance.ini',
+                    'scenarios/ramp-breakaway.ini',
+                    'tests/regression/step-coulomb.ini',
+                    'tests/regression/events-all-columns.ini']
+  name = scenario.split('/')[-1].replace('.ini', '')
+  test('tight-' + name, py3,
+    args : [check_py, 'tight', furuta_exe, csvcmp_exe, name, scenario, out_dir],
+    workdir : source_root,
+    suite : 'independent',
+    timeout : 120)
+endforeach
