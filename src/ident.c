@@ -193,7 +193,8 @@ static int read_row(reader *rd, char *s)
                            "increase strictly)", fu_ini_quote(fields[
                            rd->where[COL_T]], q), d->t[d->n - 1]);
     if (grow(rd) != 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "out of memory");
+        return fu_error_code_at(rd->err, FU_ERR_NOMEM, rd->name, rd->line,
+                                "out of memory");
     d->t[d->n] = v[COL_T];
     d->phi[d->n] = v[COL_PHI];
     d->theta[d->n] = v[COL_THETA];
@@ -660,7 +661,7 @@ static fu_ident_status build_equations(work *wk, const fu_ident_options *o,
     wk->a = malloc(cap * FU_IDENT_NPAR * sizeof *wk->a);
     wk->y = malloc(cap * sizeof *wk->y);
     if (wk->a == NULL || wk->y == NULL) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         return FU_IDENT_NOMEM;
     }
     r->eq_arm = add_equations(wk, 1, wk->use1, r->avg_window, r->spacing,
@@ -819,7 +820,7 @@ static fu_ident_status solve(work *wk, fu_ident_result *r, fu_error *err)
     double *y0 = malloc(m * sizeof *y0);
     if (a0 == NULL || y0 == NULL) {
         st = FU_IDENT_NOMEM;
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     memcpy(a0, wk->a, m * FU_IDENT_NPAR * sizeof *a0);
@@ -975,7 +976,7 @@ fu_ident_status fu_ident_run(const fu_ident_data *d,
     double h;
     st = FU_IDENT_NOMEM;
     if (alloc_work(&wk, n) != 0 || median_spacing(n, t, &h) != 0) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     wk.t = t;
@@ -1023,5 +1024,7 @@ fu_ident_status fu_ident_run(const fu_ident_data *d,
 
 cleanup:
     free_work(&wk);
+    if (st == FU_IDENT_NOT_IDENTIFIED)
+        fu_error_set_code(err, FU_ERR_NOT_IDENTIFIED);
     return st;
 }

@@ -79,7 +79,8 @@ int fu_ini_read_line(FILE *in, char **buf, size_t *cap, const char *name,
             const size_t grown = *cap ? 2 * *cap : 256;
             char *p = realloc(*buf, grown);
             if (p == NULL)
-                return fu_error_at(err, name, line, "out of memory");
+                return fu_error_code_at(err, FU_ERR_NOMEM, name, line,
+                                "out of memory");
             *buf = p;
             *cap = grown;
         }
@@ -135,7 +136,8 @@ static int lex_section(lexer *lx, char *s)
         return fu_error_at(lx->err, lx->name, lx->line, "empty section name");
     char *copy = malloc(strlen(name) + 1);
     if (copy == NULL)
-        return fu_error_at(lx->err, lx->name, lx->line, "out of memory");
+        return fu_error_code_at(lx->err, FU_ERR_NOMEM, lx->name, lx->line,
+                                "out of memory");
     strcpy(copy, name);
     free(lx->section);
     lx->section = copy;

@@ -261,7 +261,7 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
     }
     if (es.failed) {
         free(es.x);
-        return fu_error_set(err, "out of memory (the extrema of the "
+        return fu_error_code_set(err, FU_ERR_NOMEM, "out of memory (the extrema of the "
                             "multisine)");
     }
     free(in->extrema);

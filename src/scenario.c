@@ -617,8 +617,11 @@ static int apply_set(loader *ld, const char *arg)
     const where w = { ++ld->seq, 0, arg };
     char *copy = malloc(strlen(arg) + 1);
     int rc = -1;
-    if (copy == NULL)
-        return fail(ld, &w, "out of memory");
+    if (copy == NULL) {
+        fail(ld, &w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
+        return -1;
+    }
     strcpy(copy, arg);
 
     char *eq = strchr(copy, '=');
@@ -842,6 +845,7 @@ static int load_table(loader *ld, fu_input *in)
     path = table_path(ld->table_base, file);
     if (path == NULL) {
         fail(ld, w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
         goto cleanup;
     }
     resolved = realpath(path, NULL);

@@ -80,7 +80,8 @@ static int read_content(reader *rd, table *tb, char *s)
                            "(times must increase strictly)", fu_ini_quote(ts, q),
                            tb->t[tb->n - 1]);
     if (table_push(tb, t, u) != 0)
-        return fu_error_at(rd->err, rd->path, rd->line, "out of memory");
+        return fu_error_code_at(rd->err, FU_ERR_NOMEM, rd->path, rd->line,
+                                "out of memory");
     return 0;
 }
 
