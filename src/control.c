@@ -275,20 +275,16 @@ void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
     }
 }
 
-fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
-                               const fu_params *p, int which, double u_open,
-                               const double y[4], double rate)
+/* Root of kind `kind` (direction dir) fired at y: updates st. */
+static fu_ctl_cause switch_kind(const fu_control *c, fu_ctl_state *st,
+                                const fu_params *p, root_kind kind, int dir,
+                                double u_open, const double y[4],
+                                double rate)
 {
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
-    int dir[FU_CONTROL_MAX_ROOTS];
-    const int n = root_plan(c, st, kind);
-    if (which < 0 || which >= n)
-        return FU_CTL_NONE;
-    fu_control_root_dirs(c, st, dir);
-    if (rate * dir[which] < 0)
+    if (rate * dir < 0)
         return FU_CTL_NONE;
     const int was_sat = st->sat;
-    switch (kind[which]) {
+    switch (kind) {
     case R_SAT_HI_RISE:
         st->sat = 1;
         return FU_CTL_SATURATE;
@@ -302,7 +298,7 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
     case R_WRAP_UP:
     case R_WRAP_DOWN:
         /* u_raw jumps by 2 pi l_theta: saturation decided afresh */
-        st->wrap += kind[which] == R_WRAP_UP ? 1 : -1;
+        st->wrap += kind == R_WRAP_UP ? 1 : -1;
         break;
     case R_CATCH:
         enter_feedback(c, st, p, u_open, y);
@@ -312,6 +308,34 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
     if (st->sat == was_sat)
         return FU_CTL_NONE;
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
+}
+
+fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
+                               const fu_params *p, int which, double u_open,
+                               const double y[4], double rate)
+{
+    root_kind kind[FU_CONTROL_MAX_ROOTS];
+    int dir[FU_CONTROL_MAX_ROOTS];
+    const int n = root_plan(c, st, kind);
+    if (which < 0 || which >= n)
+        return FU_CTL_NONE;
+    fu_control_root_dirs(c, st, dir);
+    return switch_kind(c, st, p, kind[which], dir[which], u_open, y, rate);
+}
+
+void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
+                           const fu_params *p, const int *fired,
+                           const double *rate, double u_open,
+                           const double y[4], fu_ctl_cause *causes)
+{
+    root_kind kind[FU_CONTROL_MAX_ROOTS];
+    int dir[FU_CONTROL_MAX_ROOTS];
+    const int n = root_plan(c, st, kind);   /* the plan they fired in */
+    fu_control_root_dirs(c, st, dir);
+    for (int i = 0; i < n; i++)
+        causes[i] = fired[i] ? switch_kind(c, st, p, kind[i], dir[i], u_open,
+                                           y, rate[i])
+                             : FU_CTL_NONE;
 }
 
 void fu_control_design(const fu_params *p, fu_about about, double w1,

@@ -173,9 +173,10 @@ static int cvode_failed(driver *d, const char *what, int flag, double t)
     if (d->nan_in)
         snprintf(nan, sizeof nan, " (NaN in the %s: the state overflowed "
                  "or left the model's domain)", d->nan_in);
-    fu_error_set(d->err, "t = %.17g, mode %s: %s failed with %s%s%s%s", t,
-                 fu_friction_mode_name(d->mode), what, name ? name : "?",
-                 d->cvode_msg[0] ? ": " : "", d->cvode_msg, nan);
+    fu_error_code_set(d->err, FU_ERR_SOLVER,
+                      "t = %.17g, mode %s: %s failed with %s%s%s%s", t,
+                      fu_friction_mode_name(d->mode), what, name ? name : "?",
+                      d->cvode_msg[0] ? ": " : "", d->cvode_msg, nan);
     free(name);
     return -1;
 }
@@ -233,7 +234,8 @@ static int emit(driver *d, double t, const double y[4])
     d->steps_since_row = 0;
     if (d->sink->row(d->sink->ctx, &s) != 0) {
         d->failure = FU_SIM_OUTPUT;
-        return fu_error_set(d->err, "t = %.17g: writing output failed", t);
+        return fu_error_code_set(d->err, FU_ERR_OUTPUT,
+                                 "t = %.17g: writing output failed", t);
     }
     return 0;
 }
@@ -318,13 +320,13 @@ static int record_event(driver *d, double t, fu_mode prev, const char *cause)
     const int from = fu_friction_mode_code(prev, y[1]);
     const int to = fu_friction_mode_code(d->mode, y[1]);
     if (++d->stats->events > d->sc->max_events)
-        return fu_error_set(d->err,
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g, mode %s: more than [solver] max_events = %ld mode "
             "switches (the modes chatter); raise max_events if the "
             "switching is genuine", t, fu_friction_mode_name(prev),
             d->sc->max_events);
     if (chattering(d, t))
-        return fu_error_set(d->err,
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g, mode %s: chattering: %d mode switches in a row, each "
             "within %g s of the previous one (Zeno behaviour); the model "
             "cannot be resolved here", t, fu_friction_mode_name(prev),
@@ -332,7 +334,8 @@ static int record_event(driver *d, double t, fu_mode prev, const char *cause)
     if (d->sink->event
         && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
         d->failure = FU_SIM_OUTPUT;
-        return fu_error_set(d->err, "t = %.17g: writing events failed", t);
+        return fu_error_code_set(d->err, FU_ERR_OUTPUT,
+                                 "t = %.17g: writing events failed", t);
     }
     if (d->sc->events && emit(d, t, y) != 0)
         return -1;
@@ -413,38 +416,58 @@ static double control_root_rate(const driver *d, double t, const double y[4],
             - control_root(d, t - h, lo, which)) / (2.0 * h);
 }
 
-/* A root of the controller fired at t. */
-static int on_control_root(driver *d, double t, int which)
+/* The controller's roots fired[0..] (of its plan when they fired) at t:
+ * all are applied (fu_control_switch_all), each change reported, then the
+ * friction mode is decided afresh, as u may have jumped. */
+static int on_control_roots(driver *d, double t, const int *fired)
 {
     const double *y = N_VGetArrayPointer(d->y);
-    const double rate = control_root_rate(d, t, y, which);
-    const fu_ctl_cause cause = fu_control_switch(&d->sc->ctl, &d->ctl,
-                                                 &d->sc->p, which,
-                                                 open_input(d, t), y, rate);
+    const int n = control_roots(d);
+    double rate[FU_CONTROL_MAX_ROOTS] = {0};
+    fu_ctl_cause causes[FU_CONTROL_MAX_ROOTS];
+    for (int i = 0; i < n; i++)
+        if (fired[i])
+            rate[i] = control_root_rate(d, t, y, i);
+    fu_control_switch_all(&d->sc->ctl, &d->ctl, &d->sc->p, fired, rate,
+                          open_input(d, t), y, causes);
     d->next_sample = sample_after(d, t);
-    if (cause != FU_CTL_NONE
-        && record_event(d, t, d->mode, fu_control_cause_name(cause)) != 0)
-        return -1;
+    for (int i = 0; i < n; i++)
+        if (causes[i] != FU_CTL_NONE
+            && record_event(d, t, d->mode,
+                            fu_control_cause_name(causes[i])) != 0)
+            return -1;
     return on_jump(d, t, 0);
 }
 
-/* A root of the current modes fired at t. */
+/* Roots of the current modes fired at t. CVODE reports every root
+ * function that changed sign in the bracket it located, so several can
+ * fire at one instant (a saturation corner at a stick or a breakaway);
+ * all are handled, in this order: the friction mode's first, its
+ * lowest-index root deciding the next mode (fu_friction_switch looks at
+ * the whole state, so the others of the old mode need no step of their
+ * own); then every one of the controller's, in their index order,
+ * evaluated in the new friction mode; a controller switch decides the
+ * friction mode afresh (on_jump), else the solver just restarts. */
 static int on_root(driver *d, double t)
 {
     int found[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS] = {0};
     const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeGetRootInfo(d->cvode, found), "CVodeGetRootInfo", t);
     int which = 0;
-    while (which < n - 1 && found[which] == 0)
+    while (which < nf && found[which] == 0)
         which++;
-    if (which >= nf)
-        return on_control_root(d, t, which - nf);
-    const fu_forces f = actuate(d, t, N_VGetArrayPointer(d->y), NULL);
-    fu_cause cause;
-    const fu_mode next = fu_friction_switch(&f, d->mode, which,
-                                            N_VGetArrayPointer(d->y), &cause);
-    if (switch_mode(d, t, next, cause) != 0)
-        return -1;
+    if (which < nf) {
+        const fu_forces f = actuate(d, t, N_VGetArrayPointer(d->y), NULL);
+        fu_cause cause;
+        const fu_mode next = fu_friction_switch(&f, d->mode, which,
+                                                N_VGetArrayPointer(d->y),
+                                                &cause);
+        if (switch_mode(d, t, next, cause) != 0)
+            return -1;
+    }
+    for (int i = nf; i < n; i++)
+        if (found[i] != 0)
+            return on_control_roots(d, t, found + nf);
     return restart(d, t);
 }
 
@@ -497,7 +520,7 @@ static int take_stop_here(driver *d, double *t, double t_stop)
 {
     /* pieces shorter than the time resolution would never end */
     if (++d->stops_in_place > 1000)
-        return fu_error_set(d->err,
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g: more than 1000 input pieces or sampling instants "
             "within a few rounding errors of each other", *t);
     if (t_stop >= d->out.t_end)
@@ -512,28 +535,33 @@ static int setup_solver(driver *d)
     const fu_scenario *sc = d->sc;
     const double t0 = 0.0;
     if (SUNContext_Create(FU_SUN_COMM_NULL, &d->ctx) != 0)
-        return fu_error_set(d->err, "SUNContext_Create failed");
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                 "SUNContext_Create failed");
     d->y = N_VNew_Serial(4, d->ctx);
     d->dky = N_VNew_Serial(4, d->ctx);
     if (d->y == NULL || d->dky == NULL)
-        return fu_error_set(d->err, "N_VNew_Serial failed: out of memory");
+        return fu_error_code_set(d->err, FU_ERR_NOMEM,
+                                 "N_VNew_Serial failed: out of memory");
     memcpy(N_VGetArrayPointer(d->y), sc->y0, sizeof sc->y0);
     /* one loop instead of a call per term in CVODE's vector combinations
      * (the interpolation of each output row among them): 6 % fewer
      * instructions on the headline case, identical results */
     if (N_VEnableFusedOps_Serial(d->y, SUNTRUE) != 0
         || N_VEnableFusedOps_Serial(d->dky, SUNTRUE) != 0)
-        return fu_error_set(d->err, "N_VEnableFusedOps_Serial failed");
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                 "N_VEnableFusedOps_Serial failed");
     /* Debian's SUNDIALS is built without optimisation; its vector
      * arithmetic is most of the solver's work here (furuta/nvec.h).
      * CVODE's internal vectors are clones of y and inherit this. */
     if (fu_nvec_tune(d->y) != 0 || fu_nvec_tune(d->dky) != 0)
-        return fu_error_set(d->err, "fu_nvec_tune failed");
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                 "fu_nvec_tune failed");
 
     d->cvode = CVodeCreate(sc->method == FU_METHOD_BDF ? CV_BDF : CV_ADAMS,
                            d->ctx);
     if (d->cvode == NULL)
-        return fu_error_set(d->err, "CVodeCreate failed");
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                 "CVodeCreate failed");
 #if SUNDIALS_VERSION_MAJOR >= 7
     SUNContext_ClearErrHandlers(d->ctx);
     SUNContext_PushErrHandler(d->ctx, on_cvode_error, d);
@@ -559,13 +587,15 @@ static int setup_solver(driver *d)
         d->jac = SUNDenseMatrix(4, 4, d->ctx);
         d->ls = d->jac ? SUNLinSol_Dense(d->y, d->jac, d->ctx) : NULL;
         if (d->ls == NULL)
-            return fu_error_set(d->err, "SUNLinSol_Dense failed");
+            return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                     "SUNLinSol_Dense failed");
         CHECK_FLAG(d, CVodeSetLinearSolver(d->cvode, d->ls, d->jac),
                    "CVodeSetLinearSolver", t0);
     } else {
         d->nls = SUNNonlinSol_FixedPoint(d->y, 0, d->ctx);
         if (d->nls == NULL)
-            return fu_error_set(d->err, "SUNNonlinSol_FixedPoint failed");
+            return fu_error_code_set(d->err, FU_ERR_SOLVER,
+                                     "SUNNonlinSol_FixedPoint failed");
         CHECK_FLAG(d, CVodeSetNonlinearSolver(d->cvode, d->nls),
                    "CVodeSetNonlinearSolver", t0);
     }
@@ -590,7 +620,8 @@ static int advance(driver *d, double *t)
 {
     if (d->sink->stop && *d->sink->stop) {
         d->failure = FU_SIM_INTERRUPTED;
-        return fu_error_set(d->err, "interrupted at t = %.17g", *t);
+        return fu_error_code_set(d->err, FU_ERR_INTERRUPTED,
+                                 "interrupted at t = %.17g", *t);
     }
     const double tstop = next_stop(d);
     if (same_instant(*t, tstop))
@@ -601,7 +632,7 @@ static int advance(driver *d, double *t)
     if (flag < 0)
         return cvode_failed(d, "CVode", flag, *t);
     if (++d->steps_since_row > d->sc->max_steps)
-        return fu_error_set(d->err,
+        return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g, mode %s: more than [solver] max_steps = %ld solver "
             "steps between two output rows", *t,
             fu_friction_mode_name(d->mode), d->sc->max_steps);
@@ -631,9 +662,9 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
     d.failure = FU_SIM_SOLVER;
     d.last_event = -INFINITY;
     if (!(fu_sim_rows(sc) <= FU_SIM_MAX_ROWS)) {
-        fu_error_set(err, "t_end / dt = %.3g: more rows than the %.0f whose "
-                     "times k*dt are distinct", sc->t_end / sc->dt,
-                     FU_SIM_MAX_ROWS);
+        fu_error_code_set(err, FU_ERR_SOLVER, "t_end / dt = %.3g: more rows "
+                          "than the %.0f whose times k*dt are distinct",
+                          sc->t_end / sc->dt, FU_SIM_MAX_ROWS);
         return FU_SIM_SOLVER;
     }
     schedule_init(&d.out, sc->dt, sc->t_end);

@@ -98,6 +98,18 @@ fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
                                const fu_params *p, int which, double u_open,
                                const double y[4], double rate);
 
+/* Several roots fired at y at the same instant: fired[i] != 0 for each
+ * root i (of the plan st had when they fired, fu_control_nroots of it),
+ * rate[i] its time derivative as for fu_control_switch. They are applied
+ * in their index order (the saturation corners, then the wrap, then the
+ * catch: a later one that makes u jump decides the saturation afresh), and
+ * causes[i] says what each changed (FU_CTL_NONE where root i did not
+ * fire or only touched zero). */
+void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
+                           const fu_params *p, const int *fired,
+                           const double *rate, double u_open,
+                           const double y[4], fu_ctl_cause *causes);
+
 /* The time of sampling instant k (k * period), and taking the sample k at
  * y: u held from now on. Only for a sampled feedback law. */
 int fu_control_sampled(const fu_control *c, const fu_ctl_state *st);
