@@ -22,11 +22,6 @@
 #include "furuta/linalg.h"
 #include "furuta/scenario.h"
 
-enum { EXIT_OK = FU_EXIT_OK, EXIT_INTERNAL = FU_EXIT_INTERNAL,
-       EXIT_USAGE = FU_EXIT_USAGE, EXIT_OUTPUT = FU_EXIT_OUTPUT };
-
-typedef enum command { CMD_EQUILIBRIA, CMD_LINEARIZE, CMD_GAINS } command;
-
 static const char *const usage_equilibria =
     "Usage: furuta-sim equilibria [--phidot W] [--format csv|ini]\n"
     "                             [--set SECTION.KEY=VALUE ...] SCENARIO\n"
@@ -72,120 +67,117 @@ static const char *const usage_common =
     "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
     "scenario, 4 output failure.\n";
 
+/* The number options: their range, their index in args.num. */
 typedef struct number_option {
-    const char *name;
-    unsigned commands;   /* bit per command */
+    fu_cli_option opt;
     int positive;        /* 1: > 0, 2: >= 0, 0: any finite */
 } number_option;
 
-#define BIT(c) (1u << (c))
+enum { NUM_PHIDOT, NUM_OMEGA1, NUM_ZETA1, NUM_OMEGA2, NUM_ZETA2, NUM_PERIOD,
+       NUM_COUNT };
 
-/* Indices into args.num. */
-enum { OPT_PHIDOT, OPT_OMEGA1, OPT_ZETA1, OPT_OMEGA2, OPT_ZETA2, OPT_PERIOD,
-       OPT_COUNT };
-
-static const number_option number_options[OPT_COUNT] = {
-    [OPT_PHIDOT] = { "--phidot", BIT(CMD_EQUILIBRIA), 0 },
-    [OPT_OMEGA1] = { "--omega1", BIT(CMD_GAINS), 1 },
-    [OPT_ZETA1] = { "--zeta1", BIT(CMD_GAINS), 2 },
-    [OPT_OMEGA2] = { "--omega2", BIT(CMD_GAINS), 1 },
-    [OPT_ZETA2] = { "--zeta2", BIT(CMD_GAINS), 2 },
-    [OPT_PERIOD] = { "--period", BIT(CMD_GAINS), 1 },
+static const number_option number_options[NUM_COUNT] = {
+    [NUM_PHIDOT] = { FU_OPT_PHIDOT, 0 },
+    [NUM_OMEGA1] = { FU_OPT_OMEGA1, 1 },
+    [NUM_ZETA1] = { FU_OPT_ZETA1, 2 },
+    [NUM_OMEGA2] = { FU_OPT_OMEGA2, 1 },
+    [NUM_ZETA2] = { FU_OPT_ZETA2, 2 },
+    [NUM_PERIOD] = { FU_OPT_PERIOD, 1 },
 };
 
 typedef struct args {
-    command cmd;
-    const char *name;           /* the subcommand, for messages */
+    fu_cli_command cmd;
     const char *scenario;
     const char **sets;
     int nsets;
     int csv, format_given;
     fu_about about;
     int about_given;
-    double num[OPT_COUNT];
-    int num_given[OPT_COUNT];
+    double num[NUM_COUNT];
+    int num_given[NUM_COUNT];
 } args;
 
-/* "furuta-sim CMD: message" and the hint (cli_util.c). */
-#define usage_error(a, ...) fu_cli_usage_error((a)->name, __VA_ARGS__)
-
-static int print_help(command cmd)
+static int print_help(fu_cli_command cmd)
 {
-    fputs(cmd == CMD_EQUILIBRIA ? usage_equilibria
-          : cmd == CMD_LINEARIZE ? usage_linearize : usage_gains, stdout);
-    fputs(usage_common, stdout);
-    return fflush(stdout) == 0 && !ferror(stdout) ? EXIT_OK : EXIT_OUTPUT;
+    fputs(cmd == FU_CMD_EQUILIBRIA ? usage_equilibria
+          : cmd == FU_CMD_LINEARIZE ? usage_linearize : usage_gains, stdout);
+    return fu_cli_help(usage_common);
 }
 
-/* A number option's value; returns -1 to go on, else the exit status. */
-static int parse_number(args *a, int which, const char *value)
+/* The index into number_options of opt, or -1. */
+static int number_index(fu_cli_option opt)
 {
-    const number_option *o = &number_options[which];
-    return fu_cli_number(a->name, o->name, o->positive, value,
-                         &a->num[which], &a->num_given[which]);
+    for (int k = 0; k < NUM_COUNT; k++)
+        if (number_options[k].opt == opt)
+            return k;
+    return -1;
+}
+
+/* One option or operand; returns -1 to go on, else the exit status. */
+static int take_argument(args *a, fu_cli_option opt, const char *v)
+{
+    static const char *const formats[] = { "csv", "ini" };
+    static const char *const abouts[] = { "upright", "hanging" };
+    const int k = number_index(opt);
+    int choice;
+    if (k >= 0) {
+        a->num_given[k] = 1;
+        return fu_cli_number(a->cmd, opt, number_options[k].positive, v,
+                             &a->num[k]);
+    }
+    switch (opt) {
+    case FU_OPT_HELP:
+        return print_help(a->cmd);
+    case FU_OPT_SET:
+        a->sets[a->nsets++] = v;
+        return -1;
+    case FU_OPT_FORMAT:
+        a->format_given = 1;
+        if (fu_cli_choice(a->cmd, opt, v, formats, 2, &choice) >= 0)
+            return FU_EXIT_USAGE;
+        a->csv = choice == 0;
+        return -1;
+    case FU_OPT_ABOUT:
+        a->about_given = 1;
+        if (fu_cli_choice(a->cmd, opt, v, abouts, 2, &choice) >= 0)
+            return FU_EXIT_USAGE;
+        a->about = choice == 0 ? FU_ABOUT_UPRIGHT : FU_ABOUT_HANGING;
+        return -1;
+    case FU_OPT_OPERAND:
+        if (a->scenario != NULL)
+            return fu_cli_usage_error(a->cmd, "more than one scenario "
+                                      "given ('%s')", v);
+        a->scenario = v;
+        return -1;
+    default:   /* fu_cli_next gives only this command's options */
+        return fu_cli_usage_error(a->cmd, "option '%s' is not handled",
+                                  fu_cli_option_name(opt));
+    }
 }
 
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-        int which = -1;
-        for (int k = 0; k < OPT_COUNT; k++)
-            if (strcmp(s, number_options[k].name) == 0
-                && (number_options[k].commands & BIT(a->cmd)))
-                which = k;
-        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0)
-            return print_help(a->cmd);
-        const int takes_value = which >= 0 || strcmp(s, "--set") == 0
-            || (strcmp(s, "--format") == 0 && a->cmd != CMD_GAINS)
-            || (strcmp(s, "--about") == 0 && a->cmd != CMD_EQUILIBRIA);
-        if (takes_value && next == NULL)
-            return usage_error(a, "option '%s' needs an argument", s);
-        if (which >= 0) {
-            const int rc = parse_number(a, which, next);
-            if (rc >= 0)
-                return rc;
-            i++;
-        } else if (strcmp(s, "--set") == 0) {
-            a->sets[a->nsets++] = next;
-            i++;
-        } else if (takes_value && strcmp(s, "--format") == 0) {
-            if (a->format_given)
-                return usage_error(a, "option '%s' given twice", s);
-            if (strcmp(next, "csv") != 0 && strcmp(next, "ini") != 0)
-                return usage_error(a, "--format must be csv or ini, not "
-                                   "'%s'", next);
-            a->csv = strcmp(next, "csv") == 0;
-            a->format_given = 1;
-            i++;
-        } else if (takes_value && strcmp(s, "--about") == 0) {
-            if (a->about_given)
-                return usage_error(a, "option '%s' given twice", s);
-            if (fu_control_about_parse(next, &a->about) != 0)
-                return usage_error(a, "--about must be upright or hanging, "
-                                   "not '%s'", next);
-            a->about_given = 1;
-            i++;
-        } else if (s[0] == '-' && s[1] != '\0') {
-            return usage_error(a, "unknown option '%s'", s);
-        } else if (a->scenario != NULL) {
-            return usage_error(a, "more than one scenario given ('%s')",
-                               s);
-        } else {
-            a->scenario = s;
-        }
-    }
+    fu_cli_args scan;
+    fu_cli_args_init(&scan, a->cmd, argc, argv, 1);
+    fu_cli_option opt;
+    const char *v;
+    int rc;
+    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
+        if ((rc = take_argument(a, opt, v)) >= 0)
+            return rc;
+    if (rc > 0)
+        return rc;
     if (a->scenario == NULL)
-        return usage_error(a, "no scenario given");
-    if (a->cmd == CMD_GAINS) {
+        return fu_cli_usage_error(a->cmd, "no scenario given");
+    if (a->cmd == FU_CMD_GAINS) {
         if (!a->about_given)
-            return usage_error(a, "--about upright|hanging is required");
-        for (int k = OPT_OMEGA1; k <= OPT_ZETA2; k++)
+            return fu_cli_usage_error(a->cmd, "--about upright|hanging is "
+                                      "required");
+        for (int k = NUM_OMEGA1; k <= NUM_ZETA2; k++)
             if (!a->num_given[k])
-                return usage_error(a, "%s is required",
-                                   number_options[k].name);
+                return fu_cli_usage_error(a->cmd, "%s is required",
+                           fu_cli_option_name(number_options[k].opt));
     }
     return -1;
 }
@@ -217,7 +209,7 @@ static void put_ignored_note(const fu_scenario *sc)
 static int run_equilibria(const args *a, const fu_scenario *sc)
 {
     fu_equilibrium eq[4];
-    const double w = a->num[OPT_PHIDOT];
+    const double w = a->num[NUM_PHIDOT];
     const int n = fu_analysis_equilibria(&sc->p, w, eq);
     if (a->csv || !a->format_given) {
         puts("phidot,theta,kind");
@@ -349,9 +341,9 @@ static int run_linearize(const args *a, const fu_scenario *sc)
     fu_analysis_jacobian(&sc->p, x0, u0, &jac.lin);
     if (fu_linalg_eig(4, cf.lin.a, cf.re, cf.im) != 0
         || fu_linalg_eig(4, jac.lin.a, jac.re, jac.im) != 0) {
-        fprintf(stderr, "furuta-sim linearize: %s: the eigenvalues of A did "
-                "not converge\n", a->scenario);
-        return EXIT_USAGE;
+        fu_cli_error(a->cmd, "%s: the eigenvalues of A did not converge",
+                     a->scenario);
+        return FU_EXIT_SOLVER;
     }
     check_linear(&sc->p, about, &cf, &jac, &ck);
     const struct { const char *key; double v; } checks[] = {
@@ -406,15 +398,15 @@ static void put_roots(const char *prefix, const char *key, const double *re,
 
 static int run_gains(const args *a, const fu_scenario *sc)
 {
-    const fu_pole_spec ps = { a->num[OPT_OMEGA1], a->num[OPT_ZETA1],
-                              a->num[OPT_OMEGA2], a->num[OPT_ZETA2] };
-    const double h = a->num_given[OPT_PERIOD] ? a->num[OPT_PERIOD] : 0.0;
+    const fu_pole_spec ps = { a->num[NUM_OMEGA1], a->num[NUM_ZETA1],
+                              a->num[NUM_OMEGA2], a->num[NUM_ZETA2] };
+    const double h = a->num_given[NUM_PERIOD] ? a->num[NUM_PERIOD] : 0.0;
     fu_design d;
     fu_error err;
     fu_error_clear(&err);
     if (fu_analysis_design(&sc->p, a->about, &ps, h, &d, &err) != 0) {
-        fprintf(stderr, "furuta-sim gains: %s: %s\n", a->scenario, err.msg);
-        return EXIT_USAGE;
+        fu_cli_error(a->cmd, "%s: %s", a->scenario, err.msg);
+        return fu_error_exit_status(&err);
     }
     const char *about = fu_control_about_name(a->about);
     printf("# furuta-sim gains: %s, about %s, eq. (%s)%s\n", a->scenario,
@@ -457,22 +449,16 @@ static int run_gains(const args *a, const fu_scenario *sc)
 
 /* ---- entry ----------------------------------------------------------------- */
 
-int fu_cli_analysis(int argc, char **argv)
+int fu_cli_analysis(fu_cli_command cmd, int argc, char **argv)
 {
     args a;
     memset(&a, 0, sizeof a);
-    a.name = argv[0];
-    if (strcmp(argv[0], "equilibria") == 0)
-        a.cmd = CMD_EQUILIBRIA;
-    else if (strcmp(argv[0], "linearize") == 0)
-        a.cmd = CMD_LINEARIZE;
-    else if (strcmp(argv[0], "gains") == 0)
-        a.cmd = CMD_GAINS;
-    else
-        return usage_error(&a, "not an analysis command");
+    a.cmd = cmd;
     a.sets = calloc((size_t)argc, sizeof *a.sets);
-    if (a.sets == NULL)
-        return EXIT_INTERNAL;
+    if (a.sets == NULL) {
+        fu_cli_error(cmd, "out of memory");
+        return FU_EXIT_INTERNAL;
+    }
     int status = parse_args(argc, argv, &a);
     if (status >= 0) {
         free(a.sets);
@@ -482,27 +468,21 @@ int fu_cli_analysis(int argc, char **argv)
     /* everything is printed after the last possible failure; the buffer
      * holds it all, so a failure cannot leave partial output either */
     fu_scenario sc;
-    if (fu_cli_load(a.scenario, a.sets, a.nsets, &sc) != 0) {
-        free(a.sets);
-        return EXIT_USAGE;
-    }
+    status = fu_cli_load(a.scenario, a.sets, a.nsets, &sc);
+    free(a.sets);
+    if (status != 0)
+        return status;
     switch (a.cmd) {
-    case CMD_EQUILIBRIA:
+    case FU_CMD_EQUILIBRIA:
         status = run_equilibria(&a, &sc);
         break;
-    case CMD_LINEARIZE:
+    case FU_CMD_LINEARIZE:
         status = run_linearize(&a, &sc);
         break;
-    case CMD_GAINS:
+    default:
         status = run_gains(&a, &sc);
         break;
     }
     fu_scenario_free(&sc);
-    free(a.sets);
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fputs("furuta-sim: writing output failed\n", stderr);
-        if (status == EXIT_OK)
-            status = EXIT_OUTPUT;
-    }
-    return status;
+    return fu_cli_finish_stdout(status);
 }

@@ -4,10 +4,13 @@
 #ifndef FURUTA_CLI_ANALYSIS_H
 #define FURUTA_CLI_ANALYSIS_H
 
-/* Runs the subcommand argv[0] ("equilibria", "linearize" or "gains") with
- * the options argv[1..argc-1]. Returns the exit status: 0 success, 1 out of
- * memory, 2 bad command line or scenario (a message on stderr, nothing on
- * stdout), 4 writing stdout failed. */
-int fu_cli_analysis(int argc, char **argv);
+#include "cli_util.h"
+
+/* Runs the subcommand cmd (FU_CMD_EQUILIBRIA, _LINEARIZE or _GAINS) with
+ * the options argv[1..argc-1] (argv[0] is its name). Returns the exit
+ * status: 0 success, 1 out of memory, 2 bad command line or scenario (a
+ * message on stderr, nothing on stdout), 3 a numerical iteration did not
+ * converge, 4 writing stdout failed. */
+int fu_cli_analysis(fu_cli_command cmd, int argc, char **argv);
 
 #endif

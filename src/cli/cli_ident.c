@@ -9,6 +9,7 @@
  * letters, digits, '_' and '.'), warnings "# warning: ..." lines, also
  * repeated on stderr. */
 #include "cli_ident.h"
+#include "cli_output.h"
 #include "cli_util.h"
 
 #include <math.h>
@@ -18,10 +19,6 @@
 #include "furuta/error.h"
 #include "furuta/ident.h"
 #include "furuta/ini.h"
-
-enum { EXIT_OK = FU_EXIT_OK, EXIT_INTERNAL = FU_EXIT_INTERNAL,
-       EXIT_USAGE = FU_EXIT_USAGE, EXIT_NOT_IDENTIFIED = FU_EXIT_SOLVER,
-       EXIT_OUTPUT = FU_EXIT_OUTPUT };
 
 static const char *const usage_text =
     "Usage: furuta-sim identify [--cutoff HZ] [--eq-cutoff HZ] [--trim-start S]\n"
@@ -54,8 +51,9 @@ static const char *const usage_text =
     "Exit status: 0 success, 1 internal error, 2 bad command line or DATA,\n"
     "3 the data do not determine the parameters, 4 output failure.\n";
 
+/* The number options, in the order of args.num, with their range. */
 typedef struct number_option {
-    const char *name;
+    fu_cli_option opt;
     int positive;        /* 1: > 0, 2: >= 0 */
 } number_option;
 
@@ -63,12 +61,12 @@ enum { OPT_CUTOFF, OPT_EQ_CUTOFF, OPT_TRIM_START, OPT_TRIM_END, OPT_WEIGHT_THETA
        OPT_MIN_SPEED, OPT_COUNT };
 
 static const number_option number_options[OPT_COUNT] = {
-    [OPT_CUTOFF] = { "--cutoff", 1 },
-    [OPT_EQ_CUTOFF] = { "--eq-cutoff", 1 },
-    [OPT_TRIM_START] = { "--trim-start", 2 },
-    [OPT_TRIM_END] = { "--trim-end", 2 },
-    [OPT_WEIGHT_THETA] = { "--weight-theta", 1 },
-    [OPT_MIN_SPEED] = { "--min-speed", 1 },
+    [OPT_CUTOFF] = { FU_OPT_CUTOFF, 1 },
+    [OPT_EQ_CUTOFF] = { FU_OPT_EQ_CUTOFF, 1 },
+    [OPT_TRIM_START] = { FU_OPT_TRIM_START, 2 },
+    [OPT_TRIM_END] = { FU_OPT_TRIM_END, 2 },
+    [OPT_WEIGHT_THETA] = { FU_OPT_WEIGHT_THETA, 1 },
+    [OPT_MIN_SPEED] = { FU_OPT_MIN_SPEED, 1 },
 };
 
 typedef struct args {
@@ -77,48 +75,45 @@ typedef struct args {
     int given[OPT_COUNT];
 } args;
 
-/* "furuta-sim identify: message" and the hint (cli_util.c). */
-#define usage_error(...) fu_cli_usage_error("identify", __VA_ARGS__)
-
-static int parse_number(args *a, int which, const char *value)
+/* One option or operand; returns -1 to go on, else the exit status. */
+static int take_argument(args *a, fu_cli_option opt, const char *v)
 {
-    const number_option *o = &number_options[which];
-    return fu_cli_number("identify", o->name, o->positive, value,
-                         &a->num[which], &a->given[which]);
+    if (opt == FU_OPT_HELP)
+        return fu_cli_help(usage_text);
+    if (opt == FU_OPT_OPERAND) {
+        if (a->data != NULL)
+            return fu_cli_usage_error(FU_CMD_IDENTIFY, "more than one DATA "
+                                      "file given ('%s')", v);
+        a->data = v;
+        return -1;
+    }
+    for (int k = 0; k < OPT_COUNT; k++) {
+        if (number_options[k].opt == opt) {
+            a->given[k] = 1;
+            return fu_cli_number(FU_CMD_IDENTIFY, opt,
+                                 number_options[k].positive, v, &a->num[k]);
+        }
+    }
+    /* fu_cli_next gives only identify's options */
+    return fu_cli_usage_error(FU_CMD_IDENTIFY, "option '%s' is not handled",
+                              fu_cli_option_name(opt));
 }
 
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-        int which = -1;
-        for (int k = 0; k < OPT_COUNT; k++)
-            if (strcmp(s, number_options[k].name) == 0)
-                which = k;
-        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return fflush(stdout) == 0 && !ferror(stdout) ? EXIT_OK
-                                                         : EXIT_OUTPUT;
-        }
-        if (which >= 0) {
-            if (next == NULL)
-                return usage_error("option '%s' needs an argument", s);
-            const int rc = parse_number(a, which, next);
-            if (rc >= 0)
-                return rc;
-            i++;
-        } else if (s[0] == '-' && s[1] != '\0') {
-            return usage_error("unknown option '%s'", s);
-        } else if (a->data != NULL) {
-            return usage_error("more than one DATA file given ('%s')", s);
-        } else {
-            a->data = s;
-        }
-    }
+    fu_cli_args scan;
+    fu_cli_args_init(&scan, FU_CMD_IDENTIFY, argc, argv, 1);
+    fu_cli_option opt;
+    const char *v;
+    int rc;
+    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
+        if ((rc = take_argument(a, opt, v)) >= 0)
+            return rc;
+    if (rc > 0)
+        return rc;
     if (a->data == NULL)
-        return usage_error("no DATA file given");
+        return fu_cli_usage_error(FU_CMD_IDENTIFY, "no DATA file given");
     return -1;
 }
 
@@ -224,39 +219,24 @@ int fu_cli_ident(int argc, char **argv)
     fu_ident_data d;
     fu_error err;
     fu_error_clear(&err);
-    if (fu_ident_load(a.data, &d, &err) != 0) {
-        fprintf(stderr, "%s\n", err.msg);
-        return strstr(err.msg, "out of memory") ? EXIT_INTERNAL : EXIT_USAGE;
-    }
+    fu_cli_input in;
+    if (fu_cli_open_input(a.data, &in, &err) != 0)
+        return fu_cli_report(&err);
+    const int loaded = fu_ident_read(in.fp, in.name, &d, &err);
+    fu_cli_close_input(&in);
+    if (loaded != 0)
+        return fu_cli_report(&err);
     fu_ident_result r;
-    const fu_ident_status st = fu_ident_run(&d, &o, &r, &err);
-    const char *name = strcmp(a.data, "-") == 0 ? "<stdin>" : a.data;
-    switch (st) {
-    case FU_IDENT_OK:
+    if (fu_ident_run(&d, &o, &r, &err) == FU_IDENT_OK) {
         for (int k = 0; k < r.nwarnings; k++)
-            fprintf(stderr, "furuta-sim identify: %s: warning: %s\n", name,
-                    r.warnings[k]);
+            fu_cli_error(FU_CMD_IDENTIFY, "%s: warning: %s", in.name,
+                         r.warnings[k]);
         print_result(&a, &o, &d, &r);
-        status = EXIT_OK;
-        break;
-    case FU_IDENT_NOMEM:
-        fprintf(stderr, "furuta-sim identify: %s: %s\n", name, err.msg);
-        status = EXIT_INTERNAL;
-        break;
-    case FU_IDENT_BAD_OPTIONS:
-        fprintf(stderr, "furuta-sim identify: %s: %s\n", name, err.msg);
-        status = EXIT_USAGE;
-        break;
-    case FU_IDENT_NOT_IDENTIFIED:
-        fprintf(stderr, "furuta-sim identify: %s: %s\n", name, err.msg);
-        status = EXIT_NOT_IDENTIFIED;
-        break;
+        status = FU_EXIT_OK;
+    } else {
+        fu_cli_error(FU_CMD_IDENTIFY, "%s: %s", in.name, err.msg);
+        status = fu_error_exit_status(&err);
     }
     fu_ident_data_free(&d);
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fputs("furuta-sim: writing output failed\n", stderr);
-        if (status == EXIT_OK)
-            status = EXIT_OUTPUT;
-    }
-    return status;
+    return fu_cli_finish_stdout(status);
 }

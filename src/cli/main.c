@@ -1,6 +1,7 @@
 /* furuta-sim: the command line. Parses the arguments, loads the scenario,
  * runs the simulation with CSV sinks and maps the outcome to an exit status.
  * Everything else lives in the library. */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -10,12 +11,12 @@
 #include <time.h>
 #include <unistd.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
 
 #include <sundials/sundials_config.h>
 
 #include "cli_analysis.h"
 #include "cli_ident.h"
+#include "cli_output.h"
 #include "cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
@@ -27,15 +28,6 @@
 #ifndef FU_VERSION
 #define FU_VERSION "unknown"
 #endif
-
-enum exit_status {
-    EXIT_OK = 0,
-    EXIT_INTERNAL = 1,   /* out of memory */
-    EXIT_USAGE = 2,      /* bad command line or scenario */
-    EXIT_SOLVER = 3,     /* the integration failed */
-    EXIT_OUTPUT = 4,     /* creating or writing an output failed */
-    EXIT_INTERRUPTED = 5 /* stopped by SIGINT or SIGTERM */
-};
 
 /* Refuse runs that would write more rows than this unless --max-rows says
  * otherwise: a typo in dt or t_end should not fill the disk. */
@@ -70,203 +62,115 @@ static const char *const usage_text =
     "scenario, 3 solver failure, 4 output failure, 5 interrupted.\n";
 
 typedef struct options {
-    int describe;
+    fu_cli_command cmd;   /* FU_CMD_SIMULATE or FU_CMD_DESCRIBE */
     const char *scenario;
     const char **sets;
     int nsets;
-    const char *out_path;
+    const char *out_path;     /* NULL or "-": standard output */
     const char *events_path;
     int stats;
     double max_rows;
     int npy;              /* -1: by the name of -o FILE; 0 csv; 1 npy */
 } options;
 
-static int usage_error(const char *fmt, const char *arg)
+/* .npy when FILE of -o ends in .npy, in any case (x.NPY too) */
+static int npy_by_name(const char *path)
 {
-    fputs("furuta-sim: ", stderr);
-    fprintf(stderr, fmt, arg);
-    fputs("\nTry 'furuta-sim --help'.\n", stderr);
-    return EXIT_USAGE;
+    static const char ext[] = ".npy";
+    const size_t n = path ? strlen(path) : 0, k = sizeof ext - 1;
+    if (n <= k)
+        return 0;
+    for (size_t i = 0; i < k; i++)
+        if (tolower((unsigned char)path[n - k + i]) != ext[i])
+            return 0;
+    return 1;
 }
 
 /* Returns -1 to go on, else the exit status to end with. */
-static int parse_args(int argc, char **argv, options *o)
+static int parse_args(int argc, char **argv, int first, options *o)
 {
-    int i = 1;
-    if (argc > 1 && strcmp(argv[1], "describe") == 0) {
-        o->describe = 1;
-        i = 2;
-    }
+    static const char *const formats[] = { "csv", "npy" };
+    fu_cli_args a;
+    fu_cli_args_init(&a, o->cmd, argc, argv, first);
     o->sets = calloc((size_t)argc, sizeof *o->sets);
-    if (o->sets == NULL)
-        return EXIT_INTERNAL;
-    for (; i < argc; i++) {
-        const char *a = argv[i];
-        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
-        } else if (strcmp(a, "--version") == 0) {
+    if (o->sets == NULL) {
+        fu_cli_error(o->cmd, "out of memory");
+        return FU_EXIT_INTERNAL;
+    }
+    fu_cli_option opt;
+    const char *v;
+    int rc;
+    while ((rc = fu_cli_next(&a, &opt, &v)) < 0) {
+        switch (opt) {
+        case FU_OPT_HELP:
+            return fu_cli_help(usage_text);
+        case FU_OPT_VERSION:
             printf("furuta-sim %s (SUNDIALS %s)\n", FU_VERSION,
                    SUNDIALS_VERSION);
-            return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
-        } else if (strcmp(a, "--stats") == 0 && !o->describe) {
+            return fu_cli_finish_stdout(FU_EXIT_OK);
+        case FU_OPT_STATS:
             o->stats = 1;
-        } else if (strcmp(a, "--max-rows") == 0 && !o->describe) {
-            char *end;
-            errno = 0;
-            o->max_rows = next ? strtod(next, &end) : -1;
-            if (next == NULL || errno != 0 || end == next || *end != '\0'
-                || !(o->max_rows >= 0) || isinf(o->max_rows))
-                return usage_error("--max-rows needs a number >= 0, not '%s'",
-                                   next ? next : "");
-            i++;
-        } else if (strcmp(a, "--format") == 0 && !o->describe) {
-            if (next == NULL || (strcmp(next, "csv") != 0
-                                 && strcmp(next, "npy") != 0))
-                return usage_error("--format needs csv or npy, not '%s'",
-                                   next ? next : "");
-            o->npy = strcmp(next, "npy") == 0;
-            i++;
-        } else if (strcmp(a, "--set") == 0 || strcmp(a, "-o") == 0
-                   || strcmp(a, "--events") == 0) {
-            if (next == NULL)
-                return usage_error("option '%s' needs an argument", a);
-            if (a[2] == 's')
-                o->sets[o->nsets++] = next;
-            else if (o->describe)
-                return usage_error("option '%s' does not go with describe", a);
-            else if (a[1] == 'o')
-                o->out_path = next;
-            else
-                o->events_path = next;
-            i++;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            return usage_error("unknown option '%s'", a);
-        } else if (o->scenario != NULL) {
-            return usage_error("more than one scenario given ('%s')", a);
-        } else {
-            o->scenario = a;
+            break;
+        case FU_OPT_MAX_ROWS:
+            rc = fu_cli_number(o->cmd, opt, 2, v, &o->max_rows);
+            break;
+        case FU_OPT_FORMAT:
+            rc = fu_cli_choice(o->cmd, opt, v, formats, 2, &o->npy);
+            break;
+        case FU_OPT_SET:
+            o->sets[o->nsets++] = v;
+            break;
+        case FU_OPT_OUTPUT:
+            o->out_path = v;
+            break;
+        case FU_OPT_EVENTS:
+            o->events_path = v;
+            break;
+        case FU_OPT_OPERAND:
+            if (o->scenario != NULL)
+                return fu_cli_usage_error(o->cmd, "more than one scenario "
+                                          "given ('%s')", v);
+            o->scenario = v;
+            break;
+        default:   /* fu_cli_next gives only this command's options */
+            return fu_cli_usage_error(o->cmd, "option '%s' is not handled",
+                                      fu_cli_option_name(opt));
         }
+        if (rc >= 0)
+            return rc;
     }
+    if (rc > 0)
+        return rc;
     if (o->scenario == NULL)
-        return usage_error("%sno scenario given", "");
-    if (o->npy < 0) {
-        const char *dot = o->out_path ? strrchr(o->out_path, '.') : NULL;
-        o->npy = dot != NULL && strcmp(dot, ".npy") == 0;
-    }
+        return fu_cli_usage_error(o->cmd, "no scenario given");
+    if (o->npy < 0)
+        o->npy = npy_by_name(o->out_path);
     return -1;
-}
-
-/* An output file written under a temporary name and renamed into place only
- * when everything succeeded, so that a failed run never leaves a truncated
- * file that looks complete. */
-typedef struct atomic_file {
-    const char *path;
-    char *tmp;
-    FILE *fp;
-} atomic_file;
-
-static int atomic_open(atomic_file *af, const char *path)
-{
-    af->path = path;
-    af->fp = NULL;
-    af->tmp = NULL;
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        /* a device or pipe (/dev/stdout, a FIFO): nothing to replace */
-        if ((af->fp = fopen(path, "w")) == NULL) {
-            fprintf(stderr, "furuta-sim: %s: cannot open: %s\n", path,
-                    strerror(errno));
-            return -1;
-        }
-        return 0;
-    }
-    af->tmp = malloc(strlen(path) + sizeof ".tmp.XXXXXX");
-    if (af->tmp == NULL)
-        return -1;
-    strcpy(af->tmp, path);
-    strcat(af->tmp, ".tmp.XXXXXX");
-    const int fd = mkstemp(af->tmp);
-    /* mkstemp makes the file private; give it the mode a new file gets */
-    const mode_t mask = umask(0);
-    umask(mask);
-    if (fd < 0 || fchmod(fd, 0666 & ~mask) != 0
-        || (af->fp = fdopen(fd, "w")) == NULL) {
-        fprintf(stderr, "furuta-sim: %s: cannot create: %s\n", path,
-                strerror(errno));
-        if (fd >= 0) {
-            close(fd);
-            unlink(af->tmp);
-        }
-        free(af->tmp);
-        af->tmp = NULL;
-        return -1;
-    }
-    return 0;
-}
-
-/* What becomes of an output file when the run ends. */
-typedef enum outcome {
-    OUTCOME_KEEP,      /* success: the file takes its name */
-    OUTCOME_PARTIAL,   /* the run stopped early: kept as FILE.partial */
-    OUTCOME_DROP       /* nothing worth keeping: removed */
-} outcome;
-
-/* Closes; renames into place (FILE or FILE.partial) or removes, as `what`
- * says. Returns 0 when the file is where `what` wants it. */
-static int atomic_close(atomic_file *af, outcome what)
-{
-    const int success = what == OUTCOME_KEEP;
-    if (af->fp == NULL)
-        return 0;
-    if (af->tmp == NULL) {
-        const int rc = fclose(af->fp);
-        af->fp = NULL;
-        if (rc != 0 && success)
-            fprintf(stderr, "furuta-sim: %s: writing failed: %s\n", af->path,
-                    strerror(errno));
-        return rc == 0 ? 0 : -1;
-    }
-    int rc = 0;
-    if (fclose(af->fp) != 0) {
-        if (what != OUTCOME_DROP)
-            fprintf(stderr, "furuta-sim: %s: writing failed: %s\n", af->path,
-                    strerror(errno));
-        rc = -1;
-    }
-    if (rc == 0 && what != OUTCOME_DROP) {
-        char *dest = malloc(strlen(af->path) + sizeof ".partial");
-        if (dest == NULL) {
-            rc = -1;
-        } else {
-            strcpy(dest, af->path);
-            if (what == OUTCOME_PARTIAL)
-                strcat(dest, ".partial");
-            if (rename(af->tmp, dest) != 0) {
-                fprintf(stderr, "furuta-sim: %s: cannot rename into place: "
-                        "%s\n", dest, strerror(errno));
-                rc = -1;
-            }
-            free(dest);
-        }
-    }
-    if (rc != 0 || what == OUTCOME_DROP)
-        unlink(af->tmp);
-    free(af->tmp);
-    af->tmp = NULL;
-    af->fp = NULL;
-    return rc;
 }
 
 typedef struct sinks {
     const fu_scenario *sc;
-    FILE *out;
-    FILE *events;   /* NULL: no events file */
+    fu_cli_output *out;
+    fu_cli_output *events;   /* fp NULL: no events file */
     int npy;        /* the trajectory as .npy, else CSV */
     long rows;      /* rows written */
     fu_measure_state meas;   /* [output] encoder_counts, noise_std, seed */
+    const char *failed;      /* the output a write to failed, and why */
+    int failed_errno;
 } sinks;
+
+/* Notes which output a write failed on, with errno; returns -1. */
+static int write_failed(sinks *k, const fu_cli_output *o)
+{
+    const int e = errno;
+    if (k->failed == NULL) {
+        k->failed = o->name;
+        k->failed_errno = e;
+    }
+    if (o->fp == stdout)
+        fu_cli_stdout_failed(e);
+    return -1;
+}
 
 static int write_row(void *ctx, const fu_sample *s)
 {
@@ -278,37 +182,55 @@ static int write_row(void *ctx, const fu_sample *s)
         fu_measure_apply(&k->meas, &measured.y[0], &measured.y[2]);
         s = &measured;
     }
-    if (k->npy)
-        return fu_npy_write_row(k->out, k->sc->cols, k->sc->ncols, &k->sc->p,
-                                s);
-    return fu_csv_write_row(k->out, k->sc->cols, k->sc->ncols,
-                            k->sc->precision, &k->sc->p, s);
+    errno = 0;
+    const int rc = k->npy
+        ? fu_npy_write_row(k->out->fp, k->sc->cols, k->sc->ncols, &k->sc->p,
+                           s)
+        : fu_csv_write_row(k->out->fp, k->sc->cols, k->sc->ncols,
+                           k->sc->precision, &k->sc->p, s);
+    return rc == 0 ? 0 : write_failed(k, k->out);
 }
 
 /* The header before the rows (CSV), or the .npy header to be completed
  * by finish_trajectory. */
 static int begin_trajectory(sinks *k)
 {
-    if (!k->npy)
-        return fu_csv_write_header(k->out, k->sc->cols, k->sc->ncols);
-    return fu_npy_begin(k->out, k->sc->cols, k->sc->ncols);
+    errno = 0;
+    const int rc = k->npy
+        ? fu_npy_begin(k->out->fp, k->sc->cols, k->sc->ncols)
+        : fu_csv_write_header(k->out->fp, k->sc->cols, k->sc->ncols);
+    return rc == 0 ? 0 : write_failed(k, k->out);
 }
 
 static int finish_trajectory(sinks *k)
 {
     if (!k->npy)
         return 0;
-    return fu_npy_finish(k->out, k->sc->cols, k->sc->ncols, k->rows);
+    errno = 0;
+    if (fu_npy_finish(k->out->fp, k->sc->cols, k->sc->ncols, k->rows) != 0)
+        return write_failed(k, k->out);
+    return 0;
 }
 
 static int write_event(void *ctx, double t, int from, int to,
                        const char *cause)
 {
-    const sinks *k = ctx;
-    if (k->events == NULL)
+    sinks *k = ctx;
+    if (k->events->fp == NULL)
         return 0;
-    return fprintf(k->events, "%.17g,%d,%d,%s\n", t, from, to, cause) < 0
-           ? -1 : 0;
+    errno = 0;
+    if (fprintf(k->events->fp, "%.17g,%d,%d,%s\n", t, from, to, cause) < 0)
+        return write_failed(k, k->events);
+    return 0;
+}
+
+/* "furuta-sim: writing NAME: REASON" for the first failed write. */
+static int report_write_failure(const sinks *k)
+{
+    fu_cli_error(FU_CMD_SIMULATE, "writing %s: %s", k->failed,
+                 k->failed_errno ? strerror(k->failed_errno)
+                                 : "write error");
+    return FU_EXIT_OUTPUT;
 }
 
 /* CPU seconds this process has used so far. */
@@ -359,135 +281,185 @@ static void catch_stop_signals(void)
     sigaction(SIGTERM, &sa, NULL);
 }
 
-static int run(const options *o, const fu_scenario *sc)
+/* Opens the outputs and writes their headers; 0, or -1 with err set. */
+static int open_outputs(const options *o, sinks *k, fu_error *err)
 {
-    atomic_file out_file = {0}, events_file = {0};
-    sinks k = { sc, stdout, NULL, o->npy, 0, { { 0 }, 0, 0 } };
-    fu_measure_init(&k.meas, &sc->meas);
-    int status = EXIT_OUTPUT;
-    outcome what = OUTCOME_DROP;
-
-    if (o->out_path) {
-        if (atomic_open(&out_file, o->out_path) != 0)
-            goto cleanup;
-        k.out = out_file.fp;
-    }
+    if (fu_cli_open_output(k->out, o->out_path, err) != 0)
+        return -1;
     if (o->events_path) {
-        if (atomic_open(&events_file, o->events_path) != 0)
-            goto cleanup;
-        k.events = events_file.fp;
-        if (fputs("t,from_mode,to_mode,cause\n", k.events) == EOF)
-            goto cleanup;
+        if (fu_cli_open_output(k->events, o->events_path, err) != 0)
+            return -1;
+        errno = 0;
+        if (fputs("t,from_mode,to_mode,cause\n", k->events->fp) == EOF) {
+            write_failed(k, k->events);
+            return fu_error_code_set(err, FU_ERR_OUTPUT, "writing %s: %s",
+                                     k->failed, strerror(k->failed_errno));
+        }
     }
     /* .npy: the row count goes into the header at the end */
-    if (k.npy && fseek(k.out, 0, SEEK_CUR) != 0) {
-        fputs("furuta-sim: npy output needs a file it can seek in: give "
-              "-o FILE.npy\n", stderr);
-        goto cleanup;
-    }
-    if (begin_trajectory(&k) != 0) {
-        fputs("furuta-sim: writing output failed\n", stderr);
-        goto cleanup;
-    }
+    if (k->npy && fu_cli_output_rewindable(k->out, err) != 0)
+        return -1;
+    if (begin_trajectory(k) != 0)
+        return fu_error_code_set(err, FU_ERR_OUTPUT, "writing %s: %s",
+                                 k->failed, k->failed_errno
+                                 ? strerror(k->failed_errno) : "write error");
+    return 0;
+}
 
+static int run(const options *o, const fu_scenario *sc)
+{
+    fu_cli_output out_file = {0}, events_file = {0};
+    sinks k = { sc, &out_file, &events_file, o->npy, 0, { { 0 }, 0, 0 },
+                NULL, 0 };
+    fu_measure_init(&k.meas, &sc->meas);
+    fu_cli_outcome what = FU_CLI_DROP;
+    fu_error err;
+    fu_error_clear(&err);
+    int status;
+
+    if (open_outputs(o, &k, &err) != 0) {
+        fu_cli_error(FU_CMD_SIMULATE, "%s", err.msg);
+        status = fu_error_exit_status(&err);
+        goto cleanup;
+    }
     catch_stop_signals();
     fu_sim_sink sink = { write_row, write_event, &k, &stop_signal };
     fu_sim_stats stats;
-    fu_error err;
-    fu_error_clear(&err);
     const double cpu0 = cpu_seconds();
     const fu_sim_status rc = fu_sim_run(sc, &sink, &stats, &err);
     const double cpu_run = cpu_seconds() - cpu0;
     if (o->stats)
         print_stats(&stats, cpu_run);
+    status = fu_error_exit_status(&err);
     switch (rc) {
     case FU_SIM_OK:
-        status = EXIT_OK;
-        what = OUTCOME_KEEP;
+        what = FU_CLI_KEEP;
         break;
     case FU_SIM_SOLVER:
-        fprintf(stderr, "furuta-sim: %s\n", err.msg);
-        status = EXIT_SOLVER;
-        what = OUTCOME_PARTIAL;
+        fu_cli_error(FU_CMD_SIMULATE, "%s", err.msg);
+        what = status == FU_EXIT_SOLVER ? FU_CLI_PARTIAL : FU_CLI_DROP;
         break;
     case FU_SIM_INTERRUPTED:
-        fprintf(stderr, "furuta-sim: %s (%s)\n", err.msg,
-                stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
-        status = EXIT_INTERRUPTED;
-        what = OUTCOME_PARTIAL;
+        fu_cli_error(FU_CMD_SIMULATE, "%s (%s)", err.msg,
+                     stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+        what = FU_CLI_PARTIAL;
         break;
     case FU_SIM_OUTPUT:
-        fprintf(stderr, "furuta-sim: %s\n", err.msg);
+        status = report_write_failure(&k);
         break;
     }
-    if (what != OUTCOME_DROP && finish_trajectory(&k) != 0) {
-        fputs("furuta-sim: writing output failed\n", stderr);
-        status = EXIT_OUTPUT;
-        what = OUTCOME_DROP;
+    if (what != FU_CLI_DROP && finish_trajectory(&k) != 0) {
+        status = report_write_failure(&k);
+        what = FU_CLI_DROP;
     }
 
 cleanup:
-    if (atomic_close(&events_file, what) != 0 && status == EXIT_OK)
-        status = EXIT_OUTPUT;
-    if (atomic_close(&out_file, what) != 0 && status == EXIT_OK)
-        status = EXIT_OUTPUT;
+    fu_error_clear(&err);
+    if (fu_cli_close_output(&events_file, what, &err) != 0
+        && status == FU_EXIT_OK)
+        status = FU_EXIT_OUTPUT;
+    if (fu_cli_close_output(&out_file, what, &err) != 0
+        && status == FU_EXIT_OK)
+        status = FU_EXIT_OUTPUT;
+    if (err.set)
+        fu_cli_error(FU_CMD_SIMULATE, "%s", err.msg);
     return status;
 }
 
-int main(int argc, char **argv)
+/* Refuses a run that would write too many rows; -1 to go on. */
+static int check_rows(const options *o, const fu_scenario *sc)
 {
-    if (argc > 1 && (strcmp(argv[1], "equilibria") == 0
-                     || strcmp(argv[1], "linearize") == 0
-                     || strcmp(argv[1], "gains") == 0))
-        return fu_cli_analysis(argc - 1, argv + 1);
-    if (argc > 1 && strcmp(argv[1], "identify") == 0)
-        return fu_cli_ident(argc - 1, argv + 1);
+    if (!(fu_sim_rows(sc) <= FU_SIM_MAX_ROWS)) {
+        fu_cli_error(o->cmd, "%s: the run would write %.3g rows ([solver] "
+                     "t_end = %.17g, [output] dt = %.17g), more than the "
+                     "2^53 whose times k*dt are distinct doubles",
+                     o->scenario, fu_sim_rows(sc), sc->t_end, sc->dt);
+        return FU_EXIT_USAGE;
+    }
+    if (o->max_rows > 0 && fu_sim_rows(sc) > o->max_rows) {
+        fu_cli_error(o->cmd, "%s: the run would write %.17g rows ([solver] "
+                     "t_end = %.17g, [output] dt = %.17g), more than "
+                     "--max-rows %.17g; give a larger --max-rows (0: no "
+                     "limit) to confirm", o->scenario, fu_sim_rows(sc),
+                     sc->t_end, sc->dt, o->max_rows);
+        return FU_EXIT_USAGE;
+    }
+    return -1;
+}
+
+/* furuta-sim [OPTIONS] SCENARIO and furuta-sim describe ... */
+static int simulate_or_describe(fu_cli_command cmd, int argc, char **argv,
+                                int first)
+{
     options o = {0};
+    o.cmd = cmd;
     o.max_rows = DEFAULT_MAX_ROWS;
     o.npy = -1;
-    int status = parse_args(argc, argv, &o);
+    int status = parse_args(argc, argv, first, &o);
     if (status >= 0) {
         free(o.sets);
         return status;
     }
-
     fu_scenario sc;
-    if (fu_cli_load(o.scenario, o.sets, o.nsets, &sc) != 0) {
-        free(o.sets);
-        return EXIT_USAGE;
-    }
-    const char *why = o.describe ? fu_scenario_describable(&sc) : NULL;
-    if (why != NULL) {
-        fprintf(stderr, "furuta-sim: describe %s: %s\n", o.scenario, why);
-        status = EXIT_USAGE;
-    } else if (o.describe) {
-        status = fu_scenario_describe(stdout, &sc) == 0 ? EXIT_OK : EXIT_OUTPUT;
-    } else if (!(fu_sim_rows(&sc) <= FU_SIM_MAX_ROWS)) {
-        fprintf(stderr, "furuta-sim: %s: the run would write %.3g rows "
-                "([solver] t_end = %.17g, [output] dt = %.17g), more than the "
-                "2^53 whose times k*dt are distinct doubles\n", o.scenario,
-                fu_sim_rows(&sc), sc.t_end, sc.dt);
-        status = EXIT_USAGE;
-    } else if (o.max_rows > 0 && fu_sim_rows(&sc) > o.max_rows) {
-        fprintf(stderr, "furuta-sim: %s: the run would write %.17g rows "
-                "([solver] t_end = %.17g, [output] dt = %.17g), more than "
-                "--max-rows %.17g; give a larger --max-rows (0: no limit) to "
-                "confirm\n", o.scenario, fu_sim_rows(&sc), sc.t_end, sc.dt,
-                o.max_rows);
-        status = EXIT_USAGE;
-    } else {
+    status = fu_cli_load(o.scenario, o.sets, o.nsets, &sc);
+    free(o.sets);
+    if (status != 0)
+        return status;
+    if (cmd == FU_CMD_DESCRIBE) {
+        const char *why = fu_scenario_describable(&sc);
+        if (why != NULL) {
+            fu_cli_error(FU_CMD_DESCRIBE, "%s: %s", o.scenario, why);
+            status = FU_EXIT_USAGE;
+        } else {
+            errno = 0;
+            if (fu_scenario_describe(stdout, &sc) != 0)
+                fu_cli_stdout_failed(errno);
+            status = FU_EXIT_OK;
+        }
+    } else if ((status = check_rows(&o, &sc)) < 0) {
         status = run(&o, &sc);
     }
     fu_scenario_free(&sc);
-    free(o.sets);
-
     /* data still buffered for stdout must reach it, or the user hears */
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        if (status == EXIT_OK || status == EXIT_SOLVER
-            || status == EXIT_INTERRUPTED) {
-            fputs("furuta-sim: writing output failed\n", stderr);
-            status = EXIT_OUTPUT;
-        }
+    return fu_cli_finish_stdout(status);
+}
+
+static int cmd_describe(fu_cli_command cmd, int argc, char **argv)
+{
+    return simulate_or_describe(cmd, argc, argv, 2);
+}
+
+static int cmd_analysis(fu_cli_command cmd, int argc, char **argv)
+{
+    return fu_cli_analysis(cmd, argc - 1, argv + 1);
+}
+
+static int cmd_identify(fu_cli_command cmd, int argc, char **argv)
+{
+    (void)cmd;
+    return fu_cli_ident(argc - 1, argv + 1);
+}
+
+/* The subcommands, named by their first argument (fu_cli_command_name);
+ * without one, furuta-sim simulates. */
+static const struct subcommand {
+    fu_cli_command cmd;
+    int (*run)(fu_cli_command cmd, int argc, char **argv);
+} subcommands[] = {
+    { FU_CMD_DESCRIBE, cmd_describe },
+    { FU_CMD_EQUILIBRIA, cmd_analysis },
+    { FU_CMD_LINEARIZE, cmd_analysis },
+    { FU_CMD_GAINS, cmd_analysis },
+    { FU_CMD_IDENTIFY, cmd_identify },
+};
+
+int main(int argc, char **argv)
+{
+    const int n = (int)(sizeof subcommands / sizeof subcommands[0]);
+    for (int i = 0; argc > 1 && i < n; i++) {
+        const struct subcommand *sub = &subcommands[i];
+        if (strcmp(argv[1], fu_cli_command_name(sub->cmd)) == 0)
+            return sub->run(sub->cmd, argc, argv);
     }
-    return status;
+    return simulate_or_describe(FU_CMD_SIMULATE, argc, argv, 1);
 }

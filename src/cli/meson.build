@@ -6,7 +6,8 @@ if static_exe and get_option('b_sanitize') != 'none'
         'the sanitizers\' run-time libraries are shared')
 endif
 furuta_exe = executable('furuta-sim',
-  'main.c', 'cli_analysis.c', 'cli_ident.c', 'cli_util.c',
+  'main.c', 'cli_analysis.c', 'cli_ident.c', 'cli_output.c',
+  'cli_util.c',
   c_args : '-DFU_VERSION="@0@"'.format(meson.project_version()),
   link_args : static_exe ? ['-static'] : [],
   dependencies : furuta_dep,

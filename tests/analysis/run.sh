@@ -193,9 +193,9 @@ misuse e_phimiss "needs an argument" equilibria "$sc" --phidot
 misuse e_phitwice "given twice" equilibria --phidot 1 --phidot 2 "$sc"
 misuse e_format "--format must be csv or ini" equilibria --format json "$sc"
 misuse e_about "--about must be upright or hanging" linearize --about sideways "$sc"
-misuse e_aboutq "unknown option '--about'" equilibria --about upright "$sc"
-misuse e_phil "unknown option '--phidot'" linearize --phidot 1 "$sc"
-misuse e_gformat "unknown option '--format'" gains $g --format csv "$sc"
+misuse e_aboutq "option '--about' does not go with equilibria" equilibria --about upright "$sc"
+misuse e_phil "option '--phidot' does not go with linearize" linearize --phidot 1 "$sc"
+misuse e_gformat "option '--format' does not go with gains" gains $g --format csv "$sc"
 misuse e_noabout "--about upright|hanging is required" gains --omega1 8 --zeta1 0.7 --omega2 12 --zeta2 0.7 "$sc"
 misuse e_nozeta "--zeta2 is required" gains --about upright --omega1 8 --zeta1 0.7 --omega2 12 "$sc"
 misuse e_omega0 "--omega1 needs a number > 0" gains --about upright --omega1 0 --zeta1 0.7 --omega2 12 --zeta2 0.7 "$sc"
@@ -221,7 +221,7 @@ if [ -w /dev/full ]; then
     "$bin" linearize "$sc" >/dev/full 2>"$tmp/full.err"
     rc=$?
     [ "$rc" -eq 4 ] || fail "linearize >/dev/full: exit status $rc, want 4"
-    has full.err "writing output failed"
+    has full.err "writing standard output: No space left on device"
 fi
 
 finish "analysis command-line"

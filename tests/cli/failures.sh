@@ -69,7 +69,7 @@ complete_rows "$tmp/p.csv.partial"
 "$bin" "$sc" >&- 2>"$tmp/closed.err"
 st=$?
 [ "$st" -eq 4 ] || fail "closed stdout: exit status $st, want 4"
-has "closed.err" "writing output failed"
+has "closed.err" "furuta-sim: writing standard output: Bad file descriptor"
 run nodir 4 -o "$tmp/no/such/dir.csv" "$sc"
 has "nodir.err" "cannot create"
 

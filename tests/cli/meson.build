@@ -6,3 +6,17 @@ test('failures', find_program('sh'),
   args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'reliability',
   timeout : 120)
+
+test('toolkit', find_program('sh'),
+  args : [files('toolkit.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
+
+# The command line's files, with one allocation made to fail (malloc
+# wrapped at link time: deterministic, and it works in every build).
+cli_output_test = executable('test_cli_output', 'test_cli_output.c',
+  '../../src/cli/cli_output.c',
+  include_directories : [test_inc, include_directories('../../src/cli')],
+  dependencies : furuta_dep,
+  link_args : ['-Wl,--wrap=malloc'])
+test('cli-output', cli_output_test, args : [meson.current_build_dir()],
+  suite : 'cli')

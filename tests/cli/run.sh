@@ -99,7 +99,7 @@ if [ -w /dev/full ]; then
     "$bin" "$sc" >/dev/full 2>"$tmp/full.err"
     st=$?
     [ "$st" -eq 4 ] || fail "/dev/full: exit status $st, want 4"
-    has full.err "writing output failed"
+    has full.err "furuta-sim: writing standard output: No space left on device"
 fi
 
 # a reader that stops early: quiet
