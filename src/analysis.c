@@ -424,8 +424,8 @@ static int design_continuous(const fu_params *p, fu_design *d, fu_error *err)
     input_column(&lin, b);
     fu_analysis_poles(&d->ps, d->s_re, d->s_im);
     if (fu_analysis_closed_loop(lin.a, b, d->l, d->cl_re, d->cl_im) != 0)
-        return fu_error_set(err, "the eigenvalues of A - B L did not "
-                            "converge");
+        return fu_error_code_set(err, FU_ERR_SOLVER, "the eigenvalues "
+                                 "of A - B L did not converge");
     d->cl_err = fu_linalg_match_roots(4, d->s_re, d->s_im, d->cl_re,
                                       d->cl_im, perm);
     apply_perm(perm, d->cl_re, d->cl_im);
@@ -451,8 +451,8 @@ static int design_discrete(const fu_params *p, fu_design *d, fu_error *err)
     }
     map_poles(&d->ps, h, d->z_re, d->z_im, wre, wim);
     if (fu_analysis_closed_loop(phi, gam, d->ld, d->zcl_re, d->zcl_im) != 0)
-        return fu_error_set(err, "the eigenvalues of Phi - Gamma L did not "
-                            "converge");
+        return fu_error_code_set(err, FU_ERR_SOLVER, "the eigenvalues "
+                                 "of Phi - Gamma L did not converge");
     d->zcl_err = fu_linalg_match_roots(4, d->z_re, d->z_im, d->zcl_re,
                                        d->zcl_im, perm);
     apply_perm(perm, d->zcl_re, d->zcl_im);
