@@ -9,6 +9,8 @@
 #    batch's 200 runs), a work-precision table whose Adams errors track
 #    rtol, and a formatting floor whose output is byte-identical to
 #    furuta-sim's;
+#  - without git on PATH (a tarball on a fresh machine) it still runs, and
+#    reports the commit as '?';
 #  - an unknown section or option is a usage error (status 2), a binary
 #    that does not exist a failure (status 1), each with a message.
 # The SciPy section is left out: it needs python3-scipy (68 MB), and
@@ -58,6 +60,29 @@ sys.exit(1 if problems else 0)
 EOF
 else
     bad "tools/bench --quick exited with $?: $(tail -3 "$tmp/err")"
+fi
+
+# --- without git: a release tarball on a fresh machine ------------------
+# PATH holds every program but git; the report says "commit: ?".
+nogit=$tmp/nogit-bin
+mkdir "$nogit"
+IFS=: read -r -a dirs <<<"$PATH"
+for d in "${dirs[@]}"; do
+    for f in "$d"/*; do
+        n=${f##*/}
+        case $n in git|git-*) continue ;; esac
+        [ -x "$f" ] && [ ! -e "$nogit/$n" ] && ln -s "$f" "$nogit/$n"
+    done
+done
+if PATH=$nogit command -v git >/dev/null; then
+    bad "git is still on the test's PATH"
+elif PATH=$nogit "$bench" --quick --exe "$exe" --only b --json "$tmp/nogit.json" \
+        >"$tmp/nogit.out" 2>"$tmp/nogit.err"; then
+    python3 -c 'import json, sys; r = json.load(open(sys.argv[1]))
+sys.exit(0 if r["machine"]["commit"] == "?" else 1)' "$tmp/nogit.json" 2>"$tmp/nogit.py" \
+        || bad "without git the report's commit is not '?': $(cat "$tmp/nogit.py")"
+else
+    bad "tools/bench without git exited with $?: $(tail -3 "$tmp/nogit.err")"
 fi
 
 # --- misuse --------------------------------------------------------------
