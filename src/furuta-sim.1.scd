@@ -53,7 +53,8 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	name the *--set*. Also accepted by every subcommand.
 
 *-o* _FILE_
-	Write the trajectory to _FILE_ instead of standard output. It is written
+	Write the trajectory to _FILE_ instead of standard output (*-o -* is
+	standard output). It is written
 	under a temporary name in the same directory and renamed into place only
 	when the run succeeds: a failed run leaves an existing _FILE_ untouched
 	and never a truncated one. A run that stops early (solver failure or
@@ -62,16 +63,19 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--events* _FILE_
 	Write every mode switch to _FILE_ as CSV *t,from_mode,to_mode,cause*
-	(see *EVENTS*), with the same all-or-nothing rule as *-o*.
+	(see *EVENTS*), with the same all-or-nothing rule as *-o* (*-* is
+	standard output).
 
 *--format* csv|npy
 	The trajectory's format. Default: *npy* when the _FILE_ of *-o* ends in
-	*.npy*, else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
+	*.npy* (in any case: *.NPY* too), else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
 	a structured array with one float64 field per column, named like the
 	CSV columns (the mode as a float), which *numpy.load* reads with no
 	parsing (*a = numpy.load("out.npy"); a["theta"]*). Its header holds the
-	row count, rewritten at the end, so npy output needs a regular file:
-	give *-o* _FILE_*.npy*.
+	row count, rewritten at the end, so npy output needs a file of its own
+	to seek in: give *-o* _FILE_*.npy*, or redirect standard output to a
+	file with *>*. A pipe, a file opened for appending (*>>*) and a file that
+	already holds other output before it are refused (exit status 4).
 
 *--stats*
 	Print solver statistics on standard error as *name = value* lines:
@@ -89,6 +93,12 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--version*
 	Print the version and the SUNDIALS version it was built with.
+
+Every option but *--set* may be given once. An option of another command
+is refused with "does not go with", an unknown one with "unknown option";
+numbers are plain decimals as in scenario files (*0x10*, *nan*, *1e400*
+and empty values are errors). Messages quote the user's text with its
+control characters written as \\xNN.
 
 # COMMANDS
 
@@ -552,6 +562,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 *catch*
 	The swing-up hands over to the balancing law.
 
+Several switches can happen at one instant (a controller's saturation
+corner where the arm breaks away or sticks): all are handled and reported,
+the friction mode's first, then the controller's (saturation corners, then
+the angle wrap or the catch), each with its own line at the same *t*.
+
 A run stops (exit status 3, "chattering") once 100 mode switches in a row
 each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno
 behaviour, which no finite run resolves), and once more than
@@ -574,12 +589,15 @@ behaviour, which no finite run resolves), and once more than
 	mode and why (CVODE's flag and message, a NaN met in the right-hand side
 	or a root function, the *max_steps* or *max_events* bound, or
 	chattering); the rows already written stay on standard output (with
-	*-o*, in _FILE_*.partial*).
+	*-o*, in _FILE_*.partial*). *linearize* and *gains*: an eigenvalue
+	iteration did not converge. *identify*: the data do not determine the
+	parameters.
 
 *4*
 	Output failure: an output file cannot be created, or writing standard
 	output or a file failed (disk full, standard output closed); a message
-	says which.
+	says which and why (*furuta-sim: writing standard output: No space left
+	on device*).
 
 *5*
 	Interrupted by SIGINT or SIGTERM: the run stops at the next solver step,
