@@ -65,7 +65,8 @@ static const char *const usage_common =
     "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
     "  -h, --help               print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
-    "scenario, 4 output failure.\n";
+    "scenario, 3 an eigenvalue iteration did not converge, 4 output\n"
+    "failure.\n";
 
 /* The number options: their range, their index in args.num. */
 typedef struct number_option {
