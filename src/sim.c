@@ -443,11 +443,12 @@ static int on_control_roots(driver *d, double t, const int *fired)
  * function that changed sign in the bracket it located, so several can
  * fire at one instant (a saturation corner at a stick or a breakaway);
  * all are handled, in this order: the friction mode's first, its
- * lowest-index root deciding the next mode (fu_friction_switch looks at
- * the whole state, so the others of the old mode need no step of their
- * own); then every one of the controller's, in their index order,
- * evaluated in the new friction mode; a controller switch decides the
- * friction mode afresh (on_jump), else the solver just restarts. */
+ * lowest-index root deciding the next mode (of one mode's roots only
+ * karnopp's band edge and torque limit can coincide, and leaving the band
+ * at the edge, decided from the forces there, makes the limit moot); then
+ * every one of the controller's, in their index order, evaluated in the
+ * new friction mode; a controller switch decides the friction mode afresh
+ * (on_jump), else the solver just restarts. */
 static int on_root(driver *d, double t)
 {
     int found[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS] = {0};
