@@ -310,19 +310,6 @@ static fu_ctl_cause switch_kind(const fu_control *c, fu_ctl_state *st,
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
-fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
-                               const fu_params *p, int which, double u_open,
-                               const double y[4], double rate)
-{
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
-    int dir[FU_CONTROL_MAX_ROOTS];
-    const int n = root_plan(c, st, kind);
-    if (which < 0 || which >= n)
-        return FU_CTL_NONE;
-    fu_control_root_dirs(c, st, dir);
-    return switch_kind(c, st, p, kind[which], dir[which], u_open, y, rate);
-}
-
 void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
                            const fu_params *p, const int *fired,
                            const double *rate, double u_open,

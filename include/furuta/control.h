@@ -89,22 +89,16 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
 void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
                           int *dir);
 
-/* Root `which` fired at y: updates st and tells why. `rate` is the time
- * derivative of that root function there: where it runs against the
- * root's direction, the function only touched zero and turns back (a
- * tangency, which the solver's interpolant may show as a crossing), and
- * nothing changes. */
-fu_ctl_cause fu_control_switch(const fu_control *c, fu_ctl_state *st,
-                               const fu_params *p, int which, double u_open,
-                               const double y[4], double rate);
-
-/* Several roots fired at y at the same instant: fired[i] != 0 for each
- * root i (of the plan st had when they fired, fu_control_nroots of it),
- * rate[i] its time derivative as for fu_control_switch. They are applied
- * in their index order (the saturation corners, then the wrap, then the
- * catch: a later one that makes u jump decides the saturation afresh), and
- * causes[i] says what each changed (FU_CTL_NONE where root i did not
- * fire or only touched zero). */
+/* The roots that fired at y at one instant: fired[i] != 0 for each root i
+ * of the plan st had when they fired (fu_control_nroots of it). Updates st
+ * and says in causes[i] what root i changed. rate[i] is the time
+ * derivative of root function i there: where it runs against the root's
+ * direction, the function only touched zero and turns back (a tangency,
+ * which the solver's interpolant may show as a crossing), and nothing
+ * changes (FU_CTL_NONE, as for a root that did not fire). The roots are
+ * applied in their index order: the saturation corners, then the wrap,
+ * then the catch (a later one that makes u jump decides the saturation
+ * afresh). */
 void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
                            const fu_params *p, const int *fired,
                            const double *rate, double u_open,
