@@ -2,6 +2,11 @@ test('cli', find_program('sh'),
   args : [files('run.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
 
+test('presets', find_program('sh'),
+  args : [files('presets.sh'), furuta_exe,
+          meson.project_source_root() / 'scenarios'],
+  suite : 'cli')
+
 test('failures', find_program('sh'),
   args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'reliability',
@@ -19,4 +24,8 @@ cli_output_test = executable('test_cli_output', 'test_cli_output.c',
   dependencies : furuta_dep,
   link_args : ['-Wl,--wrap=malloc'])
 test('cli-output', cli_output_test, args : [meson.current_build_dir()],
+  suite : 'cli')
+
+test('held', find_program('sh'),
+  args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
