@@ -106,14 +106,7 @@ typedef struct replay {
     double delay;             /* of the input [s] */
     rows out;
     fu_error *err;
-    fu_replay_status status;  /* of the first failure */
 } replay;
-
-static int fail(replay *rp, fu_replay_status status, const char *msg)
-{
-    rp->status = status;
-    return fu_error_set(rp->err, "%s", msg);
-}
 
 /* One run from sample i (measured state) to time t_stop of the recording:
  * rows into rp->out. */
@@ -155,9 +148,8 @@ static int simulate(replay *rp, size_t i, double t_stop)
     if (fu_sim_run(&s, &sink, NULL, &e) == FU_SIM_OK)
         return 0;
     if (rp->out.nomem)
-        return fail(rp, FU_REPLAY_NOMEM, "out of memory");
-    rp->status = FU_REPLAY_SOLVER;
-    return fu_error_set(rp->err, "the run from t = %.17g s of the recording: "
+        return fu_error_code_set(rp->err, FU_ERR_NOMEM, "out of memory");
+    return fu_error_code_set(rp->err, FU_ERR_SOLVER, "the run from t = %.17g s of the recording: "
                         "%s", t0, e.msg);
 }
 
@@ -202,7 +194,7 @@ static int open_loop(replay *rp, fu_replay_result *r)
     r->n = d->n - r->first;
     r->sim = malloc(r->n * FU_REPLAY_COLS * sizeof *r->sim);
     if (r->sim == NULL)
-        return fail(rp, FU_REPLAY_NOMEM, "out of memory");
+        return fu_error_code_set(rp->err, FU_ERR_NOMEM, "out of memory");
     size_t at = 0, held = 0;
     for (size_t k = 0; k < r->n; k++) {
         const size_t j = r->first + k;
@@ -245,10 +237,9 @@ static int ahead(replay *rp, const fu_replay_result *r, double h,
     }
 }
 
-fu_replay_status fu_replay_run(const fu_scenario *sc,
-                               const fu_ident_data *d,
-                               const fu_replay_options *o,
-                               fu_replay_result *r, fu_error *err)
+int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
+                  const fu_replay_options *o, fu_replay_result *r,
+                  fu_error *err)
 {
     memset(r, 0, sizeof *r);
     /* the trimmed recording: a view of d's arrays */
@@ -263,12 +254,10 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
     view.phi = d->phi + lo;
     view.theta = d->theta + lo;
     view.tau = d->tau + lo;
-    replay rp = { .sc = sc, .d = &view, .delay = o->delay, .err = err,
-                  .status = FU_REPLAY_NOMEM };
+    replay rp = { .sc = sc, .d = &view, .delay = o->delay, .err = err };
     d = &view;
     int ok = 0;
     if (d->n < 2) {
-        rp.status = FU_REPLAY_BAD_DATA;
         fu_error_set(err, "%zu samples%s cannot be replayed", d->n,
                      o->trim_start > 0 || o->trim_end > 0
                      ? " after trimming" : "");
@@ -281,7 +270,7 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
         rp.est[j] = malloc(d->n * sizeof *rp.est[j]);
     if (!rp.t || !rp.u || !rp.ok || !rp.est[0] || !rp.est[1] || !rp.est[2]
         || !rp.est[3]) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     const double w = FU_IDENT_DIFF_NU / o->cutoff;
@@ -290,7 +279,7 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
                         rp.ok) != 0
         || fu_ident_smooth(d->n, d->t, d->theta, w, rp.est[2], rp.est[3],
                            NULL, ok2) != 0) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     r->first = d->n;
@@ -300,7 +289,6 @@ fu_replay_status fu_replay_run(const fu_scenario *sc,
             r->first = k;
     }
     if (r->first == d->n) {
-        rp.status = FU_REPLAY_BAD_DATA;
         fu_error_set(err, "no sample has a rate estimate: the recording "
                      "(%.6g s) is too short or too sparse for a fit over "
                      "+-%.6g s (cutoff %.6g Hz)", d->t[d->n - 1] - d->t[0],
@@ -326,7 +314,7 @@ cleanup:
     free(rp.t);
     if (!ok)
         fu_replay_result_free(r);
-    return ok ? FU_REPLAY_OK : rp.status;
+    return ok ? 0 : -1;
 }
 
 void fu_replay_result_free(fu_replay_result *r)

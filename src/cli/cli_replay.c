@@ -4,13 +4,13 @@
  * are written under temporary names and renamed into place only when every
  * recording has been replayed. */
 #include "cli_replay.h"
+#include "cli_output.h"
 #include "cli_util.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "furuta/error.h"
 #include "furuta/ident.h"
@@ -52,8 +52,6 @@ static const char *const usage_text =
     "Exit status: 0 success, 1 internal error, 2 bad command line, scenario\n"
     "or DATA, 3 a simulation failed, 4 output failure.\n";
 
-#define usage_error(...) fu_cli_usage_error("replay", __VA_ARGS__)
-
 typedef struct args {
     const char *scenario;
     const char **data;
@@ -61,8 +59,8 @@ typedef struct args {
     const char **sets;
     int nsets;
     const char *dir;
-    double cutoff, delay;
-    int cutoff_given, delay_given, trim_start_given, trim_end_given;
+    double delay;
+    int delay_given;
     fu_replay_options o;
 } args;
 
@@ -75,18 +73,21 @@ static int parse_horizons(args *a, const char *list)
         const char *comma = strchr(p, ',');
         const size_t len = comma ? (size_t)(comma - p) : strlen(p);
         if (len >= sizeof item)
-            return usage_error("--horizon: '%.*s' is too long", (int)len, p);
+            return fu_cli_usage_error(FU_CMD_REPLAY, "--horizon: '%.*s' is "
+                                      "too long", (int)len, p);
         memcpy(item, p, len);
         item[len] = '\0';
         double h;
         const char *why = fu_ini_parse_real(item, &h);
         if (why != NULL)
-            return usage_error("--horizon '%s': %s", item, why);
+            return fu_cli_usage_error(FU_CMD_REPLAY, "--horizon '%s': %s",
+                                      item, why);
         if (!(h > 0.0))
-            return usage_error("--horizon needs numbers > 0, not '%s'", item);
+            return fu_cli_usage_error(FU_CMD_REPLAY, "--horizon needs "
+                                      "numbers > 0, not '%s'", item);
         if (a->o.nhorizons == FU_REPLAY_MAX_HORIZONS)
-            return usage_error("more than %d horizons given",
-                               FU_REPLAY_MAX_HORIZONS);
+            return fu_cli_usage_error(FU_CMD_REPLAY, "more than %d horizons "
+                                      "given", FU_REPLAY_MAX_HORIZONS);
         a->o.horizon[a->o.nhorizons++] = h;
         if (comma == NULL)
             return -1;
@@ -94,64 +95,65 @@ static int parse_horizons(args *a, const char *list)
     }
 }
 
+/* One option or operand; returns -1 to go on, else the exit status. */
+static int take_argument(args *a, fu_cli_option opt, const char *v)
+{
+    switch (opt) {
+    case FU_OPT_HELP:
+        return fu_cli_help(usage_text);
+    case FU_OPT_OPERAND:
+        if (a->scenario == NULL)
+            a->scenario = v;
+        else
+            a->data[a->ndata++] = v;
+        return -1;
+    case FU_OPT_HORIZON:
+        return parse_horizons(a, v);
+    case FU_OPT_CUTOFF:
+        return fu_cli_number(FU_CMD_REPLAY, opt, 1, v, &a->o.cutoff);
+    case FU_OPT_DELAY:
+        a->delay_given = 1;
+        return fu_cli_number(FU_CMD_REPLAY, opt, 2, v, &a->delay);
+    case FU_OPT_TRIM_START:
+        return fu_cli_number(FU_CMD_REPLAY, opt, 2, v, &a->o.trim_start);
+    case FU_OPT_TRIM_END:
+        return fu_cli_number(FU_CMD_REPLAY, opt, 2, v, &a->o.trim_end);
+    case FU_OPT_OUTPUT:
+        a->dir = v;
+        return -1;
+    case FU_OPT_SET:
+        a->sets[a->nsets++] = v;
+        return -1;
+    default:
+        /* fu_cli_next gives only replay's options */
+        return fu_cli_usage_error(FU_CMD_REPLAY, "option '%s' is not "
+                                  "handled", fu_cli_option_name(opt));
+    }
+}
+
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return fflush(stdout) == 0 && !ferror(stdout) ? FU_EXIT_OK
-                                                         : FU_EXIT_OUTPUT;
-        }
-        if (strcmp(s, "--horizon") == 0 || strcmp(s, "--cutoff") == 0
-            || strcmp(s, "--delay") == 0 || strcmp(s, "--trim-start") == 0
-            || strcmp(s, "--trim-end") == 0 || strcmp(s, "-o") == 0
-            || strcmp(s, "--set") == 0) {
-            if (next == NULL)
-                return usage_error("option '%s' needs an argument", s);
-            i++;
-            int rc = -1;
-            if (s[2] == 'h')
-                rc = parse_horizons(a, next);
-            else if (s[2] == 'c')
-                rc = fu_cli_number("replay", "--cutoff", 1, next, &a->cutoff,
-                                   &a->cutoff_given);
-            else if (s[2] == 'd')
-                rc = fu_cli_number("replay", "--delay", 2, next, &a->delay,
-                                   &a->delay_given);
-            else if (strcmp(s, "--trim-start") == 0)
-                rc = fu_cli_number("replay", s, 2, next, &a->o.trim_start,
-                                   &a->trim_start_given);
-            else if (strcmp(s, "--trim-end") == 0)
-                rc = fu_cli_number("replay", s, 2, next, &a->o.trim_end,
-                                   &a->trim_end_given);
-            else if (s[1] == 'o') {
-                if (a->dir != NULL)
-                    return usage_error("option '-o' given twice");
-                a->dir = next;
-            } else
-                a->sets[a->nsets++] = next;
-            if (rc >= 0)
-                return rc;
-        } else if (s[0] == '-' && s[1] != '\0') {
-            return usage_error("unknown option '%s'", s);
-        } else if (a->scenario == NULL) {
-            a->scenario = s;
-        } else {
-            a->data[a->ndata++] = s;
-        }
-    }
+    fu_cli_args scan;
+    fu_cli_args_init(&scan, FU_CMD_REPLAY, argc, argv, 1);
+    fu_cli_option opt;
+    const char *v;
+    int rc;
+    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
+        if ((rc = take_argument(a, opt, v)) >= 0)
+            return rc;
+    if (rc > 0)
+        return rc;
     if (a->scenario == NULL)
-        return usage_error("no SCENARIO given");
+        return fu_cli_usage_error(FU_CMD_REPLAY, "no SCENARIO given");
     if (a->ndata == 0)
-        return usage_error("no DATA file given");
+        return fu_cli_usage_error(FU_CMD_REPLAY, "no DATA file given");
     int stdin_uses = strcmp(a->scenario, "-") == 0;
     for (int k = 0; k < a->ndata; k++)
         stdin_uses += strcmp(a->data[k], "-") == 0;
     if (stdin_uses > 1)
-        return usage_error("standard input ('-') given more than once");
+        return fu_cli_usage_error(FU_CMD_REPLAY, "standard input ('-') "
+                                  "given more than once");
     return -1;
 }
 
@@ -217,70 +219,58 @@ static int write_trajectory(FILE *f, const fu_replay_result *r)
     return ferror(f) ? -1 : 0;
 }
 
-/* Writes every trajectory under a temporary name, then renames them all
- * into place; on a failure removes what it wrote. */
+/* Writes every trajectory under a temporary name (cli_output.h), then
+ * renames them all into place; on a failure removes what it wrote. */
 static int write_outputs(const args *a, const fu_replay_result *r)
 {
     enum { PATH = 4096 };
     char (*paths)[PATH] = calloc((size_t)a->ndata, sizeof *paths);
-    char tmp[PATH + 16];
-    int status = FU_EXIT_OK, written = 0;
-    if (paths == NULL) {
-        fputs("furuta-sim replay: out of memory\n", stderr);
-        return FU_EXIT_INTERNAL;
+    fu_cli_output *out = calloc((size_t)a->ndata, sizeof *out);
+    fu_error err;
+    fu_error_clear(&err);
+    int opened = 0, ok = 0;
+    if (paths == NULL || out == NULL) {
+        fu_error_code_set(&err, FU_ERR_NOMEM, "out of memory");
+        goto cleanup;
     }
     for (int k = 0; k < a->ndata; k++) {
         if (output_path(a->dir, a->data[k], paths[k], PATH) != 0) {
-            fprintf(stderr, "furuta-sim replay: %s: output path too long\n",
-                    a->dir);
-            status = FU_EXIT_OUTPUT;
+            fu_error_code_set(&err, FU_ERR_OUTPUT, "%s: output path too long",
+                              a->dir);
             goto cleanup;
         }
         for (int j = 0; j < k; j++)
             if (strcmp(paths[j], paths[k]) == 0) {
-                fprintf(stderr, "furuta-sim replay: %s and %s would both be "
-                        "written to %s\n", display_name(a->data[j]),
-                        display_name(a->data[k]), paths[k]);
-                status = FU_EXIT_USAGE;
+                fu_error_set(&err, "%s and %s would both be written to %s",
+                             display_name(a->data[j]),
+                             display_name(a->data[k]), paths[k]);
                 goto cleanup;
             }
     }
-    for (int k = 0; k < a->ndata; k++, written++) {
-        snprintf(tmp, sizeof tmp, "%s.partial", paths[k]);
-        FILE *f = fopen(tmp, "w");
-        if (f == NULL) {
-            fprintf(stderr, "furuta-sim replay: %s: %s\n", tmp,
-                    strerror(errno));
-            status = FU_EXIT_OUTPUT;
+    for (; opened < a->ndata; opened++) {
+        if (fu_cli_open_output(&out[opened], paths[opened], &err) != 0)
             goto cleanup;
-        }
-        const int bad = write_trajectory(f, &r[k]);
-        const int saved = errno;
-        if (fclose(f) != 0 || bad) {
-            fprintf(stderr, "furuta-sim replay: writing %s failed: %s\n", tmp,
-                    strerror(bad ? saved : errno));
-            written++;
-            status = FU_EXIT_OUTPUT;
+        if (write_trajectory(out[opened].fp, &r[opened]) != 0) {
+            fu_error_code_set(&err, FU_ERR_OUTPUT, "writing %s: %s",
+                              out[opened].name, strerror(errno));
+            opened++;
             goto cleanup;
         }
     }
-    for (int k = 0; k < a->ndata; k++) {
-        snprintf(tmp, sizeof tmp, "%s.partial", paths[k]);
-        if (rename(tmp, paths[k]) != 0) {
-            fprintf(stderr, "furuta-sim replay: %s: cannot rename into "
-                    "place: %s\n", paths[k], strerror(errno));
-            status = FU_EXIT_OUTPUT;
-            goto cleanup;
-        }
-    }
-    written = 0;
+    ok = 1;
+    for (int k = 0; k < opened; k++)
+        if (fu_cli_close_output(&out[k], FU_CLI_KEEP, &err) != 0)
+            ok = 0;
+    opened = 0;
 cleanup:
-    for (int k = 0; k < written; k++) {
-        snprintf(tmp, sizeof tmp, "%s.partial", paths[k]);
-        unlink(tmp);
-    }
+    for (int k = 0; k < opened; k++)
+        fu_cli_close_output(&out[k], FU_CLI_DROP, NULL);
+    free(out);
     free(paths);
-    return status;
+    if (ok)
+        return FU_EXIT_OK;
+    fu_cli_error(FU_CMD_REPLAY, "%s", err.msg);
+    return fu_error_exit_status(&err);
 }
 
 int fu_cli_replay(int argc, char **argv)
@@ -294,16 +284,16 @@ int fu_cli_replay(int argc, char **argv)
     fu_ident_data *d = NULL;
     int nloaded = 0, nrun = 0, loaded = 0;
     fu_scenario sc;
+    fu_error err;
+    fu_error_clear(&err);
     int status = FU_EXIT_INTERNAL;
     if (a.data == NULL || a.sets == NULL) {
-        fputs("furuta-sim replay: out of memory\n", stderr);
+        fu_cli_error(FU_CMD_REPLAY, "out of memory");
         goto cleanup;
     }
     status = parse_args(argc, argv, &a);
     if (status >= 0)
         goto cleanup;
-    if (a.cutoff_given)
-        a.o.cutoff = a.cutoff;
     status = fu_cli_load(a.scenario, a.sets, a.nsets, &sc);
     if (status != 0)
         goto cleanup;
@@ -312,40 +302,35 @@ int fu_cli_replay(int argc, char **argv)
     d = calloc((size_t)a.ndata, sizeof *d);
     r = calloc((size_t)a.ndata, sizeof *r);
     if (d == NULL || r == NULL) {
-        fputs("furuta-sim replay: out of memory\n", stderr);
+        fu_cli_error(FU_CMD_REPLAY, "out of memory");
         status = FU_EXIT_INTERNAL;
         goto cleanup;
     }
-    fu_error err;
     for (; nloaded < a.ndata; nloaded++) {
-        fu_error_clear(&err);
-        if (fu_ident_load(a.data[nloaded], &d[nloaded], &err) != 0) {
-            fprintf(stderr, "%s\n", err.msg);
-            status = FU_EXIT_USAGE;
+        fu_cli_input in;
+        if (fu_cli_open_input(a.data[nloaded], &in, &err) != 0) {
+            status = fu_cli_report(&err);
+            goto cleanup;
+        }
+        const int bad = fu_ident_read(in.fp, in.name, &d[nloaded], &err);
+        fu_cli_close_input(&in);
+        if (bad) {
+            status = fu_cli_report(&err);
             goto cleanup;
         }
     }
     for (; nrun < a.ndata; nrun++) {
-        fu_error_clear(&err);
-        const fu_replay_status st = fu_replay_run(&sc, &d[nrun], &a.o,
-                                                  &r[nrun], &err);
-        if (st != FU_REPLAY_OK) {
-            fprintf(stderr, "furuta-sim replay: %s: %s\n",
-                    display_name(a.data[nrun]), err.msg);
-            status = st == FU_REPLAY_NOMEM ? FU_EXIT_INTERNAL
-                   : st == FU_REPLAY_BAD_DATA ? FU_EXIT_USAGE : FU_EXIT_SOLVER;
+        if (fu_replay_run(&sc, &d[nrun], &a.o, &r[nrun], &err) != 0) {
+            fu_cli_error(FU_CMD_REPLAY, "%s: %s", display_name(a.data[nrun]),
+                         err.msg);
+            status = fu_error_exit_status(&err);
             goto cleanup;
         }
     }
     status = a.dir ? write_outputs(&a, r) : FU_EXIT_OK;
-    if (status != FU_EXIT_OK)
-        goto cleanup;
-    print_summary(&a, r);
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "furuta-sim replay: writing standard output: %s\n",
-                strerror(errno));
-        status = FU_EXIT_OUTPUT;
-    }
+    if (status == FU_EXIT_OK)
+        print_summary(&a, r);
+    status = fu_cli_finish_stdout(status);
 cleanup:
     for (int k = nrun - 1; k >= 0; k--)
         fu_replay_result_free(&r[k]);
