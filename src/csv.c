@@ -17,6 +17,10 @@ static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_ENERGY] = "energy",
     [FU_COL_P_PHI] = "p_phi",
     [FU_COL_U] = "u",
+    [FU_COL_TAU_F_THETA] = "tau_f_theta",
+    [FU_COL_MODE_THETA] = "mode_theta",
+    [FU_COL_WORK_F] = "work_f",
+    [FU_COL_WORK_U] = "work_u",
 };
 
 const char *fu_csv_column_name(fu_column c)
@@ -57,7 +61,8 @@ int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
         }
         if (lookup_column(name, len, &c) != 0) {
             *why = "unknown column (known: t, phi, phidot, theta, thetadot, "
-                   "u, tau_u, tau_f, mode, energy, p_phi)";
+                   "u, tau_u, tau_f, mode, energy, p_phi, tau_f_theta, "
+                   "mode_theta, work_f, work_u)";
             return -1;
         }
         if (seen[c]) {
@@ -102,6 +107,10 @@ double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
     case FU_COL_ENERGY: return fu_model_energy(p, s->y[1], s->y[2], s->y[3]);
     case FU_COL_P_PHI: return fu_model_p_phi(p, s->y[1], s->y[2], s->y[3]);
     case FU_COL_U: return s->u;
+    case FU_COL_TAU_F_THETA: return s->tau_f_theta;
+    case FU_COL_MODE_THETA: return s->mode_theta;
+    case FU_COL_WORK_F: return s->work_f;
+    case FU_COL_WORK_U: return s->work_u;
     case FU_COL_COUNT: break;
     }
     return 0.0;
@@ -128,8 +137,8 @@ int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
     char row[FU_COL_COUNT * (FU_FMT_BUF + 1)];
     size_t n = 0;
     for (int i = 0; i < ncols; i++) {
-        if (cols[i] == FU_COL_MODE)
-            n += put_mode(row + n, s->mode);
+        if (cols[i] == FU_COL_MODE || cols[i] == FU_COL_MODE_THETA)
+            n += put_mode(row + n, (int)fu_csv_value(cols[i], p, s));
         else
             n += (size_t)fu_fmt_g(row + n, fu_csv_value(cols[i], p, s),
                                   precision);

@@ -11,7 +11,11 @@
  * when F < F_hold, the friction that would hold phiddot = 0 (see
  * hold_friction). Comparing F_hold with the friction on each side of the
  * surface tells whether the arm crosses, stays (sticks, or slides), or
- * turns back. */
+ * turns back.
+ *
+ * The pendulum joint (coulomb, stiction) has the arm's three modes, derived
+ * below ("the pendulum joint"); a joint's switch re-decides a stuck other
+ * joint (settle), whose constraint torque jumps with it. */
 #include "furuta/friction.h"
 
 #include <math.h>
@@ -24,15 +28,40 @@ static int is_exact(const fu_friction *fr)
     return fr->model == FU_FRICTION_COULOMB || fr->model == FU_FRICTION_STICTION;
 }
 
+int fu_friction_pend_exact(const fu_friction *frp)
+{
+    return frp != NULL && is_exact(frp);
+}
+
+/* The pendulum's friction torque F_p while slipping (or smooth) in mode
+ * pm: tau_theta = -F_p (eq. 23, nothing drives the pendulum joint). */
+static double pend_slip_friction(const fu_forces *f, fu_mode pm,
+                                 double thetadot)
+{
+    const double viscous = f->b_theta * thetadot;
+    if (pm == FU_MODE_FORWARD)
+        return f->frp->tau_c + viscous;
+    if (pm == FU_MODE_BACKWARD)
+        return -f->frp->tau_c + viscous;
+    return viscous;
+}
+
+/* tau_theta with the pendulum not stuck (STUCK: see pend_stick_torque). */
 static double tau_theta_of(const fu_forces *f, const double y[4])
 {
-    return -f->b_theta * y[Y_THETADOT];
+    if (f->pend == FU_MODE_SMOOTH)
+        return -f->b_theta * y[Y_THETADOT];
+    return -pend_slip_friction(f, f->pend, y[Y_THETADOT]);
 }
 
 /* The friction torque that holds phiddot = 0 at y (at phidot = 0: the
- * sticking torque tau_stick of MODEL.md). */
+ * sticking torque tau_stick of MODEL.md). With the pendulum stuck, row 1
+ * of (18) is (alpha + beta s^2) phiddot = tau_u - F (eq. S1 below): the
+ * arm's hold friction is tau_u at any phidot. */
 static double hold_friction(const fu_forces *f, const double y[4])
 {
+    if (f->pend == FU_MODE_STUCK)
+        return f->tau_u;
     if (y[Y_PHIDOT] == 0.0)
         return fu_model_stick_torque(f->p, y[Y_THETA], y[Y_THETADOT],
                                      f->tau_u, tau_theta_of(f, y));
@@ -167,12 +196,20 @@ double fu_friction_torque(const fu_forces *f, fu_mode m, const double y[4])
     return 0.0;
 }
 
+static double pend_stuck_phiddot(const fu_forces *f, fu_mode arm,
+                                 const double y[4], double sin_theta);
+
 void fu_friction_rhs(const fu_forces *f, fu_mode m, const double y[4],
                      double ydot[4])
 {
-    const double tau_theta = tau_theta_of(f, y);
     ydot[Y_PHI] = y[Y_PHIDOT];
     ydot[Y_THETA] = y[Y_THETADOT];
+    if (f->pend == FU_MODE_STUCK) {   /* eq. (S1): the arm moves alone */
+        ydot[Y_PHIDOT] = pend_stuck_phiddot(f, m, y, sin(y[Y_THETA]));
+        ydot[Y_THETADOT] = 0.0;
+        return;
+    }
+    const double tau_theta = tau_theta_of(f, y);
     if (m == FU_MODE_STUCK) {
         ydot[Y_PHIDOT] = 0.0;
         ydot[Y_THETADOT] = fu_model_stuck_thetaddot(f->p, y[Y_THETA], tau_theta);
@@ -405,6 +442,274 @@ fu_mode fu_friction_restart(const fu_forces *f, fu_mode m, const double y[4],
     return next;
 }
 
+/* ---- the pendulum joint ------------------------------------------------
+ * Its friction torque F_p enters as tau_theta = -F_p. Slipping (eq. 42 on
+ * the pendulum joint): F_p = +-tau_c + b_theta thetadot. Stuck, thetadot =
+ * thetaddot = 0: in eq. (18), D qddot + C qdot + G = tau (general in
+ * beta_s, see model.c), every entry of C carries thetadot except
+ * C21 = -beta_s c s phidot (s = sin(theta), c = cos(theta)), so the rows are
+ *     (alpha + beta_s s^2) phiddot = tau_phi = tau_u - F_a           (S1)
+ *     gamma c phiddot - beta_s c s phidot^2 - delta s = -F_p          (S2)
+ * The arm moves alone by (S1), and the constraint torque that holds the
+ * pendulum is, from (S2),
+ *     F_p = delta s + beta_s c s phidot^2 - gamma c phiddot.          (S3)
+ * (Check: eq. (24)'s thetaddot numerator at thetadot = 0 is
+ * (alpha + beta_s s^2)(beta_s c s phidot^2 + delta s + tau_theta)
+ * - gamma c tau_phi, which (S1) and tau_theta = -(S3) make 0.)
+ * Both joints stuck, phidot = phiddot = 0 as well: the whole rig at rest,
+ * and (S1), (S2) give
+ *     F_a = tau_u,  F_p = delta s.                                   (S4)
+ * With the arm stuck and the pendulum slipping, the arm's constraint torque
+ * is MODEL.md's tau_stick with tau_theta = -F_p.
+ * As for the arm, thetaddot is affine in F_p with a negative slope (the
+ * (2,2) entry of D^-1, or -1/beta with the arm held) and vanishes at (S3):
+ * at thetadot = 0, thetaddot > 0 exactly when F_p < (S3). So the pendulum
+ * sticks when |(S3)| <= its breakaway level, and breaks away when |(S3)|
+ * reaches it, in the direction of (S3). */
+
+static double pend_level(const fu_forces *f)
+{
+    return breakaway_level(f->frp);
+}
+
+static double pend_torque_scale(const fu_forces *f)
+{
+    const double level = pend_level(f);
+    return level > 0 ? level : f->p->delta;
+}
+
+/* the arm's inertia about the vertical axis, D11 */
+static double arm_inertia(const fu_params *p, double sin_theta)
+{
+    return p->alpha + p->beta_s * sin_theta * sin_theta;
+}
+
+/* phiddot with the pendulum stuck, eq. (S1); 0 when the arm is held too
+ * (stuck, or on karnopp's band edge). */
+static double pend_stuck_phiddot(const fu_forces *f, fu_mode arm,
+                                 const double y[4], double sin_theta)
+{
+    if (arm == FU_MODE_STUCK || arm == FU_MODE_EDGE_FWD
+        || arm == FU_MODE_EDGE_BWD)
+        return 0.0;
+    fu_forces held = *f;
+    held.pend = FU_MODE_STUCK;
+    const double tau_phi = f->tau_u - fu_friction_torque(&held, arm, y);
+    return tau_phi / arm_inertia(f->p, sin_theta);
+}
+
+/* The constraint torque that holds the pendulum, eq. (S3) ((S4) with the
+ * arm stuck too). */
+static double pend_stick_torque(const fu_forces *f, fu_mode arm,
+                                const double y[4])
+{
+    const fu_params *p = f->p;
+    const double s = sin(y[Y_THETA]), c = cos(y[Y_THETA]);
+    const double phidot = y[Y_PHIDOT];
+    const double phiddot = pend_stuck_phiddot(f, arm, y, s);
+    return p->delta * s + p->beta_s * c * s * phidot * phidot
+           - p->gamma * c * phiddot;
+}
+
+double fu_friction_pend_torque(const fu_forces *f, fu_mode arm,
+                               const double y[4])
+{
+    if (f->pend == FU_MODE_STUCK)
+        return pend_stick_torque(f, arm, y);
+    return pend_slip_friction(f, f->pend, y[Y_THETADOT]);
+}
+
+int fu_friction_pend_nroots(fu_mode pm)
+{
+    switch (pm) {
+    case FU_MODE_FORWARD:
+    case FU_MODE_BACKWARD:
+        return 1;
+    case FU_MODE_STUCK:
+        return 2;
+    default:
+        return 0;
+    }
+}
+
+void fu_friction_pend_roots(const fu_forces *f, fu_mode arm, const double y[4],
+                            double *g)
+{
+    switch (f->pend) {
+    case FU_MODE_FORWARD:    /* thetadot reaches 0 */
+    case FU_MODE_BACKWARD:
+        g[0] = y[Y_THETADOT] / velocity_scale(f);
+        return;
+    case FU_MODE_STUCK: {    /* |F_p| reaches the breakaway level */
+        const double hold = pend_stick_torque(f, arm, y), lim = pend_level(f);
+        const double ts = pend_torque_scale(f);
+        g[0] = (hold - lim) / ts;
+        g[1] = (hold + lim) / ts;
+        return;
+    }
+    default:
+        return;
+    }
+}
+
+void fu_friction_pend_root_dirs(fu_mode pm, int *dir)
+{
+    switch (pm) {
+    case FU_MODE_FORWARD:
+        dir[0] = -1;
+        return;
+    case FU_MODE_BACKWARD:
+        dir[0] = +1;
+        return;
+    case FU_MODE_STUCK:
+        dir[0] = +1;
+        dir[1] = -1;
+        return;
+    default:
+        return;
+    }
+}
+
+/* |F| beyond the breakaway level: strictly (a decision at a restart, where
+ * a root function exactly at 0 would be inactive), or at or beyond it. */
+static int beyond(double F, double level, int strict)
+{
+    return strict ? !(fabs(F) < level) : !(fabs(F) <= level);
+}
+
+static fu_mode slip_way(double F)
+{
+    return F > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+}
+
+/* Re-decides the stuck joints of (*arm, *pend) at y: a stuck joint whose
+ * constraint torque, with the other joint in its mode, is beyond its level
+ * breaks away in that torque's direction; then the other is decided again
+ * (its constraint torque jumps when one joint starts or stops moving).
+ * Each joint breaks away at most once, so this ends. When both break away
+ * at one instant each takes its own torque's direction. */
+static void settle(const fu_forces *f, const double y[4], fu_mode *arm,
+                   fu_mode *pend, int arm_strict, int pend_strict)
+{
+    for (int pass = 0; pass < 3; pass++) {
+        fu_forces g = *f;
+        g.pend = *pend;
+        int broke = 0;
+        if (*arm == FU_MODE_STUCK) {
+            const double F = hold_friction(&g, y);
+            if (beyond(F, breakaway_level(f->fr), arm_strict)) {
+                *arm = slip_way(F);
+                broke = 1;
+            }
+        }
+        if (*pend == FU_MODE_STUCK) {
+            const double F = pend_stick_torque(&g, *arm, y);
+            if (beyond(F, pend_level(f), pend_strict)) {
+                *pend = slip_way(F);
+                g.pend = *pend;
+                broke = 1;
+            }
+        }
+        if (!broke)
+            return;
+    }
+}
+
+/* The cause of an exact joint's change from a to b. */
+static fu_cause exact_cause(fu_mode a, fu_mode b)
+{
+    if (a == b)
+        return FU_CAUSE_NONE;
+    if (b == FU_MODE_STUCK)
+        return FU_CAUSE_STICK;
+    if (a == FU_MODE_STUCK)
+        return FU_CAUSE_BREAKAWAY;
+    return FU_CAUSE_REVERSAL;
+}
+
+/* The pendulum's mode by the sign of thetadot, STUCK at 0 (to be settled). */
+static fu_mode pend_by_velocity(const fu_forces *f, double thetadot)
+{
+    if (!fu_friction_pend_exact(f->frp))
+        return FU_MODE_SMOOTH;
+    if (thetadot > 0)
+        return FU_MODE_FORWARD;
+    if (thetadot < 0)
+        return FU_MODE_BACKWARD;
+    return FU_MODE_STUCK;
+}
+
+fu_transition fu_friction_initial_modes(const fu_forces *f, const double y[4])
+{
+    fu_forces g = *f;
+    g.pend = pend_by_velocity(f, y[Y_THETADOT]);
+    fu_transition tr = { FU_MODE_SMOOTH, g.pend, FU_CAUSE_NONE,
+                         FU_CAUSE_NONE };
+    tr.arm = fu_friction_initial_mode(&g, y);
+    settle(f, y, &tr.arm, &tr.pend, 1, 1);
+    return tr;
+}
+
+fu_transition fu_friction_restart_modes(const fu_forces *f, fu_mode arm,
+                                        const double y[4])
+{
+    fu_transition tr = { arm, f->pend, FU_CAUSE_NONE, FU_CAUSE_NONE };
+    if (!fu_friction_pend_exact(f->frp)) {
+        tr.arm = fu_friction_restart(f, arm, y, &tr.arm_cause);
+        return tr;
+    }
+    fu_forces g = *f;
+    g.pend = pend_by_velocity(f, y[Y_THETADOT]);
+    tr.pend = g.pend;
+    tr.arm = fu_friction_restart(&g, arm, y, &tr.arm_cause);
+    const fu_mode arm_decided = tr.arm;
+    settle(f, y, &tr.arm, &tr.pend, 1, 1);
+    if (tr.arm != arm_decided)
+        tr.arm_cause = FU_CAUSE_BREAKAWAY;
+    tr.pend_cause = exact_cause(f->pend, tr.pend);
+    return tr;
+}
+
+/* A root of the pendulum's mode fired: thetadot reached 0 (it sticks,
+ * reverses or grazes), or |F_p| reached the level (it breaks away). */
+static fu_transition pend_event(const fu_forces *f, fu_mode arm, int which,
+                                double y[4])
+{
+    fu_transition tr = { arm, f->pend, FU_CAUSE_NONE, FU_CAUSE_NONE };
+    if (f->pend == FU_MODE_STUCK) {
+        tr.pend = which == 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
+        settle(f, y, &tr.arm, &tr.pend, 1, 1);
+    } else {
+        y[Y_THETADOT] = 0.0;
+        tr.pend = FU_MODE_STUCK;
+        settle(f, y, &tr.arm, &tr.pend, 1, 0);
+    }
+    tr.pend_cause = exact_cause(f->pend, tr.pend);
+    if (tr.arm != arm)
+        tr.arm_cause = FU_CAUSE_BREAKAWAY;
+    return tr;
+}
+
+fu_transition fu_friction_event(const fu_forces *f, fu_mode arm, int which,
+                                double y[4])
+{
+    const int na = fu_friction_nroots(f->fr, arm);
+    if (which >= na)
+        return pend_event(f, arm, which - na, y);
+    fu_transition tr = { arm, f->pend, FU_CAUSE_NONE, FU_CAUSE_NONE };
+    tr.arm = fu_friction_switch(f, arm, which, y, &tr.arm_cause);
+    if (f->pend != FU_MODE_STUCK)
+        return tr;
+    /* the pendulum is held: its constraint torque (S3) jumps with the
+     * arm's acceleration; the arm, if it stuck, is re-decided with it */
+    const fu_mode arm_decided = tr.arm;
+    settle(f, y, &tr.arm, &tr.pend, 0, 1);
+    if (tr.arm != arm_decided)
+        tr.arm_cause = exact_cause(arm, tr.arm);
+    tr.pend_cause = exact_cause(f->pend, tr.pend);
+    return tr;
+}
+
 int fu_friction_mode_code(fu_mode m, double phidot)
 {
     switch (m) {
@@ -461,6 +766,16 @@ static const char *const cause_names[] = {
 const char *fu_friction_cause_name(fu_cause c)
 {
     return cause_names[c];
+}
+
+const char *fu_friction_pend_cause_name(fu_cause c)
+{
+    switch (c) {
+    case FU_CAUSE_STICK: return "stick_theta";
+    case FU_CAUSE_BREAKAWAY: return "breakaway_theta";
+    case FU_CAUSE_REVERSAL: return "reversal_theta";
+    default: return cause_names[c];
+    }
 }
 
 static const char *const mode_names[] = {

@@ -24,11 +24,12 @@
 
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_MOTOR, SEC_SOLVER,
-    SEC_OUTPUT, SEC_COUNT
+    SEC_OUTPUT, SEC_PENDULUM_FRICTION, SEC_COUNT
 } section;
 
 static const char *const section_names[SEC_COUNT] = {
     "model", "friction", "initial", "input", "motor", "solver", "output",
+    "pendulum_friction",
 };
 
 typedef enum key_id {
@@ -46,6 +47,7 @@ typedef enum key_id {
     KEY_MAX_EVENTS,
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
     KEY_ENCODER_COUNTS, KEY_NOISE_STD, KEY_SEED,
+    KEY_PF_MODEL, KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
     KEY_COUNT
 } key_id;
 
@@ -145,6 +147,14 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_NOISE_STD] = { SEC_OUTPUT, "noise_std", KIND_REAL,
                         RANGE_NONNEGATIVE },
     [KEY_SEED] = { SEC_OUTPUT, "seed", KIND_LONG, RANGE_NONNEGATIVE },
+    [KEY_PF_MODEL] = { SEC_PENDULUM_FRICTION, "model", KIND_FRICTION,
+                       RANGE_ANY },
+    [KEY_PF_TAU_C] = { SEC_PENDULUM_FRICTION, "tau_c", KIND_REAL,
+                       RANGE_NONNEGATIVE },
+    [KEY_PF_TAU_S] = { SEC_PENDULUM_FRICTION, "tau_s", KIND_REAL,
+                       RANGE_NONNEGATIVE },
+    [KEY_PF_TAU_V] = { SEC_PENDULUM_FRICTION, "tau_v", KIND_REAL,
+                       RANGE_NONNEGATIVE },
 };
 
 /* The physical set (g last: it is optional) and the lumped set. */
@@ -174,6 +184,21 @@ static const unsigned char friction_uses[][N_FRICTION_KEYS] = {
     [FU_FRICTION_COULOMB]  = { REQUIRED, UNUSED,   OPTIONAL, UNUSED },
     [FU_FRICTION_STICTION] = { REQUIRED, REQUIRED, OPTIONAL, UNUSED },
     [FU_FRICTION_KARNOPP]  = { REQUIRED, REQUIRED, OPTIONAL, REQUIRED },
+};
+
+/* [pendulum_friction]: the arm's models but karnopp, the same keys; its
+ * tau_v is what [model] b_theta says in scenarios without the section. */
+static const key_id pend_friction_keys[] = {
+    KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
+};
+#define N_PEND_FRICTION_KEYS 3
+static const unsigned char pend_friction_uses[][N_PEND_FRICTION_KEYS] = {
+    /*                         tau_c     tau_s     tau_v */
+    [FU_FRICTION_NONE]     = { UNUSED,   UNUSED,   UNUSED },
+    [FU_FRICTION_VISCOUS]  = { UNUSED,   UNUSED,   REQUIRED },
+    [FU_FRICTION_COULOMB]  = { REQUIRED, UNUSED,   OPTIONAL },
+    [FU_FRICTION_STICTION] = { REQUIRED, REQUIRED, OPTIONAL },
+    [FU_FRICTION_KARNOPP]  = { UNUSED,   UNUSED,   UNUSED },   /* refused */
 };
 
 static const key_id input_keys[] = {
@@ -591,7 +616,8 @@ static int unknown_section(loader *ld, const char *name, const where *w)
 {
     char q[FU_INI_QUOTE_MAX];
     return fail(ld, w, "unknown section [%s] (known: [model], [friction], "
-                "[initial], [input], [motor], [solver], [output])",
+                "[pendulum_friction], [initial], [input], [motor], [solver], "
+                "[output])",
                 fu_ini_quote(name, q));
 }
 
@@ -804,6 +830,58 @@ static int finish_friction(loader *ld, fu_scenario *sc)
                                                 : real_or(ld, KEY_TAU_S, 0.0);
     sc->fr.tau_v = real_or(ld, KEY_TAU_V, 0.0);
     sc->fr.phidot_eps = real_or(ld, KEY_PHIDOT_EPS, 0.0);
+    return 0;
+}
+
+/* tau_s >= tau_c in `sec`, blaming the one given later. */
+static int check_levels(loader *ld, key_id tau_s, key_id tau_c)
+{
+    if (!is_given(ld, tau_s) || !is_given(ld, tau_c)
+        || !(ld->val[tau_s].real < ld->val[tau_c].real))
+        return 0;
+    char s[32], c[32];
+    const key_id later = ld->given[tau_s].seq > ld->given[tau_c].seq
+                             ? tau_s : tau_c;
+    return fail(ld, &ld->given[later], "[%s] tau_s = %s is below tau_c = %s "
+                "(the breakaway level is at least the Coulomb level)",
+                section_names[keys[tau_s].sec],
+                real_text(ld->val[tau_s].real, s),
+                real_text(ld->val[tau_c].real, c));
+}
+
+/* [pendulum_friction] (after finish_model, which read b_theta). */
+static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
+{
+    const int given = given_at_end(ld, (const key_id[]){ KEY_PF_MODEL,
+                                   KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V },
+                                   4, 0);
+    if (given >= 0 && is_given(ld, KEY_B_THETA)) {
+        const where *w = ld->given[given].seq > ld->given[KEY_B_THETA].seq
+                         ? &ld->given[given] : &ld->given[KEY_B_THETA];
+        return fail(ld, w, "[model] b_theta given together with "
+                    "[pendulum_friction]: the pendulum joint's viscous "
+                    "friction is [pendulum_friction] tau_v (b_theta is its "
+                    "name in scenarios without that section)");
+    }
+    const fu_friction_model model = (fu_friction_model)
+        integer_or(ld, KEY_PF_MODEL, FU_FRICTION_NONE);
+    if (model == FU_FRICTION_KARNOPP)
+        return fail(ld, &ld->given[KEY_PF_MODEL], "[pendulum_friction] "
+                    "model = karnopp: karnopp's band model is for the arm "
+                    "joint only; the pendulum joint takes none, viscous, "
+                    "coulomb or stiction (exact stick-slip)");
+    if (check_uses(ld, pend_friction_keys, pend_friction_uses[model],
+                   N_PEND_FRICTION_KEYS, KEY_PF_MODEL,
+                   fu_friction_model_name(model)) != 0
+        || check_levels(ld, KEY_PF_TAU_S, KEY_PF_TAU_C) != 0)
+        return -1;
+    sc->frp.model = model;
+    sc->frp.tau_c = real_or(ld, KEY_PF_TAU_C, 0.0);
+    sc->frp.tau_s = model == FU_FRICTION_COULOMB
+                    ? sc->frp.tau_c : real_or(ld, KEY_PF_TAU_S, 0.0);
+    if (given >= 0)
+        sc->b_theta = real_or(ld, KEY_PF_TAU_V, 0.0);
+    sc->frp.tau_v = sc->b_theta;
     return 0;
 }
 
@@ -1066,6 +1144,7 @@ static int finish_limits(loader *ld, fu_scenario *sc)
 static int finish(loader *ld, fu_scenario *sc)
 {
     if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
+        || finish_pendulum_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
@@ -1144,6 +1223,9 @@ static double variant_value(const fu_scenario *sc, key_id k)
     case KEY_TAU_S: return sc->fr.tau_s;
     case KEY_TAU_V: return sc->fr.tau_v;
     case KEY_PHIDOT_EPS: return sc->fr.phidot_eps;
+    case KEY_PF_TAU_C: return sc->frp.tau_c;
+    case KEY_PF_TAU_S: return sc->frp.tau_s;
+    case KEY_PF_TAU_V: return sc->b_theta;
     case KEY_VALUE: return sc->in.value;
     case KEY_TIME: return sc->in.time;
     case KEY_START: return sc->in.start;
@@ -1224,7 +1306,8 @@ static void describe_model(FILE *out, const fu_scenario *sc)
         put_real(out, "gamma", sc->p.gamma);
         put_real(out, "delta", sc->p.delta);
     }
-    put_real(out, "b_theta", sc->b_theta);
+    if (!fu_friction_pend_exact(&sc->frp))   /* else [pendulum_friction] */
+        put_real(out, "b_theta", sc->b_theta);
 }
 
 static void describe_friction(FILE *out, const fu_scenario *sc)
@@ -1233,6 +1316,12 @@ static void describe_friction(FILE *out, const fu_scenario *sc)
             fu_friction_model_name(sc->fr.model));
     put_variant_keys(out, sc, friction_keys, friction_uses[sc->fr.model],
                      N_FRICTION_KEYS);
+    if (!fu_friction_pend_exact(&sc->frp))
+        return;   /* none or viscous: [model] b_theta says it */
+    fprintf(out, "\n[pendulum_friction]\nmodel = %s\n",
+            fu_friction_model_name(sc->frp.model));
+    put_variant_keys(out, sc, pend_friction_keys,
+                     pend_friction_uses[sc->frp.model], N_PEND_FRICTION_KEYS);
 }
 
 static void describe_initial(FILE *out, const fu_scenario *sc)

@@ -7,8 +7,14 @@
  * At each switch or discontinuity the solver is re-initialised, because its
  * history describes the old right-hand side.
  *
- * A controller (furuta/control.h) adds its own root functions after the
- * friction mode's, and a sampled one its sampling instants as stops.
+ * The friction roots are the arm mode's, then the pendulum joint's mode's
+ * (furuta/friction.h). A controller (furuta/control.h) adds its own root
+ * functions after them, and a sampled one its sampling instants as stops.
+ *
+ * The work columns work_f and work_u are integrated, only when selected,
+ * by Gauss-Legendre quadrature along the solver's interpolant over each
+ * internal step: not as states, which would change the error test and so
+ * every other column's bytes (CVODE, unlike CVODES, has no quadratures).
  *
  * The solver runs in CV_ONE_STEP mode; output rows at k*dt inside each
  * internal step come from its interpolant (CVodeGetDky), so producing a row
@@ -53,7 +59,8 @@ typedef struct driver {
     fu_sim_stats *stats;
     fu_error *err;
 
-    fu_mode mode;
+    fu_mode mode;         /* the arm joint's friction mode */
+    fu_mode pend;         /* the pendulum joint's */
     fu_ctl_state ctl;     /* the controller's hybrid state */
     long next_sample;     /* index of the next sampling instant (sampled law) */
     long piece;           /* current piece of the input */
@@ -69,6 +76,10 @@ typedef struct driver {
     SUNContext ctx;
     void *cvode;
     N_Vector y, dky;
+    int work_on;          /* 1: a column needs work_f or work_u */
+    double work[2];       /* work_f, work_u at t_work */
+    double t_work;
+    char mode_text[64];   /* mode_name()'s */
     SUNNonlinearSolver nls;
     SUNMatrix jac;
     SUNLinearSolver ls;
@@ -92,13 +103,30 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
-                    fu_control_torque(&sc->ctl, signal, y[1]) };
+                    fu_control_torque(&sc->ctl, signal, y[1]),
+                    &sc->frp, d->pend };
     return f;
+}
+
+/* The friction mode in messages: the arm's, and the pendulum's when it
+ * has modes. */
+static const char *mode_name(driver *d, fu_mode arm)
+{
+    if (!fu_friction_pend_exact(&d->sc->frp))
+        return fu_friction_mode_name(arm);
+    snprintf(d->mode_text, sizeof d->mode_text, "%s, pendulum %s",
+             fu_friction_mode_name(arm), fu_friction_mode_name(d->pend));
+    return d->mode_text;
+}
+
+static int arm_nroots(const driver *d)
+{
+    return fu_friction_nroots(&d->sc->fr, d->mode);
 }
 
 static int friction_roots(const driver *d)
 {
-    return fu_friction_nroots(&d->sc->fr, d->mode);
+    return arm_nroots(d) + fu_friction_pend_nroots(d->pend);
 }
 
 static int control_roots(const driver *d)
@@ -136,6 +164,7 @@ static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
     const fu_forces f = actuate(d, t, x, NULL);
     const int nf = friction_roots(d);
     fu_friction_roots(&f, d->mode, x, g);
+    fu_friction_pend_roots(&f, d->mode, x, g + arm_nroots(d));
     fu_control_roots(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t), x,
                      g + nf);
     /* a NaN can make CVODE's root search loop forever (SOLVER.md) */
@@ -174,7 +203,7 @@ static int cvode_failed(driver *d, const char *what, int flag, double t)
         snprintf(nan, sizeof nan, " (NaN in the %s: the state overflowed "
                  "or left the model's domain)", d->nan_in);
     fu_error_set(d->err, "t = %.17g, mode %s: %s failed with %s%s%s%s", t,
-                 fu_friction_mode_name(d->mode), what, name ? name : "?",
+                 mode_name(d, d->mode), what, name ? name : "?",
                  d->cvode_msg[0] ? ": " : "", d->cvode_msg, nan);
     free(name);
     return -1;
@@ -223,12 +252,28 @@ static void sample_at(const driver *d, double t, const double y[4],
     s->tau_u = f.tau_u;
     s->tau_f = fu_friction_torque(&f, d->mode, y);
     s->mode = fu_friction_mode_code(d->mode, y[1]);
+    s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
+    s->mode_theta = fu_friction_mode_code(d->pend, y[3]);
 }
 
-static int emit(driver *d, double t, const double y[4])
+/* The work integrals at y: friction's (dissipated, both joints) and the
+ * drive's, d/dt = phidot F_a + thetadot F_p and phidot tau_u. */
+static void work_rates(const driver *d, double t, const double y[4],
+                       double rate[2])
+{
+    const fu_forces f = actuate(d, t, y, NULL);
+    rate[0] = y[1] * fu_friction_torque(&f, d->mode, y)
+              + y[3] * fu_friction_pend_torque(&f, d->mode, y);
+    rate[1] = y[1] * f.tau_u;
+}
+
+/* Rows write the work integrals in w (NULL: not integrated, 0). */
+static int emit(driver *d, double t, const double y[4], const double *w)
 {
     fu_sample s;
     sample_at(d, t, y, &s);
+    s.work_f = w ? w[0] : 0.0;
+    s.work_u = w ? w[1] : 0.0;
     d->stats->rows++;
     d->steps_since_row = 0;
     if (d->sink->row(d->sink->ctx, &s) != 0) {
@@ -238,13 +283,77 @@ static int emit(driver *d, double t, const double y[4])
     return 0;
 }
 
+/* The work integrals' increase from t_work to b (both inside the last
+ * internal step), by 5-point Gauss-Legendre quadrature on the solver's
+ * interpolant: exact for polynomials of degree 9, and the integrand is
+ * smooth inside a step (modes switch only between steps). */
+static int work_increase(driver *d, double b, double inc[2])
+{
+    const double r1 = sqrt(5.0 - 2.0 * sqrt(10.0 / 7.0)) / 3.0;
+    const double r2 = sqrt(5.0 + 2.0 * sqrt(10.0 / 7.0)) / 3.0;
+    const double w1 = (322.0 + 13.0 * sqrt(70.0)) / 900.0;
+    const double w2 = (322.0 - 13.0 * sqrt(70.0)) / 900.0;
+    const double x[5] = { -r2, -r1, 0.0, r1, r2 };
+    const double w[5] = { w2, w1, 128.0 / 225.0, w1, w2 };
+    const double a = d->t_work, mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    inc[0] = inc[1] = 0.0;
+    if (!(b > a))
+        return 0;
+    for (int i = 0; i < 5; i++) {
+        const double ti = mid + half * x[i];
+        double rate[2];
+        CHECK_FLAG(d, CVodeGetDky(d->cvode, ti, 0, d->dky), "CVodeGetDky", ti);
+        work_rates(d, ti, N_VGetArrayPointer(d->dky), rate);
+        inc[0] += w[i] * half * rate[0];
+        inc[1] += w[i] * half * rate[1];
+    }
+    return 0;
+}
+
+/* The work integrals at tk in the last step, into w; NULL when they are
+ * not integrated (or on failure, with *fail set). */
+static const double *work_at(driver *d, double tk, double w[2], int *fail)
+{
+    if (!d->work_on)
+        return NULL;
+    double inc[2];
+    if (work_increase(d, tk, inc) != 0) {
+        *fail = 1;
+        return NULL;
+    }
+    w[0] = d->work[0] + inc[0];
+    w[1] = d->work[1] + inc[1];
+    return w;
+}
+
+/* Carries the work integrals to t, the end of the step just taken. */
+static int advance_work(driver *d, double t)
+{
+    double w[2];
+    int fail = 0;
+    if (work_at(d, t, w, &fail) == NULL)
+        return fail ? -1 : 0;
+    d->work[0] = w[0];
+    d->work[1] = w[1];
+    d->t_work = t;
+    return 0;
+}
+
+static const double *work_now(const driver *d)
+{
+    return d->work_on ? d->work : NULL;
+}
+
 /* Rows strictly before t, from the interpolant of the last step. */
 static int emit_rows_before(driver *d, double t)
 {
     while (!schedule_done(&d->out) && schedule_time(&d->out) < t) {
         const double tk = schedule_time(&d->out);
+        double w[2];
+        int fail = 0;
+        const double *work = work_at(d, tk, w, &fail);
         CHECK_FLAG(d, CVodeGetDky(d->cvode, tk, 0, d->dky), "CVodeGetDky", tk);
-        if (emit(d, tk, N_VGetArrayPointer(d->dky)) != 0)
+        if (fail || emit(d, tk, N_VGetArrayPointer(d->dky), work) != 0)
             return -1;
         d->out.next++;
     }
@@ -255,7 +364,7 @@ static int emit_rows_before(driver *d, double t)
 static int emit_rows_at(driver *d, double t, const double y[4])
 {
     while (!schedule_done(&d->out) && schedule_time(&d->out) <= t) {
-        if (emit(d, schedule_time(&d->out), y) != 0)
+        if (emit(d, schedule_time(&d->out), y, work_now(d)) != 0)
             return -1;
         d->out.next++;
     }
@@ -283,8 +392,10 @@ static int arm_roots(driver *d, double t)
     CHECK_FLAG(d, CVodeRootInit(d->cvode, n, n > 0 ? roots : NULL),
                "CVodeRootInit", t);
     if (n > 0) {
-        int dir[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS];
+        int dir[FU_FRICTION_MAX_ROOTS + FU_FRICTION_PEND_MAX_ROOTS
+                + FU_CONTROL_MAX_ROOTS];
         fu_friction_root_dirs(&d->sc->fr, d->mode, dir);
+        fu_friction_pend_root_dirs(d->pend, dir + arm_nroots(d));
         fu_control_root_dirs(&d->sc->ctl, &d->ctl, dir + nf);
         CHECK_FLAG(d, CVodeSetRootDirection(d->cvode, dir),
                    "CVodeSetRootDirection", t);
@@ -310,43 +421,62 @@ static int chattering(driver *d, double t)
     return d->chatter >= FU_SIM_CHATTER_COUNT;
 }
 
-/* Reports a switch at t (friction mode codes `from` -> the current one),
- * within the bounds on events and chattering. */
-static int record_event(driver *d, double t, fu_mode prev, const char *cause)
+/* Reports a switch at t of the joint whose mode codes go from `from` to
+ * `to` (the arm's for a controller switch), within the bounds on events and
+ * chattering; `prev` is the arm mode before it, for messages. */
+static int record_switch(driver *d, double t, fu_mode prev, int from, int to,
+                         const char *cause)
 {
     const double *y = N_VGetArrayPointer(d->y);
-    const int from = fu_friction_mode_code(prev, y[1]);
-    const int to = fu_friction_mode_code(d->mode, y[1]);
     if (++d->stats->events > d->sc->max_events)
         return fu_error_set(d->err,
             "t = %.17g, mode %s: more than [solver] max_events = %ld mode "
             "switches (the modes chatter); raise max_events if the "
-            "switching is genuine", t, fu_friction_mode_name(prev),
+            "switching is genuine", t, mode_name(d, prev),
             d->sc->max_events);
     if (chattering(d, t))
         return fu_error_set(d->err,
             "t = %.17g, mode %s: chattering: %d mode switches in a row, each "
             "within %g s of the previous one (Zeno behaviour); the model "
-            "cannot be resolved here", t, fu_friction_mode_name(prev),
+            "cannot be resolved here", t, mode_name(d, prev),
             FU_SIM_CHATTER_COUNT, FU_SIM_CHATTER_WINDOW * fmax(1.0, fabs(t)));
     if (d->sink->event
         && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
         d->failure = FU_SIM_OUTPUT;
         return fu_error_set(d->err, "t = %.17g: writing events failed", t);
     }
-    if (d->sc->events && emit(d, t, y) != 0)
+    if (d->sc->events && emit(d, t, y, work_now(d)) != 0)
         return -1;
     return 0;
 }
 
-/* The friction mode changes to `next` at t, because of `cause`. */
-static int switch_mode(driver *d, double t, fu_mode next, fu_cause cause)
+/* A switch of the arm's mode, or the controller's, at t. */
+static int record_event(driver *d, double t, fu_mode prev, const char *cause)
 {
-    const fu_mode prev = d->mode;
-    d->mode = next;
-    if (cause == FU_CAUSE_NONE)
+    const double *y = N_VGetArrayPointer(d->y);
+    return record_switch(d, t, prev, fu_friction_mode_code(prev, y[1]),
+                         fu_friction_mode_code(d->mode, y[1]), cause);
+}
+
+/* Both joints' modes change as tr says at t: the arm's switch is reported
+ * first, then the pendulum's (its causes end in _theta). */
+static int switch_modes(driver *d, double t, const fu_transition *tr)
+{
+    const double *y = N_VGetArrayPointer(d->y);
+    const fu_mode prev = d->mode, prev_pend = d->pend;
+    d->mode = tr->arm;
+    if (tr->arm_cause != FU_CAUSE_NONE) {
+        d->pend = prev_pend;   /* messages show the modes before */
+        if (record_event(d, t, prev, fu_friction_cause_name(tr->arm_cause))
+            != 0)
+            return -1;
+    }
+    d->pend = tr->pend;
+    if (tr->pend_cause == FU_CAUSE_NONE)
         return 0;
-    return record_event(d, t, prev, fu_friction_cause_name(cause));
+    return record_switch(d, t, d->mode, fu_friction_mode_code(prev_pend, y[3]),
+                         fu_friction_mode_code(d->pend, y[3]),
+                         fu_friction_pend_cause_name(tr->pend_cause));
 }
 
 /* tau_u may have jumped at t (input discontinuity, sample, controller
@@ -361,9 +491,8 @@ static int on_jump(driver *d, double t, int resaturate)
         fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p,
                               open_input(d, t), y);
     const fu_forces f = actuate(d, t, y, NULL);
-    fu_cause cause;
-    const fu_mode next = fu_friction_restart(&f, d->mode, y, &cause);
-    if (switch_mode(d, t, next, cause) != 0)
+    const fu_transition tr = fu_friction_restart_modes(&f, d->mode, y);
+    if (switch_modes(d, t, &tr) != 0)
         return -1;
     return restart(d, t);
 }
@@ -428,10 +557,22 @@ static int on_control_root(driver *d, double t, int which)
     return on_jump(d, t, 0);
 }
 
+/* Friction root `which` (the arm's, then the pendulum's) fired at t. */
+static int on_friction_root(driver *d, double t, int which)
+{
+    const fu_forces f = actuate(d, t, N_VGetArrayPointer(d->y), NULL);
+    const fu_transition tr = fu_friction_event(&f, d->mode, which,
+                                               N_VGetArrayPointer(d->y));
+    if (switch_modes(d, t, &tr) != 0)
+        return -1;
+    return restart(d, t);
+}
+
 /* A root of the current modes fired at t. */
 static int on_root(driver *d, double t)
 {
-    int found[FU_FRICTION_MAX_ROOTS + FU_CONTROL_MAX_ROOTS] = {0};
+    int found[FU_FRICTION_MAX_ROOTS + FU_FRICTION_PEND_MAX_ROOTS
+              + FU_CONTROL_MAX_ROOTS] = {0};
     const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeGetRootInfo(d->cvode, found), "CVodeGetRootInfo", t);
     int which = 0;
@@ -439,13 +580,7 @@ static int on_root(driver *d, double t)
         which++;
     if (which >= nf)
         return on_control_root(d, t, which - nf);
-    const fu_forces f = actuate(d, t, N_VGetArrayPointer(d->y), NULL);
-    fu_cause cause;
-    const fu_mode next = fu_friction_switch(&f, d->mode, which,
-                                            N_VGetArrayPointer(d->y), &cause);
-    if (switch_mode(d, t, next, cause) != 0)
-        return -1;
-    return restart(d, t);
+    return on_friction_root(d, t, which);
 }
 
 /* Moves to the input piece that contains t (the next one, usually). */
@@ -505,6 +640,15 @@ static int take_stop_here(driver *d, double *t, double t_stop)
     else if (on_stop(d, *t, t_stop) != 0)
         return -1;
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
+}
+
+/* 1 when a selected column is a work integral. */
+static int needs_work(const fu_scenario *sc)
+{
+    for (int i = 0; i < sc->ncols; i++)
+        if (sc->cols[i] == FU_COL_WORK_F || sc->cols[i] == FU_COL_WORK_U)
+            return 1;
+    return 0;
 }
 
 static int setup_solver(driver *d)
@@ -569,6 +713,7 @@ static int setup_solver(driver *d)
         CHECK_FLAG(d, CVodeSetNonlinearSolver(d->cvode, d->nls),
                    "CVodeSetNonlinearSolver", t0);
     }
+    d->work_on = needs_work(sc);
     return arm_roots(d, t0);
 }
 
@@ -604,8 +749,8 @@ static int advance(driver *d, double *t)
         return fu_error_set(d->err,
             "t = %.17g, mode %s: more than [solver] max_steps = %ld solver "
             "steps between two output rows", *t,
-            fu_friction_mode_name(d->mode), d->sc->max_steps);
-    if (emit_rows_before(d, *t) != 0)
+            mode_name(d, d->mode), d->sc->max_steps);
+    if (emit_rows_before(d, *t) != 0 || advance_work(d, *t) != 0)
         return -1;
     if (flag == CV_ROOT_RETURN) {
         if (on_root(d, *t) != 0)
@@ -644,7 +789,9 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
     fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
     d.next_sample = sample_after(&d, t);
     const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
-    d.mode = fu_friction_initial_mode(&f0, sc->y0);
+    const fu_transition modes = fu_friction_initial_modes(&f0, sc->y0);
+    d.mode = modes.arm;
+    d.pend = modes.pend;
 
     int rc = setup_solver(&d);
     if (rc == 0)

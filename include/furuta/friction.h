@@ -1,5 +1,6 @@
-/* Friction on the arm joint and the hybrid modes it implies (eqs. 42-43 and
- * MODEL.md, "Exact stick-slip").
+/* Friction on the arm joint and on the pendulum joint, and the hybrid modes
+ * they imply (eqs. 42-43 and MODEL.md, "Exact stick-slip"; the pendulum
+ * joint's modes and the both-stuck mode are derived in friction.c).
  *
  * Each mode has a smooth right-hand side and a set of root functions; a mode
  * changes only where one of them crosses zero, located by the integrator.
@@ -26,6 +27,9 @@ typedef struct fu_friction {
     double tau_v;       /* viscous coefficient [N m s/rad] */
     double phidot_eps;  /* Karnopp band half-width [rad/s] */
 } fu_friction;
+
+/* The pendulum joint's friction has the same models but karnopp; its
+ * viscous coefficient is fu_forces.b_theta (tau_v here is not read). */
 
 /* The hybrid state. SMOOTH is the only mode of none/viscous. FORWARD and
  * BACKWARD slip with tau_F = +-tau_c + tau_v phidot (for karnopp: outside
@@ -65,6 +69,8 @@ typedef enum fu_cause {
 } fu_cause;
 
 #define FU_FRICTION_MAX_ROOTS 4
+/* the pendulum joint's modes: SMOOTH, FORWARD, BACKWARD, STUCK */
+#define FU_FRICTION_PEND_MAX_ROOTS 2
 
 /* Everything a mode's right-hand side and root functions depend on, besides
  * the state: the parameters and the torques from outside. */
@@ -73,6 +79,13 @@ typedef struct fu_forces {
     const fu_friction *fr;
     double b_theta;     /* pendulum joint damping: tau_theta = -b_theta thetadot */
     double tau_u;       /* driving torque on the arm joint at this instant */
+    /* The pendulum joint's Coulomb friction (NULL, or model none or
+     * viscous: b_theta alone) and its mode now (SMOOTH unless coulomb or
+     * stiction). Every arm function below acts with the pendulum in this
+     * mode: while it is STUCK the pendulum is held (thetadot = thetaddot =
+     * 0) and the arm moves alone. */
+    const fu_friction *frp;
+    fu_mode pend;
 } fu_forces;
 
 /* The mode to start in at state y: by the sign of phidot, and at phidot == 0
@@ -114,6 +127,57 @@ fu_mode fu_friction_switch(const fu_forces *f, fu_mode m, int which,
 fu_mode fu_friction_restart(const fu_forces *f, fu_mode m, const double y[4],
                             fu_cause *cause);
 
+/* ---- the pendulum joint and both joints together ---------------------
+ * The driver's root functions are the arm mode's (fu_friction_nroots),
+ * then the pendulum mode's (fu_friction_pend_nroots). A switch of either
+ * joint may switch the other at the same instant: when one joint sticks or
+ * breaks away, a stuck joint's constraint torque jumps. */
+
+/* Both joints' modes after a switch, and why each changed
+ * (FU_CAUSE_NONE: that joint's mode stays). */
+typedef struct fu_transition {
+    fu_mode arm, pend;
+    fu_cause arm_cause, pend_cause;
+} fu_transition;
+
+/* 1 when the pendulum joint switches modes (coulomb or stiction). */
+int fu_friction_pend_exact(const fu_friction *frp);
+
+/* Number of root functions of pendulum mode pm (0..2). */
+int fu_friction_pend_nroots(fu_mode pm);
+
+/* The pendulum mode f->pend's root functions at y, arm in mode `arm`,
+ * scaled to order one; and their crossing directions. */
+void fu_friction_pend_roots(const fu_forces *f, fu_mode arm, const double y[4],
+                            double *g);
+void fu_friction_pend_root_dirs(fu_mode pm, int *dir);
+
+/* The friction torque on the pendulum joint (tau_theta = -this): viscous
+ * b_theta thetadot plus +-tau_c while slipping; while STUCK the constraint
+ * torque that holds it. */
+double fu_friction_pend_torque(const fu_forces *f, fu_mode arm,
+                               const double y[4]);
+
+/* Both joints' modes at the start of a run: each slipping joint by the
+ * sign of its velocity, the joints at rest stuck unless their constraint
+ * torques reach the breakaway levels (strictly, as fu_friction_initial_mode).
+ * f->pend is not read. With the pendulum smooth, .arm is
+ * fu_friction_initial_mode's. */
+fu_transition fu_friction_initial_modes(const fu_forces *f, const double y[4]);
+
+/* Root `which` of the driver's friction roots (the arm's first, then the
+ * pendulum's) fired at y in modes (arm, f->pend). May set a velocity that
+ * reached 0 to exactly 0. With the pendulum smooth this is
+ * fu_friction_switch. */
+fu_transition fu_friction_event(const fu_forces *f, fu_mode arm, int which,
+                                double y[4]);
+
+/* The modes right after the input jumps (both decided afresh as at the
+ * start); causes against (arm, f->pend). With the pendulum smooth this is
+ * fu_friction_restart. */
+fu_transition fu_friction_restart_modes(const fu_forces *f, fu_mode arm,
+                                        const double y[4]);
+
 /* The `mode` column: 1 forward, -1 backward, 0 stuck or inside karnopp's
  * band; for SMOOTH the sign of phidot. */
 int fu_friction_mode_code(fu_mode m, double phidot);
@@ -127,5 +191,9 @@ const char *fu_friction_mode_name(fu_mode m);
 
 /* "stick", "breakaway", ... */
 const char *fu_friction_cause_name(fu_cause c);
+
+/* The pendulum joint's: "stick_theta", "breakaway_theta",
+ * "reversal_theta". */
+const char *fu_friction_pend_cause_name(fu_cause c);
 
 #endif

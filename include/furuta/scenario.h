@@ -1,6 +1,6 @@
 /* Scenario files: the INI document that describes one simulation run.
  *
- * Sections [model] [friction] [initial] [input] [solver] [output]; see the
+ * Sections [model] [friction] [pendulum_friction] [initial] [input] [solver] [output]; see the
  * README for every key with its unit, default and range. Loading validates
  * everything (unknown or duplicate keys, strict numbers, ranges, cross-key
  * rules) and reports the first problem as "FILE:LINE: message". */
@@ -26,6 +26,9 @@ typedef struct fu_scenario {
     double b_theta;           /* pendulum joint damping [N m s/rad] */
     /* [friction] */
     fu_friction fr;
+    /* [pendulum_friction]: model none, viscous (tau_v = b_theta), coulomb,
+     * stiction; with b_theta as its viscous part */
+    fu_friction frp;
     /* [initial] phi, phidot, theta, thetadot */
     double y0[4];
     /* [input] (open-loop types) and [motor] */

@@ -52,7 +52,7 @@ static fu_friction make_friction(fu_friction_model model, double tau_v)
 static fu_forces make_forces(const fu_friction *fr, double b_theta,
                              double tau_u)
 {
-    fu_forces f = {&lund, fr, b_theta, tau_u};
+    fu_forces f = {&lund, fr, b_theta, tau_u, NULL, FU_MODE_SMOOTH};
     return f;
 }
 
