@@ -768,14 +768,17 @@ const char *fu_friction_cause_name(fu_cause c)
     return cause_names[c];
 }
 
+/* the pendulum joint's (its only causes) */
+static const char *const pend_cause_names[] = {
+    [FU_CAUSE_NONE] = "none",
+    [FU_CAUSE_STICK] = "stick_theta",
+    [FU_CAUSE_BREAKAWAY] = "breakaway_theta",
+    [FU_CAUSE_REVERSAL] = "reversal_theta",
+};
+
 const char *fu_friction_pend_cause_name(fu_cause c)
 {
-    switch (c) {
-    case FU_CAUSE_STICK: return "stick_theta";
-    case FU_CAUSE_BREAKAWAY: return "breakaway_theta";
-    case FU_CAUSE_REVERSAL: return "reversal_theta";
-    default: return cause_names[c];
-    }
+    return c <= FU_CAUSE_REVERSAL ? pend_cause_names[c] : cause_names[c];
 }
 
 static const char *const mode_names[] = {

@@ -231,7 +231,9 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 
 *b_theta*
 	Viscous damping of the pendulum joint [N m s/rad]:
-	tau_theta = -b_theta\*thetadot. Default 0; >= 0.
+	tau_theta = -b_theta\*thetadot. Default 0; >= 0. The name of
+	*[pendulum_friction]* *tau_v* in scenarios without that section;
+	giving both is an error.
 
 ## [friction]
 
@@ -281,6 +283,40 @@ The models:
   pushed back in), furuta-sim follows its Filippov solution, which slides
   along the edge phidot = ±phidot_eps (a *slide* event, ended by
   *band_enter* or *slide_end*).
+
+## [pendulum_friction]
+
+Friction on the pendulum joint, with the arm's models and keys (a key the
+model does not use is an error). The friction torque F_p acts as
+tau_theta = -F_p.
+
+*model*
+	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
+	band model is the arm's only). Default *none*.
+
+*tau_c*
+	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.
+
+*tau_s*
+	Breakaway level [N m]. >= *tau_c*; required by *stiction*.
+
+*tau_v*
+	Viscous coefficient [N m s/rad], *[model]* *b_theta* in scenarios
+	without this section. >= 0; required by *viscous*, optional (default 0)
+	for *coulomb* and *stiction*.
+
+With *coulomb* or *stiction* the pendulum joint has the exact modes too,
+switched at located events (*stick_theta*, *breakaway_theta*,
+*reversal_theta*). While it is stuck, thetadot = thetaddot = 0 exactly,
+the arm moves alone, phiddot = (tau_u - tau_F)/(alpha + beta_s sin^2
+theta), and F_p is the constraint torque F_p = delta sin(theta) + beta_s
+cos(theta) sin(theta) phidot^2 - gamma cos(theta) phiddot (eq. 18, second
+row); it breaks away when the size of F_p reaches tau_s. Both joints stuck
+(the rig at rest): tau_F = tau_u and F_p = delta sin(theta). When one joint
+sticks or breaks away, the other's constraint torque jumps, and a stuck
+other joint is decided again at that instant (when both break away at
+once, each the way its own constraint torque pushes). The derivation is in
+*src/friction.c*.
 
 ## [initial]
 
@@ -522,6 +558,27 @@ The CSV has a header line naming its columns, then one row per output time.
 	The arm's angular momentum (alpha + beta sin^2 theta) phidot + gamma
 	cos(theta) thetadot [kg m^2/s].
 
+*tau_f_theta*
+	The friction torque on the pendulum joint, F_p [N m]: b_theta\*thetadot,
+	plus ±tau_c while slipping with *[pendulum_friction]*; while stuck, the
+	constraint torque.
+
+*mode_theta*
+	The pendulum joint's mode, coded as *mode*.
+
+*work_f*
+	The work done against friction since t = 0, on both joints: the
+	integral of phidot\*tau_F + thetadot\*F_p [J] (>= 0, the energy
+	dissipated).
+
+*work_u*
+	The work done by the drive since t = 0, the integral of
+	phidot\*tau_u [J]. energy(t) - energy(0) = work_u - work_f holds in every
+	run, to the solver's accuracy (about 1e-9 J at the default tolerances
+	for the Lund rig). Both are integrated only when selected, by 5-point
+	Gauss-Legendre quadrature along the solver's interpolant over each of its
+	steps: selecting them changes no other column.
+
 # EVENTS
 
 *--events* _FILE_ writes the header *t,from_mode,to_mode,cause* and one line
@@ -535,6 +592,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *reversal*
 	phidot reached 0 and the arm slips on backwards.
+
+*stick_theta*, *breakaway_theta*, *reversal_theta*
+	The same for the pendulum joint (*[pendulum_friction]* *coulomb* or
+	*stiction*); the mode codes are then the pendulum joint's. When both
+	joints switch at one instant, the arm's line comes first.
 
 *band_enter*, *band_exit*
 	The arm enters or leaves karnopp's band.

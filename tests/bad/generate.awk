@@ -14,7 +14,7 @@
 
 BEGIN {
     FS = "|"
-    nsec = split("model friction initial input motor solver output", SECTIONS, " ")
+    nsec = split("model friction initial input motor solver output pendulum_friction", SECTIONS, " ")
     for (i = 1; i <= nsec; i++)
         SECNO[SECTIONS[i]] = i
     for (i = 0; i < 256; i++)
@@ -286,11 +286,11 @@ function gen_uses(rec,    a, sec, sel, variant, ctx, nu, u, i, k, list, f, isuse
             continue
         context(ctx)
         set_pair(sec, key_of(k), KEYGOOD[k])
-        f = "unused-" sel "-" variant "-" key_of(k) ".ini"
+        f = "unused-" sec "-" sel "-" variant "-" key_of(k) ".ini"
         write_scenario(f, key_of(k) " is not used by " sel " = " variant)
         msg = "[" sec "] " key_of(k) ": key not used by " sel " = " variant \
               " (it uses " list ")"
-        emit("file", f, 2, at(f, LN[k], msg), key_of(k) " with " sel " = " variant, "")
+        emit("file", f, 2, at(f, LN[k], msg), "[" sec "] " key_of(k) " with " sel " = " variant, "")
     }
 }
 

@@ -157,7 +157,7 @@ if [ -z "$man_skip" ]; then
     done >"$tmp/keys"
     # shellcheck disable=SC1090,SC2086,SC2154  # the completion's key list
     (. "$completion" && printf '%s\n' $_furuta_sim_keys) |
-        sed 's/^\([a-z]*\)\./[\1]./' >>"$tmp/keys"
+        sed 's/^\([a-z_]*\)\./[\1]./' >>"$tmp/keys"
     sort -u "$tmp/keys" -o "$tmp/keys"
     [ "$(wc -l <"$tmp/keys")" -ge 50 ] || bad "only $(wc -l <"$tmp/keys") keys found"
     while IFS= read -r k; do

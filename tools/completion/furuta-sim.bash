@@ -17,6 +17,8 @@ model.m_p model.l_p model.m_a model.l_a model.M model.J model.g
 model.alpha model.beta model.gamma model.delta model.b_theta
 friction.model friction.tau_c friction.tau_s friction.tau_v
 friction.phidot_eps
+pendulum_friction.model pendulum_friction.tau_c pendulum_friction.tau_s
+pendulum_friction.tau_v
 initial.phi initial.phidot initial.theta initial.thetadot
 input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
@@ -29,12 +31,14 @@ output.dt output.columns output.precision output.events
 output.encoder_counts output.noise_std output.seed
 '
 
-_furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi'
+_furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi
+tau_f_theta mode_theta work_f work_u'
 
 # The values of the keys that take one of a few words.
 _furuta_sim_values() {
     case $1 in
         friction.model) echo none viscous coulomb stiction karnopp ;;
+        pendulum_friction.model) echo none viscous coulomb stiction ;;
         input.type) echo none constant step ramp sine chirp multisine table \
                          feedback swingup ;;
         input.about) echo upright hanging ;;
