@@ -582,36 +582,118 @@ static fu_mode slip_way(double F)
     return F > 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
 }
 
-/* Re-decides the stuck joints of (*arm, *pend) at y: a stuck joint whose
- * constraint torque, with the other joint in its mode, is beyond its level
- * breaks away in that torque's direction; then the other is decided again
- * (its constraint torque jumps when one joint starts or stops moving).
- * Each joint breaks away at most once, so this ends. When both break away
- * at one instant each takes its own torque's direction. */
-static void settle(const fu_forces *f, const double y[4], fu_mode *arm,
-                   fu_mode *pend, int arm_strict, int pend_strict)
+/* The stuck arm's decision with the pendulum in pend: 1 if it breaks. */
+static int arm_breaks(const fu_forces *f, const double y[4], fu_mode *arm,
+                      fu_mode pend, int strict)
 {
-    for (int pass = 0; pass < 3; pass++) {
-        fu_forces g = *f;
-        g.pend = *pend;
+    fu_forces g = *f;
+    g.pend = pend;
+    const double F = hold_friction(&g, y);
+    if (*arm != FU_MODE_STUCK || !beyond(F, breakaway_level(f->fr), strict))
+        return 0;
+    *arm = slip_way(F);
+    return 1;
+}
+
+/* The stuck pendulum's decision with the arm in arm: 1 if it breaks. */
+static int pend_breaks(const fu_forces *f, const double y[4], fu_mode arm,
+                       fu_mode *pend, int strict)
+{
+    fu_forces g = *f;
+    g.pend = *pend;
+    const double F = pend_stick_torque(&g, arm, y);
+    if (*pend != FU_MODE_STUCK || !beyond(F, pend_level(f), strict))
+        return 0;
+    *pend = slip_way(F);
+    return 1;
+}
+
+/* A joint at rest is exact and has velocity 0 (stuck, or about to slip). */
+static int arm_at_rest(const fu_forces *f, const double y[4])
+{
+    return is_exact(f->fr) && y[Y_PHIDOT] == 0.0;
+}
+
+static int pend_at_rest(const fu_forces *f, const double y[4])
+{
+    return fu_friction_pend_exact(f->frp) && y[Y_THETADOT] == 0.0;
+}
+
+/* (arm, pend) is a consistent choice at y: every stuck joint's constraint
+ * torque is within its level, and every joint at rest that slips
+ * accelerates the way it slips (its friction opposes its motion). */
+static int consistent(const fu_forces *f, const double y[4], fu_mode arm,
+                      fu_mode pend, int arm_strict, int pend_strict)
+{
+    fu_forces g = *f;
+    g.pend = pend;
+    double ydot[4];
+    fu_friction_rhs(&g, arm, y, ydot);
+    if (arm == FU_MODE_STUCK
+        && beyond(hold_friction(&g, y), breakaway_level(f->fr), arm_strict))
+        return 0;
+    if (pend == FU_MODE_STUCK
+        && beyond(pend_stick_torque(&g, arm, y), pend_level(f), pend_strict))
+        return 0;
+    if (arm_at_rest(f, y) && arm != FU_MODE_STUCK
+        && !(arm == FU_MODE_FORWARD ? ydot[Y_PHIDOT] > 0 : ydot[Y_PHIDOT] < 0))
+        return 0;
+    if (pend_at_rest(f, y) && pend != FU_MODE_STUCK
+        && !(pend == FU_MODE_FORWARD ? ydot[Y_THETADOT] > 0
+                                     : ydot[Y_THETADOT] < 0))
+        return 0;
+    return 1;
+}
+
+/* Re-decides the stuck joints of (*arm, *pend) at y, the joint that had
+ * the event first (pend_first), then the other: a stuck joint whose
+ * constraint torque, with the other joint in its mode, is beyond its level
+ * breaks away in that torque's direction; and then the other is decided
+ * again (its constraint torque jumps when one joint starts or stops
+ * moving). Each joint breaks away at most once, so this ends.
+ *
+ * Coupled through gamma, a joint that broke away with the other held may
+ * then accelerate against its friction once the other slips too. So the
+ * result is checked (consistent()); if it fails, the first consistent
+ * choice for the joints at rest is taken, stuck joints first (fewest
+ * slipping, the arm before the pendulum). The problem has one for
+ * tau_s = tau_c (it is a convex minimisation); if none is found the
+ * sequential decision stands. */
+static void settle(const fu_forces *f, const double y[4], fu_mode *arm,
+                   fu_mode *pend, int arm_strict, int pend_strict,
+                   int pend_first)
+{
+    for (int pass = 0; pass < 2; pass++) {
         int broke = 0;
-        if (*arm == FU_MODE_STUCK) {
-            const double F = hold_friction(&g, y);
-            if (beyond(F, breakaway_level(f->fr), arm_strict)) {
-                *arm = slip_way(F);
-                broke = 1;
-            }
-        }
-        if (*pend == FU_MODE_STUCK) {
-            const double F = pend_stick_torque(&g, *arm, y);
-            if (beyond(F, pend_level(f), pend_strict)) {
-                *pend = slip_way(F);
-                g.pend = *pend;
-                broke = 1;
-            }
-        }
+        if (pend_first)
+            broke |= pend_breaks(f, y, *arm, pend, pend_strict);
+        broke |= arm_breaks(f, y, arm, *pend, arm_strict);
+        if (!pend_first)
+            broke |= pend_breaks(f, y, *arm, pend, pend_strict);
         if (!broke)
-            return;
+            break;
+    }
+    if (!fu_friction_pend_exact(f->frp)
+        || consistent(f, y, *arm, *pend, arm_strict, pend_strict))
+        return;
+    static const fu_mode choice[3] = {
+        FU_MODE_STUCK, FU_MODE_FORWARD, FU_MODE_BACKWARD
+    };
+    const int na = arm_at_rest(f, y) ? 3 : 1;
+    const int np = pend_at_rest(f, y) ? 3 : 1;
+    for (int slipping = 0; slipping <= 2; slipping++) {
+        for (int i = 0; i < na; i++) {
+            for (int j = 0; j < np; j++) {
+                const fu_mode a = na == 3 ? choice[i] : *arm;
+                const fu_mode b = np == 3 ? choice[j] : *pend;
+                if ((na == 3 && i > 0) + (np == 3 && j > 0) != slipping
+                    || !consistent(f, y, a, b, arm_strict, pend_strict))
+                    continue;
+                *arm = a;
+                *pend = b;
+                return;
+            }
+        }
     }
 }
 
@@ -646,7 +728,7 @@ fu_transition fu_friction_initial_modes(const fu_forces *f, const double y[4])
     fu_transition tr = { FU_MODE_SMOOTH, g.pend, FU_CAUSE_NONE,
                          FU_CAUSE_NONE };
     tr.arm = fu_friction_initial_mode(&g, y);
-    settle(f, y, &tr.arm, &tr.pend, 1, 1);
+    settle(f, y, &tr.arm, &tr.pend, 1, 1, 0);
     return tr;
 }
 
@@ -663,9 +745,9 @@ fu_transition fu_friction_restart_modes(const fu_forces *f, fu_mode arm,
     tr.pend = g.pend;
     tr.arm = fu_friction_restart(&g, arm, y, &tr.arm_cause);
     const fu_mode arm_decided = tr.arm;
-    settle(f, y, &tr.arm, &tr.pend, 1, 1);
+    settle(f, y, &tr.arm, &tr.pend, 1, 1, 0);
     if (tr.arm != arm_decided)
-        tr.arm_cause = FU_CAUSE_BREAKAWAY;
+        tr.arm_cause = exact_cause(arm, tr.arm);
     tr.pend_cause = exact_cause(f->pend, tr.pend);
     return tr;
 }
@@ -678,15 +760,14 @@ static fu_transition pend_event(const fu_forces *f, fu_mode arm, int which,
     fu_transition tr = { arm, f->pend, FU_CAUSE_NONE, FU_CAUSE_NONE };
     if (f->pend == FU_MODE_STUCK) {
         tr.pend = which == 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
-        settle(f, y, &tr.arm, &tr.pend, 1, 1);
+        settle(f, y, &tr.arm, &tr.pend, 1, 1, 1);
     } else {
         y[Y_THETADOT] = 0.0;
         tr.pend = FU_MODE_STUCK;
-        settle(f, y, &tr.arm, &tr.pend, 1, 0);
+        settle(f, y, &tr.arm, &tr.pend, 1, 0, 1);
     }
     tr.pend_cause = exact_cause(f->pend, tr.pend);
-    if (tr.arm != arm)
-        tr.arm_cause = FU_CAUSE_BREAKAWAY;
+    tr.arm_cause = exact_cause(arm, tr.arm);
     return tr;
 }
 
@@ -703,7 +784,7 @@ fu_transition fu_friction_event(const fu_forces *f, fu_mode arm, int which,
     /* the pendulum is held: its constraint torque (S3) jumps with the
      * arm's acceleration; the arm, if it stuck, is re-decided with it */
     const fu_mode arm_decided = tr.arm;
-    settle(f, y, &tr.arm, &tr.pend, 0, 1);
+    settle(f, y, &tr.arm, &tr.pend, 0, 1, 0);
     if (tr.arm != arm_decided)
         tr.arm_cause = exact_cause(arm, tr.arm);
     tr.pend_cause = exact_cause(f->pend, tr.pend);
