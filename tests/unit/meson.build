@@ -4,7 +4,7 @@ unit_model = executable('unit_model', 'test_model.c',
   dependencies : furuta_dep, include_directories : test_inc)
 test('model', unit_model, args : [files('data/eq24.csv')], suite : 'unit')
 
-foreach name : ['friction', 'input', 'csv', 'npy', 'nvec']
+foreach name : ['friction', 'pend_friction', 'input', 'csv', 'npy', 'nvec']
   exe = executable('unit_' + name, 'test_' + name + '.c',
     dependencies : furuta_dep, include_directories : test_inc)
   test(name, exe, suite : 'unit')
