@@ -28,9 +28,12 @@ shipped_scenarios = [
 
 test_scenarios = [
   'bdf-release',
+  'both-joints-stickslip',
+  'both-stuck-ramp',
   'events-all-columns',
   'karnopp-sine-events',
   'lumped-upright-fall',
+  'pendulum-coulomb-decay',
   'step-coulomb',
 ]
 
