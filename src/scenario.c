@@ -57,6 +57,7 @@ typedef enum kind {
     KIND_BOOL,       /* true | false */
     KIND_METHOD,     /* adams | bdf */
     KIND_FRICTION,   /* fu_friction_model_parse */
+    KIND_PEND_FRICTION,   /* the same but karnopp */
     KIND_INPUT,      /* fu_input_type_parse */
     KIND_COLUMNS,    /* fu_csv_parse_columns */
     KIND_ABOUT,      /* fu_control_about_parse */
@@ -147,7 +148,7 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_NOISE_STD] = { SEC_OUTPUT, "noise_std", KIND_REAL,
                         RANGE_NONNEGATIVE },
     [KEY_SEED] = { SEC_OUTPUT, "seed", KIND_LONG, RANGE_NONNEGATIVE },
-    [KEY_PF_MODEL] = { SEC_PENDULUM_FRICTION, "model", KIND_FRICTION,
+    [KEY_PF_MODEL] = { SEC_PENDULUM_FRICTION, "model", KIND_PEND_FRICTION,
                        RANGE_ANY },
     [KEY_PF_TAU_C] = { SEC_PENDULUM_FRICTION, "tau_c", KIND_REAL,
                        RANGE_NONNEGATIVE },
@@ -446,6 +447,18 @@ static const char *parse_name(kind kd, const char *text, long *out)
         if (fu_friction_model_parse(text, &m) != 0)
             return "unknown friction model (known: none, viscous, coulomb, "
                    "stiction, karnopp)";
+        *out = (long)m;
+        return NULL;
+    }
+    case KIND_PEND_FRICTION: {
+        fu_friction_model m;
+        if (fu_friction_model_parse(text, &m) != 0)
+            return "unknown friction model (known: none, viscous, coulomb, "
+                   "stiction)";
+        if (m == FU_FRICTION_KARNOPP)
+            return "karnopp's band model is for the arm joint only; the "
+                   "pendulum joint takes none, viscous, coulomb or stiction "
+                   "(exact stick-slip)";
         *out = (long)m;
         return NULL;
     }
@@ -864,12 +877,7 @@ static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
                     "name in scenarios without that section)");
     }
     const fu_friction_model model = (fu_friction_model)
-        integer_or(ld, KEY_PF_MODEL, FU_FRICTION_NONE);
-    if (model == FU_FRICTION_KARNOPP)
-        return fail(ld, &ld->given[KEY_PF_MODEL], "[pendulum_friction] "
-                    "model = karnopp: karnopp's band model is for the arm "
-                    "joint only; the pendulum joint takes none, viscous, "
-                    "coulomb or stiction (exact stick-slip)");
+        integer_or(ld, KEY_PF_MODEL, FU_FRICTION_NONE);   /* not karnopp */
     if (check_uses(ld, pend_friction_keys, pend_friction_uses[model],
                    N_PEND_FRICTION_KEYS, KEY_PF_MODEL,
                    fu_friction_model_name(model)) != 0
