@@ -209,7 +209,8 @@ static void put_value(const char *prefix, const char *key, double v)
 
 static void put_ignored_note(const fu_scenario *sc)
 {
-    if (sc->fr.model != FU_FRICTION_NONE || sc->b_theta != 0.0)
+    if (sc->fr.model != FU_FRICTION_NONE || sc->b_theta != 0.0
+        || sc->frp.model != FU_FRICTION_NONE)
         puts("# note: the scenario's friction and b_theta are not part of "
              "the linear model (as in the report)");
 }
