@@ -32,6 +32,7 @@ test_scenarios = [
   'both-stuck-ramp',
   'events-all-columns',
   'karnopp-sine-events',
+  'karnopp-viscous-edges',
   'lumped-upright-fall',
   'pendulum-coulomb-decay',
   'step-coulomb',
