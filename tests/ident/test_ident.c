@@ -368,7 +368,7 @@ static void test_regressor_by_hand(void)
 static void test_regressor_is_eq18(void)
 {
     const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                            0.097624828125};
+                            0.097624828125, 0.003885234375};
     const double tau_c = 0.01, tau_v = 0.002;
     const double p[FU_IDENT_NPAR] = {lund.alpha, lund.beta, lund.gamma,
                                      lund.delta, tau_c, tau_v};

@@ -479,7 +479,8 @@ static void test_coulomb_ignores_tau_s(void)
  * tau_u with no rounding, so tau_u = +-level is the tie. */
 static void test_tie_sticks(void)
 {
-    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625};
+    static const fu_params uncoupled = {0.00390625, 0.00390625, 0.0, 0.0625,
+                                        0.00390625};
     fu_friction_model models[2] = {FU_FRICTION_COULOMB, FU_FRICTION_STICTION};
     const fu_params *params[2] = {&lund, &uncoupled};
     char what[128];
@@ -502,7 +503,8 @@ static void test_tie_sticks(void)
                     y_in[1] = from == 0 ? 0.5 : -0.5;
                     y_past[1] = from == 0 ? -1e-13 : 1e-13;
                     for (int sg = -1; sg <= 1; sg += 2) {
-                        fu_forces tie = {params[q], &fr, 0.0, sg * level};
+                        fu_forces tie = {params[q], &fr, 0.0, sg * level,
+                                         NULL, FU_MODE_SMOOTH};
                         double ts = fu_model_stick_torque(params[q], y[2], y[3],
                                                           tie.tau_u, 0.0);
                         /* the premise: the tie is exact */
