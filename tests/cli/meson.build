@@ -6,3 +6,9 @@ test('failures', find_program('sh'),
   args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'reliability',
   timeout : 120)
+
+test('work-columns', find_program('sh'),
+  args : [files('work-columns.sh'), furuta_exe, meson.project_source_root()],
+  workdir : meson.project_source_root(),
+  suite : 'cli',
+  timeout : 120)
