@@ -7,6 +7,10 @@ test('failures', find_program('sh'),
   suite : 'reliability',
   timeout : 120)
 
+test('held', find_program('sh'),
+  args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
+
 test('work-columns', find_program('sh'),
   args : [files('work-columns.sh'), furuta_exe, meson.project_source_root()],
   workdir : meson.project_source_root(),
