@@ -34,7 +34,8 @@
  * (4) Invariant: the Lund rig with stiction on both joints under a sine
  *     torque sticks and slips on both joints; throughout,
  *     E(t) - E(0) = work_u - work_f (to 2e-9 J), work_f never decreases,
- *     and every stuck stretch holds its joint exactly still. */
+ *     and every stuck stretch holds its joint exactly still; also with
+ *     beta_s = 0.6 beta (the general model: (S1) and (S3) take beta_s). */
 #include "record.h"
 
 #include <float.h>
@@ -292,11 +293,11 @@ static void test_both_stuck_ramp(const ramp_case *c, int both_at_once,
     rec_free(&r);
 }
 
-/* (4) */
-static void test_power_balance(void)
+/* (4); beta_s_ratio = beta_s / beta (1: Gäfvert's rods) */
+static void test_power_balance(double beta_s_ratio)
 {
     fu_params p = lund;
-    p.beta_s = p.beta;
+    p.beta_s = p.beta * beta_s_ratio;
     fu_scenario sc = pendulum_scenario(&p, FU_FRICTION_STICTION, 0.0015,
                                        0.003, PI - 0.3, 10.0);
     set_friction(&sc, FU_FRICTION_STICTION, 0.01, 0.015, 0.0005);
@@ -350,6 +351,7 @@ int main(void)
     test_both_stuck_ramp(&later, 0, "ramp, pendulum later");
     const ramp_case at_once = {0.01, 0.01, 0.015, 0.002, 0.004, PI - 0.02};
     test_both_stuck_ramp(&at_once, 1, "ramp, both at once");
-    test_power_balance();
+    test_power_balance(1.0);
+    test_power_balance(0.6);   /* a rigid body: D11 = alpha + beta_s s^2 */
     return check_done();
 }
