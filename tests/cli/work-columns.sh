@@ -6,7 +6,8 @@
 # - the balance energy - energy(0) = work_u - work_f holds to 2e-9 J in
 #   runs with friction on one joint, the other, or both;
 # - describe of a scenario with [pendulum_friction] gives the same run, and
-#   [pendulum_friction] model = viscous, tau_v = X is the run of b_theta = X.
+#   [pendulum_friction] model = viscous, tau_v = X is the run of b_theta = X;
+# - --events names the pendulum joint's switches.
 #
 #     work-columns.sh FURUTA_SIM SOURCE_ROOT
 set -u
@@ -47,6 +48,15 @@ for f in tests/regression/both-stuck-ramp.ini \
     cmp -s "$tmp/$n.out" "$tmp/$n-again.out" ||
         fail "$n: describe's scenario gives another run"
 done
+
+# --events names the joint: the arm's causes as before, the pendulum's
+# with _theta and its mode codes; at one instant the arm's line first
+run events 0 --events "$tmp/ramp.ev" "$src/tests/regression/both-stuck-ramp.ini"
+sed -n 2,3p "$tmp/ramp.ev" >"$tmp/ramp-first.ev"
+printf '1.5,0,1,breakaway\n1.5,0,1,breakaway_theta\n' |
+    cmp -s - "$tmp/ramp-first.ev" ||
+    fail "both-stuck-ramp: the first events are $(tr '\n' ' ' <"$tmp/ramp-first.ev")"
+has ramp.ev ',1,0,stick_theta$'
 
 f=$src/tests/regression/pendulum-coulomb-decay.ini
 run viscous-section 2 --set pendulum_friction.model=viscous \
