@@ -461,8 +461,8 @@ fu_mode fu_friction_restart(const fu_forces *f, fu_mode m, const double y[4],
  *     F_a = tau_u,  F_p = delta s.                                   (S4)
  * With the arm stuck and the pendulum slipping, the arm's constraint torque
  * is MODEL.md's tau_stick with tau_theta = -F_p.
- * As for the arm, thetaddot is affine in F_p with a negative slope (the
- * (2,2) entry of D^-1, or -1/beta with the arm held) and vanishes at (S3):
+ * As for the arm, thetaddot is affine in F_p with a negative slope (minus
+ * the (2,2) entry of D^-1, or -1/beta with the arm held) and vanishes at (S3):
  * at thetadot = 0, thetaddot > 0 exactly when F_p < (S3). So the pendulum
  * sticks when |(S3)| <= its breakaway level, and breaks away when |(S3)|
  * reaches it, in the direction of (S3). */

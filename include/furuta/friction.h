@@ -98,8 +98,10 @@ fu_mode fu_friction_initial_mode(const fu_forces *f, const double y[4]);
 double fu_friction_torque(const fu_forces *f, fu_mode m, const double y[4]);
 
 /* ydot = f(y) in mode m: eq. (24) with tau_phi = tau_u - tau_F and
- * tau_theta = -b_theta thetadot; while STUCK, phidot' = phi' = 0 and the
- * pendulum swings alone. */
+ * tau_theta = -b_theta thetadot (minus +-tau_c while the pendulum slips
+ * with Coulomb friction); while STUCK, phidot' = phi' = 0 and the
+ * pendulum swings alone; while the pendulum is STUCK (f->pend), thetadot'
+ * = theta' = 0 and the arm moves alone (friction.c, eq. S1). */
 void fu_friction_rhs(const fu_forces *f, fu_mode m, const double y[4],
                      double ydot[4]);
 
