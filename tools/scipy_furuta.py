@@ -170,6 +170,9 @@ class Scenario:
         self.used = set(DEFAULTS)
         self.base_dir = base_dir
         self.motor = None
+        if any(s == "pendulum_friction" for s, _ in self.keys):
+            raise ScenarioError("[pendulum_friction] (friction on the pendulum "
+                                "joint) is not supported here")
         if any(s == "motor" for s, _ in self.keys):
             self.motor = tuple(self.num("motor", n) for n in ("R_m", "k_t", "k_m")) + (
                 self.num("motor", "u_max", "0"),)

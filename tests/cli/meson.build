@@ -29,3 +29,9 @@ test('cli-output', cli_output_test, args : [meson.current_build_dir()],
 test('held', find_program('sh'),
   args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
+
+test('work-columns', find_program('sh'),
+  args : [files('work-columns.sh'), furuta_exe, meson.project_source_root()],
+  workdir : meson.project_source_root(),
+  suite : 'cli',
+  timeout : 120)

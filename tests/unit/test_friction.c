@@ -52,7 +52,7 @@ static fu_friction make_friction(fu_friction_model model, double tau_v)
 static fu_forces make_forces(const fu_friction *fr, double b_theta,
                              double tau_u)
 {
-    fu_forces f = {&lund, fr, b_theta, tau_u};
+    fu_forces f = {&lund, fr, b_theta, tau_u, NULL, FU_MODE_SMOOTH};
     return f;
 }
 
@@ -503,7 +503,8 @@ static void test_tie_sticks(void)
                     y_in[1] = from == 0 ? 0.5 : -0.5;
                     y_past[1] = from == 0 ? -1e-13 : 1e-13;
                     for (int sg = -1; sg <= 1; sg += 2) {
-                        fu_forces tie = {params[q], &fr, 0.0, sg * level};
+                        fu_forces tie = {params[q], &fr, 0.0, sg * level,
+                                         NULL, FU_MODE_SMOOTH};
                         double ts = fu_model_stick_torque(params[q], y[2], y[3],
                                                           tie.tau_u, 0.0);
                         /* the premise: the tie is exact */
