@@ -9,7 +9,12 @@
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
  * keys) and fill in the defaults. Errors name the place a value came from:
- * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ". */
+ * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ *
+ * The loader stores what the file says and checks limits cheaply; what
+ * only a run needs is computed when one starts (fu_sim_run): the gains
+ * designed from poles (fu_control_resolve) and the input's pieces, such as
+ * a multisine's extrema (fu_input_prepare). */
 /* realpath() is an XSI function, beyond the project's POSIX.1-2008 base. */
 #define _XOPEN_SOURCE 700
 
@@ -935,10 +940,9 @@ static const key_id design_keys[] = {
 };
 #define N_DESIGN_KEYS 4
 
-/* The balancing law of feedback and swingup: gains given, or designed from
- * the poles by eq. (40)/(41). */
-static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
-                        const char *type)
+/* The balancing law of feedback and swingup: gains given, or the poles
+ * that eq. (40)/(41) designs them from (stored, not designed here). */
+static int finish_gains(loader *ld, fu_control *c, const char *type)
 {
     const int design = given_at_end(ld, design_keys, N_DESIGN_KEYS, 0);
     if (is_given(ld, KEY_GAINS) && design >= 0) {
@@ -961,19 +965,12 @@ static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
                     "zeta2: missing %s", type,
                     design >= 0 ? missing : "gains");
     }
+    /* the gains follow from these when a run starts (fu_control_resolve) */
     c->designed = 1;
     c->w1 = ld->val[KEY_OMEGA1].real;
     c->zeta1 = ld->val[KEY_ZETA1].real;
     c->w2 = ld->val[KEY_OMEGA2].real;
     c->zeta2 = ld->val[KEY_ZETA2].real;
-    fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
-    if (c->R_m > 0) {
-        /* torque gains to volts: u = (R_m / k_t) tau + k_m phidot gives the
-         * designed torque, back-EMF compensated */
-        for (int i = 0; i < 4; i++)
-            c->L[i] *= c->R_m / c->k_t;
-        c->L[1] -= c->k_m;
-    }
     return 0;
 }
 
@@ -994,7 +991,7 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->gain = real_or(ld, KEY_GAIN, 0.0);
     c->catch_angle = real_or(ld, KEY_CATCH_ANGLE, 0.3);
     c->b_theta = sc->b_theta;
-    return finish_gains(ld, c, &sc->p, fu_input_type_name(type));
+    return finish_gains(ld, c, fu_input_type_name(type));
 }
 
 static const key_id motor_keys[] = { KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX };
@@ -1106,8 +1103,7 @@ static int finish(loader *ld, fu_scenario *sc)
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
-        || finish_limits(ld, sc) != 0
-        || fu_input_prepare(&sc->in, sc->t_end, ld->err) != 0)
+        || finish_limits(ld, sc) != 0)
         return -1;
     return 0;
 }

@@ -617,25 +617,50 @@ static int advance(driver *d, double *t)
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
 }
 
-fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
+/* The run's own copy of the scenario, with what only a run needs (the
+ * loader leaves it out): the controller's gains resolved (designed ones
+ * from their poles) and the input prepared up to t_end. The copy owns its
+ * input's extrema (free_run frees them); the table stays the caller's. */
+static int prepare_run(const fu_scenario *sc, fu_scenario *run,
+                       fu_error *err)
+{
+    *run = *sc;
+    run->in.extrema = NULL;
+    run->in.nextrema = 0;
+    fu_control_resolve(&run->ctl, &run->p);
+    return fu_input_prepare(&run->in, run->t_end, err);
+}
+
+static void free_run(fu_scenario *run)
+{
+    free(run->in.extrema);
+    run->in.extrema = NULL;
+    run->in.nextrema = 0;
+}
+
+fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
                          fu_sim_stats *stats, fu_error *err)
 {
     fu_sim_stats local;
     driver d;
     memset(&d, 0, sizeof d);
-    d.sc = sc;
     d.sink = sink;
     d.stats = stats ? stats : &local;
     memset(d.stats, 0, sizeof *d.stats);
     d.err = err;
     d.failure = FU_SIM_SOLVER;
     d.last_event = -INFINITY;
-    if (!(fu_sim_rows(sc) <= FU_SIM_MAX_ROWS)) {
+    if (!(fu_sim_rows(given) <= FU_SIM_MAX_ROWS)) {
         fu_error_set(err, "t_end / dt = %.3g: more rows than the %.0f whose "
-                     "times k*dt are distinct", sc->t_end / sc->dt,
+                     "times k*dt are distinct", given->t_end / given->dt,
                      FU_SIM_MAX_ROWS);
         return FU_SIM_SOLVER;
     }
+    fu_scenario run;
+    if (prepare_run(given, &run, err) != 0)
+        return FU_SIM_SOLVER;
+    const fu_scenario *sc = &run;
+    d.sc = sc;
     schedule_init(&d.out, sc->dt, sc->t_end);
 
     double t = 0.0;
@@ -653,5 +678,6 @@ fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
         rc = advance(&d, &t);
     d.stats->t_reached = t;
     free_solver(&d);
+    free_run(&run);
     return rc == 0 ? FU_SIM_OK : d.failure;
 }

@@ -31,8 +31,11 @@ typedef struct fu_control {
     fu_law law;
     /* feedback (and the balancing law a swing-up hands over to) */
     fu_about about;
-    double L[4];          /* l_phi, l_phidot, l_theta, l_thetadot */
-    int designed;         /* 1: L from the poles below by eq. (40)/(41) */
+    double L[4];          /* l_phi, l_phidot, l_theta, l_thetadot, in
+                           * u's units (volts with a motor); when designed
+                           * only after fu_control_resolve */
+    int designed;         /* 1: L from the poles below by eq. (40)/(41),
+                           * computed by fu_control_resolve */
     double w1, zeta1, w2, zeta2;
     double period;        /* 0: continuous; > 0: sampled, zero-order hold */
     double limit;         /* |u| <= limit; 0: none (u_max also applies) */
@@ -119,6 +122,17 @@ double fu_control_pendulum_energy(const fu_params *p, const double y[4]);
  * (s^2 + 2 zeta1 w1 s + w1^2)(s^2 + 2 zeta2 w2 s + w2^2). */
 void fu_control_design(const fu_params *p, fu_about about, double w1,
                        double zeta1, double w2, double zeta2, double L[4]);
+
+/* Resolves the balancing law's gains: when c->designed, sets c->L to the
+ * gains of eq. (40)/(41) for c->about and the poles c->w1 .. c->zeta2 on
+ * the model p, and, with a motor (c->R_m > 0), converts them from torque
+ * to volts, L *= R_m / k_t and then l_phidot -= k_m, so that the voltage
+ * u = (R_m / k_t) tau + k_m phidot gives the designed torque tau with the
+ * back-EMF compensated. Without c->designed, c->L stays as given (already
+ * in u's units). L is computed afresh from the poles each time, so calling
+ * it twice gives the same L. Call it before fu_control_init (fu_sim_run
+ * does, on its own copy); nothing else in this module reads L before. */
+void fu_control_resolve(fu_control *c, const fu_params *p);
 
 /* "upright", "hanging"; and back (-1 for an unknown name). */
 const char *fu_control_about_name(fu_about a);

@@ -53,7 +53,11 @@ typedef struct fu_scenario {
  * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE"), and
  * validates. On success returns 0 and *sc owns its table (free with
  * fu_scenario_free). On failure returns -1, fills err, and *sc holds
- * nothing to free. */
+ * nothing to free. Loading computes nothing that only a run needs: with
+ * designed gains sc->ctl.L is zero until fu_control_resolve, and sc->in is
+ * not prepared (no multisine extrema, no delay pieces) until
+ * fu_input_prepare; fu_sim_run does both on its own copy, and any other
+ * user of L or of the input's pieces must do them itself. */
 int fu_scenario_load(const char *path, const char *const *sets, int nsets,
                      fu_scenario *sc, fu_error *err);
 

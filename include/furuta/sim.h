@@ -57,9 +57,13 @@ double fu_sim_rows(const fu_scenario *sc);
  * doubles (and the count no longer fits every integer type). */
 #define FU_SIM_MAX_ROWS 9007199254740992.0
 
-/* Runs the scenario from t = 0 to sc->t_end. On FU_SIM_SOLVER err says at
+/* Runs the scenario from t = 0 to sc->t_end. It starts by resolving the
+ * controller (fu_control_resolve) and preparing the input up to t_end
+ * (fu_input_prepare) on its own copy, freed at its end; *sc is not
+ * changed. On FU_SIM_SOLVER err says at
  * which time, in which mode and why (CVODE's flag and message, max_steps,
- * max_events, or chattering); on FU_SIM_INTERRUPTED the time reached. Rows
+ * max_events, or chattering), or that memory ran out; on
+ * FU_SIM_INTERRUPTED the time reached. Rows
  * already handed to the sink stay handed. stats (may be NULL) is filled in
  * every case. */
 fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
