@@ -1,5 +1,6 @@
 /* Shared by the analytic tests: a scenario built directly in C (no file),
- * and a sink that records every row and event of fu_sim_run in memory. */
+ * and a sink that records every row and event of fu_sim_run in memory.
+ * (inline: a test may leave some of the helpers unused.) */
 #ifndef FURUTA_TESTS_RECORD_H
 #define FURUTA_TESTS_RECORD_H
 
@@ -74,7 +75,7 @@ static void rec_free(recording *r)
 
 /* The default scenario: Lund rig, no friction, no input, at rest upright,
  * the loader's solver and output defaults, 1 s. */
-static fu_scenario base_scenario(void)
+static inline fu_scenario base_scenario(void)
 {
     fu_scenario sc;
     memset(&sc, 0, sizeof sc);
@@ -102,8 +103,8 @@ static fu_scenario base_scenario(void)
     return sc;
 }
 
-static void set_friction(fu_scenario *sc, fu_friction_model model, double tau_c,
-                         double tau_s, double tau_v)
+static inline void set_friction(fu_scenario *sc, fu_friction_model model,
+                                double tau_c, double tau_s, double tau_v)
 {
     sc->fr.model = model;
     sc->fr.tau_c = tau_c;
@@ -130,8 +131,8 @@ static int run(const fu_scenario *sc, recording *r, const char *what)
 }
 
 /* Rows at 0, dt, ..., t_end (plus one per event when sc->events). */
-static void check_row_count(const fu_scenario *sc, const recording *r,
-                            const char *what)
+static inline void check_row_count(const fu_scenario *sc,
+                                   const recording *r, const char *what)
 {
     size_t want = (size_t)(sc->t_end / sc->dt + 0.5) + 1;
     if (sc->events)

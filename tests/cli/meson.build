@@ -10,3 +10,7 @@ test('failures', find_program('sh'),
 test('held', find_program('sh'),
   args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
+
+test('lazy', find_program('sh'),
+  args : [files('lazy.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
