@@ -35,3 +35,7 @@ test('work-columns', find_program('sh'),
   workdir : meson.project_source_root(),
   suite : 'cli',
   timeout : 120)
+
+test('lazy', find_program('sh'),
+  args : [files('lazy.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
