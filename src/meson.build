@@ -13,6 +13,7 @@ lib_sources = files(
   'measure.c',
   'model.c',
   'npy.c',
+  'output.c',
   'nvec.c',
   'replay.c',
   'scenario.c',

@@ -1,7 +1,7 @@
 /* furuta-sim: the command line. Parses the arguments, loads the scenario,
- * runs the simulation with CSV sinks and maps the outcome to an exit status.
- * Everything else lives in the library. */
-#include <ctype.h>
+ * opens the files, runs the simulation into the library's outputs
+ * (furuta/output.h) and maps the outcome to an exit status. Everything else
+ * lives in the library. */
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -21,8 +21,7 @@
 #include "cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
-#include "furuta/measure.h"
-#include "furuta/npy.h"
+#include "furuta/output.h"
 #include "furuta/scenario.h"
 #include "furuta/sim.h"
 
@@ -75,19 +74,6 @@ typedef struct options {
     double max_rows;
     int npy;              /* -1: by the name of -o FILE; 0 csv; 1 npy */
 } options;
-
-/* .npy when FILE of -o ends in .npy, in any case (x.NPY too) */
-static int npy_by_name(const char *path)
-{
-    static const char ext[] = ".npy";
-    const size_t n = path ? strlen(path) : 0, k = sizeof ext - 1;
-    if (n <= k)
-        return 0;
-    for (size_t i = 0; i < k; i++)
-        if (tolower((unsigned char)path[n - k + i]) != ext[i])
-            return 0;
-    return 1;
-}
 
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, int first, options *o)
@@ -147,93 +133,8 @@ static int parse_args(int argc, char **argv, int first, options *o)
     if (o->scenario == NULL)
         return fu_cli_usage_error(o->cmd, "no scenario given");
     if (o->npy < 0)
-        o->npy = npy_by_name(o->out_path);
+        o->npy = fu_output_format_by_name(o->out_path) == FU_OUTPUT_NPY;
     return -1;
-}
-
-typedef struct sinks {
-    const fu_scenario *sc;
-    fu_cli_output *out;
-    fu_cli_output *events;   /* fp NULL: no events file */
-    int npy;        /* the trajectory as .npy, else CSV */
-    long rows;      /* rows written */
-    fu_measure_state meas;   /* [output] encoder_counts, noise_std, seed */
-    const char *failed;      /* the output a write to failed, and why */
-    int failed_errno;
-} sinks;
-
-/* Notes which output a write failed on, with errno; returns -1. */
-static int write_failed(sinks *k, const fu_cli_output *o)
-{
-    const int e = errno;
-    if (k->failed == NULL) {
-        k->failed = o->name;
-        k->failed_errno = e;
-    }
-    if (o->fp == stdout)
-        fu_cli_stdout_failed(e);
-    return -1;
-}
-
-static int write_row(void *ctx, const fu_sample *s)
-{
-    sinks *k = ctx;
-    fu_sample measured;
-    k->rows++;
-    if (fu_measure_active(&k->sc->meas)) {   /* the rows only, not the run */
-        measured = *s;
-        fu_measure_apply(&k->meas, &measured.y[0], &measured.y[2]);
-        s = &measured;
-    }
-    errno = 0;
-    const int rc = k->npy
-        ? fu_npy_write_row(k->out->fp, k->sc->cols, k->sc->ncols, &k->sc->p,
-                           s)
-        : fu_csv_write_row(k->out->fp, k->sc->cols, k->sc->ncols,
-                           k->sc->precision, &k->sc->p, s);
-    return rc == 0 ? 0 : write_failed(k, k->out);
-}
-
-/* The header before the rows (CSV), or the .npy header to be completed
- * by finish_trajectory. */
-static int begin_trajectory(sinks *k)
-{
-    errno = 0;
-    const int rc = k->npy
-        ? fu_npy_begin(k->out->fp, k->sc->cols, k->sc->ncols)
-        : fu_csv_write_header(k->out->fp, k->sc->cols, k->sc->ncols);
-    return rc == 0 ? 0 : write_failed(k, k->out);
-}
-
-static int finish_trajectory(sinks *k)
-{
-    if (!k->npy)
-        return 0;
-    errno = 0;
-    if (fu_npy_finish(k->out->fp, k->sc->cols, k->sc->ncols, k->rows) != 0)
-        return write_failed(k, k->out);
-    return 0;
-}
-
-static int write_event(void *ctx, double t, int from, int to,
-                       const char *cause)
-{
-    sinks *k = ctx;
-    if (k->events->fp == NULL)
-        return 0;
-    errno = 0;
-    if (fprintf(k->events->fp, "%.17g,%d,%d,%s\n", t, from, to, cause) < 0)
-        return write_failed(k, k->events);
-    return 0;
-}
-
-/* "furuta-sim: writing NAME: REASON" for the first failed write. */
-static int report_write_failure(const sinks *k)
-{
-    fu_cli_error(FU_CMD_SIMULATE, "writing %s: %s", k->failed,
-                 k->failed_errno ? strerror(k->failed_errno)
-                                 : "write error");
-    return FU_EXIT_OUTPUT;
 }
 
 /* CPU seconds this process has used so far. */
@@ -284,49 +185,51 @@ static void catch_stop_signals(void)
     sigaction(SIGTERM, &sa, NULL);
 }
 
-/* Opens the outputs and writes their headers; 0, or -1 with err set. */
-static int open_outputs(const options *o, sinks *k, fu_error *err)
+/* The first failed write of the run to standard output, for
+ * fu_cli_finish_stdout's message. */
+static void note_stdout_failure(const fu_output *out)
 {
-    if (fu_cli_open_output(k->out, o->out_path, err) != 0)
+    if (out->failed != NULL && out->failed == stdout)
+        fu_cli_stdout_failed(out->failed_errno);
+}
+
+/* Opens the files and the library's outputs on them (headers written);
+ * 0, or -1 with err set. */
+static int open_outputs(const options *o, const fu_scenario *sc,
+                        fu_cli_output *traj, fu_cli_output *events,
+                        fu_output *out, fu_error *err)
+{
+    if (fu_cli_open_output(traj, o->out_path, err) != 0)
         return -1;
-    if (o->events_path) {
-        if (fu_cli_open_output(k->events, o->events_path, err) != 0)
-            return -1;
-        errno = 0;
-        if (fputs("t,from_mode,to_mode,cause\n", k->events->fp) == EOF) {
-            write_failed(k, k->events);
-            return fu_error_code_set(err, FU_ERR_OUTPUT, "writing %s: %s",
-                                     k->failed, strerror(k->failed_errno));
-        }
-    }
+    if (o->events_path
+        && fu_cli_open_output(events, o->events_path, err) != 0)
+        return -1;
     /* .npy: the row count goes into the header at the end */
-    if (k->npy && fu_cli_output_rewindable(k->out, err) != 0)
+    if (o->npy && fu_cli_output_rewindable(traj, err) != 0)
         return -1;
-    if (begin_trajectory(k) != 0)
-        return fu_error_code_set(err, FU_ERR_OUTPUT, "writing %s: %s",
-                                 k->failed, k->failed_errno
-                                 ? strerror(k->failed_errno) : "write error");
-    return 0;
+    const int rc = fu_output_open(out, sc, traj->fp, traj->name,
+                                  o->npy ? FU_OUTPUT_NPY : FU_OUTPUT_CSV,
+                                  events->fp, events->name, err);
+    note_stdout_failure(out);
+    return rc;
 }
 
 static int run(const options *o, const fu_scenario *sc)
 {
     fu_cli_output out_file = {0}, events_file = {0};
-    sinks k = { sc, &out_file, &events_file, o->npy, 0, { { 0 }, 0, 0 },
-                NULL, 0 };
-    fu_measure_init(&k.meas, &sc->meas);
+    fu_output out;
     fu_cli_outcome what = FU_CLI_DROP;
     fu_error err;
     fu_error_clear(&err);
     int status;
 
-    if (open_outputs(o, &k, &err) != 0) {
+    if (open_outputs(o, sc, &out_file, &events_file, &out, &err) != 0) {
         fu_cli_error(FU_CMD_SIMULATE, "%s", err.msg);
         status = fu_error_exit_status(&err);
         goto cleanup;
     }
     catch_stop_signals();
-    fu_sim_sink sink = { write_row, write_event, &k, &stop_signal };
+    const fu_sim_sink sink = fu_output_sink(&out, &stop_signal);
     fu_sim_stats stats;
     const double cpu0 = cpu_seconds();
     const fu_sim_status rc = fu_sim_run(sc, &sink, &stats, &err);
@@ -348,11 +251,15 @@ static int run(const options *o, const fu_scenario *sc)
         what = FU_CLI_PARTIAL;
         break;
     case FU_SIM_OUTPUT:
-        status = report_write_failure(&k);
         break;
     }
-    if (what != FU_CLI_DROP && finish_trajectory(&k) != 0) {
-        status = report_write_failure(&k);
+    fu_error werr;
+    fu_error_clear(&werr);
+    if (rc == FU_SIM_OUTPUT ? fu_output_error(&out, &werr) != 0
+        : what != FU_CLI_DROP && fu_output_finish(&out, &werr) != 0) {
+        note_stdout_failure(&out);
+        fu_cli_error(FU_CMD_SIMULATE, "%s", werr.msg);
+        status = fu_error_exit_status(&werr);
         what = FU_CLI_DROP;
     }
 
