@@ -22,3 +22,12 @@ foreach name : ['friction', 'pend_friction', 'input', 'csv', 'npy', 'nvec']
     dependencies : furuta_dep, include_directories : test_inc)
   test(name, exe, suite : 'unit')
 endforeach
+
+# A library caller gets furuta-sim's bytes for the same scenario (the
+# [output] measurement model, .npy, the events file): the test runs the
+# built furuta-sim on the scenario it runs through furuta/output.h.
+unit_output = executable('unit_output', 'test_output.c',
+  dependencies : furuta_dep, include_directories : test_inc)
+test('output', unit_output,
+  args : [furuta_exe, files('data/measured.ini')],
+  suite : 'unit')
