@@ -1,7 +1,8 @@
 # Suite 'install': `meson install` into a DESTDIR, then the installed
 # binary on an installed scenario, `man -l` on the installed page and the
-# bash completion. Suite 'tools': tools/plot, tools/sweep and tools/bench
-# (that it runs, not how fast) on the built binary. The scripts install
+# bash completion. Suite 'tools': tools/plot, tools/sweep, tools/bench
+# (that it runs, not how fast) on the built binary, and tools/mutants
+# (mutants.sh: generation and a run on a fixture). The scripts install
 # what they lack (man-db, gnuplot-nox, parallel, GNU time) through
 # tools/lib/setup.sh; FURUTA_BUILD points its lock at this build
 # directory, so that concurrent tests do not run apt-get at once.
@@ -33,6 +34,14 @@ test('sweep', bash,
 
 test('bench', bash,
   args : [files('bench.sh'), meson.project_source_root(), furuta_exe],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
+
+# tools/mutants: --list on src/ and a six-mutant run on a tiny fixture
+# project (tests/install/mutants-fixture), not the mutation run itself.
+test('mutants', bash,
+  args : [files('mutants.sh'), meson.project_source_root()],
   env : tools_env,
   suite : 'tools',
   timeout : 300)

@@ -9,6 +9,8 @@ double scale(const double *v, int n);
 int check(int a, int b);
 double count_up(double x);
 int pick(int k);
+int count_names(void);
+double half_neg(int x);
 
 /* x < lo -> x <= lo is equivalent: both return lo at x == lo. */
 int clamp(int x, int lo, int hi)
@@ -51,4 +53,17 @@ int pick(int k)
     case 1: return 7;
     default: return 9;
     }
+}
+
+/* Not mutated: the pointer declarators, the index in sizeof names[0], the
+ * unary minus after the cast. */
+int count_names(void)
+{
+    static const char *names[] = { "a", "b" };
+    return (int)(sizeof names / sizeof names[0]);
+}
+
+double half_neg(int x)
+{
+    return (double)-x * 0.5;
 }
