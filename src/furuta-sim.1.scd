@@ -76,8 +76,10 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 *--stats*
 	Print solver statistics on standard error as *name = value* lines:
 	*steps*, *rhs_evals*, *root_evals*, *err_test_fails*,
-	*nonlin_conv_fails*, *events*, *restarts*, *rows*, *t_reached* and the
-	peak memory *peak_rss_kib*.
+	*nonlin_conv_fails*, *events*, *restarts*, *rows*, *t_reached*, the
+	CPU seconds of the run alone *cpu_run_s* (without starting the process
+	and loading the scenario) and per right-hand-side evaluation
+	*cpu_per_rhs_us* (microseconds), and the peak memory *peak_rss_kib*.
 
 *--max-rows* _N_
 	Refuse (exit status 2, before writing anything) a run that would write

@@ -13,3 +13,8 @@ exe = executable('analytic_control', 'test_control.c',
   dependencies : furuta_dep, include_directories : test_inc)
 test('control', exe, args : [meson.project_source_root() / 'scenarios'],
   suite : 'analytic', timeout : 300)
+
+# a feedback run starting exactly at its saturation limit, moving inside
+test('saturation-tie', find_program('sh'),
+  args : [files('saturation_tie.sh'), furuta_exe, files('saturation-tie.ini')],
+  suite : 'analytic')

@@ -6,3 +6,7 @@ test('failures', find_program('sh'),
   args : [files('failures.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'reliability',
   timeout : 120)
+
+test('stats', find_program('sh'),
+  args : [files('stats.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
