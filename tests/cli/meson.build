@@ -10,3 +10,7 @@ test('failures', find_program('sh'),
 test('stats', find_program('sh'),
   args : [files('stats.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
+
+test('ident-oom', find_program('sh'),
+  args : [files('ident_oom.sh'), furuta_exe],
+  suite : 'cli')
