@@ -20,6 +20,7 @@ shipped_scenarios = [
   'lund-spinning',
   'lund-swingup',
   'qube-servo2',
+  'qube-servo2-quanser',
   'ramp-breakaway',
   'sine-stickslip',
   'table-input',
@@ -30,6 +31,7 @@ test_scenarios = [
   'bdf-release',
   'events-all-columns',
   'karnopp-sine-events',
+  'karnopp-viscous-edges',
   'lumped-upright-fall',
   'step-coulomb',
 ]
