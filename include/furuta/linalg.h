@@ -94,7 +94,8 @@ double fu_linalg_match_roots(int n, const double *wre, const double *wim,
  * C = [b, a b, ..., a^(n-1) b] and p the wanted polynomial. Returns -1
  * (l unspecified) when the pair is not controllable to working precision:
  * when C, its column j divided by |b|_1 rho^j (rho the 1-norm of the
- * balanced a), has a reciprocal condition number below n * DBL_EPSILON.
+ * balanced a), has a reciprocal condition number below n * DBL_EPSILON,
+ * and when l is not finite (e.g. c has an infinite or NaN coefficient).
  * (Ackermann's formula is not backward stable; its error grows like
  * eps / rcond(C). For the pendulum's n = 4 it is ample.) */
 int fu_linalg_place(int n, const double *a, const double *b, const double *c,
