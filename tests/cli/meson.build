@@ -23,3 +23,7 @@ test('ident-oom', find_program('sh'),
 test('held', find_program('sh'),
   args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
+
+test('multisine-limit', find_program('sh'),
+  args : [files('multisine_limit.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
