@@ -27,6 +27,8 @@ stick-slip friction
 
 *furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
 
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+
 # DESCRIPTION
 
 *furuta-sim* integrates the equations of motion of the Furuta pendulum
@@ -53,7 +55,8 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	name the *--set*. Also accepted by every subcommand.
 
 *-o* _FILE_
-	Write the trajectory to _FILE_ instead of standard output. It is written
+	Write the trajectory to _FILE_ instead of standard output (*-o -* is
+	standard output). It is written
 	under a temporary name in the same directory and renamed into place only
 	when the run succeeds: a failed run leaves an existing _FILE_ untouched
 	and never a truncated one. A run that stops early (solver failure or
@@ -62,16 +65,19 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--events* _FILE_
 	Write every mode switch to _FILE_ as CSV *t,from_mode,to_mode,cause*
-	(see *EVENTS*), with the same all-or-nothing rule as *-o*.
+	(see *EVENTS*), with the same all-or-nothing rule as *-o* (*-* is
+	standard output).
 
 *--format* csv|npy
 	The trajectory's format. Default: *npy* when the _FILE_ of *-o* ends in
-	*.npy*, else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
+	*.npy* (in any case: *.NPY* too), else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
 	a structured array with one float64 field per column, named like the
 	CSV columns (the mode as a float), which *numpy.load* reads with no
 	parsing (*a = numpy.load("out.npy"); a["theta"]*). Its header holds the
-	row count, rewritten at the end, so npy output needs a regular file:
-	give *-o* _FILE_*.npy*.
+	row count, rewritten at the end, so npy output needs a file of its own
+	to seek in: give *-o* _FILE_*.npy*, or redirect standard output to a
+	file with *>*. A pipe, a file opened for appending (*>>*) and a file that
+	already holds other output before it are refused (exit status 4).
 
 *--stats*
 	Print solver statistics on standard error as *name = value* lines:
@@ -91,6 +97,12 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--version*
 	Print the version and the SUNDIALS version it was built with.
+
+Every option but *--set* may be given once. An option of another command
+is refused with "does not go with", an unknown one with "unknown option";
+numbers are plain decimals as in scenario files (*0x10*, *nan*, *1e400*
+and empty values are errors). Messages quote the user's text with its
+control characters written as \\xNN.
 
 # COMMANDS
 
@@ -155,6 +167,39 @@ name one of these commands; each has its own *--help*.
 	3 when the data do not determine the parameters (the arm never moves,
 	no torque, the noise dominates); warnings go to standard error and
 	into the output.
+
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+	How well the scenario's model predicts recordings of the rig. Each
+	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
+	input, *tau_u*; with a *[motor]* in the scenario the input is the
+	voltage) is simulated from its measured state with its measured input
+	applied as a zero-order hold, each value from its time stamp until the
+	next (as the rig's DAC applied it), _S_ seconds late (*--delay*;
+	default the scenario's *[input]* *delay*, else 0). The measured state
+	is that of the local polynomial fit *identify* differentiates with
+	(*--cutoff*, default 15 Hz), at the first sample whose fit window lies
+	inside the data. The scenario gives the model, friction, motor and
+	solver; its *[initial]*, *[input]* and *[output]* are not used.
+	*--trim-start* and *--trim-end* (seconds) replay each recording as if
+	it began that much later and ended that much earlier (e.g. to leave
+	out a hand-held start). Printed as CSV on standard output, header
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
+	recording a line *open* (one run over the whole recording, compared
+	with the recorded angles at every sample) and one per horizon _H_
+	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
+	restarted from the measured state every _H_ seconds, each compared at
+	its last sample within _H_ of its start, the k-step-ahead prediction
+	error; *n* counts the comparisons, errors are in rad. Then the same
+	pooled over all recordings, recording *all*. *-o* _DIR_ writes each
+	open-loop simulation to _DIR_/_NAME_.replay.csv (_NAME_ the
+	recording's file name without *.csv*) with the columns
+	*t,phi,phidot,theta,thetadot,u,tau_u* at the recording's samples
+	from the start on (angles by cubic Hermite interpolation of the
+	solver's rows); *tools/plot* _NAME_.replay.csv *--overlay* _DATA_
+	draws measured over simulated. Everything is computed before anything
+	is written: on a failure standard output is empty and _DIR_ unchanged.
+	Exit status 2 for a bad command line, scenario or _DATA_ (too short for
+	one rate estimate), 3 when a simulation fails.
 
 The analysis commands use only the scenario's *[model]* (and *--set*);
 their output is complete or absent: a failure leaves standard output empty.
@@ -272,7 +317,9 @@ and a lumped set without *beta_s* give.
 
 *b_theta*
 	Viscous damping of the pendulum joint [N m s/rad]:
-	tau_theta = -b_theta\*thetadot. Default 0; >= 0.
+	tau_theta = -b_theta\*thetadot. Default 0; >= 0. The name of
+	*[pendulum_friction]* *tau_v* in scenarios without that section;
+	giving both is an error.
 
 ## [friction]
 
@@ -322,6 +369,40 @@ The models:
   pushed back in), furuta-sim follows its Filippov solution, which slides
   along the edge phidot = ±phidot_eps (a *slide* event, ended by
   *band_enter* or *slide_end*).
+
+## [pendulum_friction]
+
+Friction on the pendulum joint, with the arm's models and keys (a key the
+model does not use is an error). The friction torque F_p acts as
+tau_theta = -F_p.
+
+*model*
+	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
+	band model is the arm's only). Default *none*.
+
+*tau_c*
+	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.
+
+*tau_s*
+	Breakaway level [N m]. >= *tau_c*; required by *stiction*.
+
+*tau_v*
+	Viscous coefficient [N m s/rad], *[model]* *b_theta* in scenarios
+	without this section. >= 0; required by *viscous*, optional (default 0)
+	for *coulomb* and *stiction*.
+
+With *coulomb* or *stiction* the pendulum joint has the exact modes too,
+switched at located events (*stick_theta*, *breakaway_theta*,
+*reversal_theta*). While it is stuck, thetadot = thetaddot = 0 exactly,
+the arm moves alone, phiddot = (tau_u - tau_F)/(alpha + beta_s sin^2
+theta), and F_p is the constraint torque F_p = delta sin(theta) + beta_s
+cos(theta) sin(theta) phidot^2 - gamma cos(theta) phiddot (eq. 18, second
+row); it breaks away when the size of F_p reaches tau_s. Both joints stuck
+(the rig at rest): tau_F = tau_u and F_p = delta sin(theta). When one joint
+sticks or breaks away, the other's constraint torque jumps, and a stuck
+other joint is decided again at that instant (when both break away at
+once, each the way its own constraint torque pushes). The derivation is in
+*src/friction.c*.
 
 ## [initial]
 
@@ -579,6 +660,27 @@ The CSV has a header line naming its columns, then one row per output time.
 	The arm's angular momentum (alpha + beta_s sin^2 theta) phidot + gamma
 	cos(theta) thetadot [kg m^2/s].
 
+*tau_f_theta*
+	The friction torque on the pendulum joint, F_p [N m]: b_theta\*thetadot,
+	plus ±tau_c while slipping with *[pendulum_friction]*; while stuck, the
+	constraint torque.
+
+*mode_theta*
+	The pendulum joint's mode, coded as *mode*.
+
+*work_f*
+	The work done against friction since t = 0, on both joints: the
+	integral of phidot\*tau_F + thetadot\*F_p [J] (>= 0, the energy
+	dissipated).
+
+*work_u*
+	The work done by the drive since t = 0, the integral of
+	phidot\*tau_u [J]. energy(t) - energy(0) = work_u - work_f holds in every
+	run, to the solver's accuracy (about 1e-9 J at the default tolerances
+	for the Lund rig). Both are integrated only when selected, by 5-point
+	Gauss-Legendre quadrature along the solver's interpolant over each of its
+	steps: selecting them changes no other column.
+
 # EVENTS
 
 *--events* _FILE_ writes the header *t,from_mode,to_mode,cause* and one line
@@ -592,6 +694,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *reversal*
 	phidot reached 0 and the arm slips on backwards.
+
+*stick_theta*, *breakaway_theta*, *reversal_theta*
+	The same for the pendulum joint (*[pendulum_friction]* *coulomb* or
+	*stiction*); the mode codes are then the pendulum joint's. When both
+	joints switch at one instant, the arm's line comes first.
 
 *band_enter*, *band_exit*
 	The arm enters or leaves karnopp's band.
@@ -608,6 +715,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *catch*
 	The swing-up hands over to the balancing law.
+
+Several switches can happen at one instant (a controller's saturation
+corner where the arm breaks away or sticks): all are handled and reported,
+the friction mode's first, then the controller's (saturation corners, then
+the angle wrap or the catch), each with its own line at the same *t*.
 
 A run stops (exit status 3, "chattering") once 100 mode switches in a row
 each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno
@@ -631,12 +743,15 @@ behaviour, which no finite run resolves), and once more than
 	mode and why (CVODE's flag and message, a NaN met in the right-hand side
 	or a root function, the *max_steps* or *max_events* bound, or
 	chattering); the rows already written stay on standard output (with
-	*-o*, in _FILE_*.partial*).
+	*-o*, in _FILE_*.partial*). *linearize* and *gains*: an eigenvalue
+	iteration did not converge. *identify*: the data do not determine the
+	parameters.
 
 *4*
 	Output failure: an output file cannot be created, or writing standard
 	output or a file failed (disk full, standard output closed); a message
-	says which.
+	says which and why (*furuta-sim: writing standard output: No space left
+	on device*).
 
 *5*
 	Interrupted by SIGINT or SIGTERM: the run stops at the next solver step,

@@ -18,6 +18,8 @@ model.J_arm model.l_cm model.J_px model.J_py model.J_pz
 model.alpha model.beta model.gamma model.delta model.beta_s model.b_theta
 friction.model friction.tau_c friction.tau_s friction.tau_v
 friction.phidot_eps
+pendulum_friction.model pendulum_friction.tau_c pendulum_friction.tau_s
+pendulum_friction.tau_v
 initial.phi initial.phidot initial.theta initial.thetadot
 input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
@@ -31,12 +33,14 @@ output.dt output.columns output.precision output.events
 output.encoder_counts output.noise_std output.seed
 '
 
-_furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi'
+_furuta_sim_columns='t phi phidot theta thetadot u tau_u tau_f mode energy p_phi
+tau_f_theta mode_theta work_f work_u'
 
 # The values of the keys that take one of a few words.
 _furuta_sim_values() {
     case $1 in
         friction.model) echo none viscous coulomb stiction karnopp ;;
+        pendulum_friction.model) echo none viscous coulomb stiction ;;
         input.type) echo none constant step ramp sine chirp multisine table \
                          feedback swingup ;;
         input.about) echo upright hanging ;;
@@ -75,7 +79,7 @@ _furuta_sim() {
     local cmd=''
     if [[ $n -ge 3 ]]; then
         case ${words[1]} in
-            describe|equilibria|linearize|gains|identify) cmd=${words[1]} ;;
+            describe|equilibria|linearize|gains|identify|replay) cmd=${words[1]} ;;
         esac
     fi
 
@@ -120,7 +124,16 @@ _furuta_sim() {
             COMPREPLY=("${COMPREPLY[@]#"$cut"}")
             return 0
             ;;
-        -o|--events)
+        -o)
+            compopt -o filenames 2>/dev/null
+            if [[ $cmd == replay ]]; then   # a directory
+                mapfile -t COMPREPLY < <(compgen -d -- "$rlword")
+            else
+                mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
+            fi
+            return 0
+            ;;
+        --events)
             compopt -o filenames 2>/dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
             return 0
@@ -135,7 +148,7 @@ _furuta_sim() {
             mapfile -t COMPREPLY < <(compgen -W 'upright hanging' -- "$rlword")
             return 0
             ;;
-        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period)
+        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period|--horizon|--delay|--cutoff|--trim-start|--trim-end)
             return 0   # a number
             ;;
     esac
@@ -150,6 +163,8 @@ _furuta_sim() {
                          --set -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed -h --help' ;;
+            replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
+                          -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
@@ -161,12 +176,25 @@ _furuta_sim() {
     # command.
     compopt -o filenames 2>/dev/null
     if [[ $n -eq 2 ]]; then
-        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify' \
+        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify replay' \
             -- "$rlword")
+    fi
+    # identify's DATA and replay's after the scenario are recordings
+    local data=''
+    [[ $cmd == identify ]] && data=yes
+    if [[ $cmd == replay ]]; then
+        local i
+        for ((i = 2; i < n - 1; i++)); do
+            case ${words[i]} in
+                --horizon|--cutoff|--delay|--trim-start|--trim-end|-o|--set) ((i++)) ;;
+                -*) ;;
+                *) data=yes ;;
+            esac
+        done
     fi
     local f
     while IFS= read -r f; do
-        if [[ -d $f || $f == *.ini ]]; then
+        if [[ -d $f || ( -z $data && $f == *.ini ) || ( -n $data && $f == *.csv ) ]]; then
             cand+=("$f")
         fi
     done < <(compgen -f -- "$rlword")
