@@ -33,6 +33,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -49,7 +50,8 @@ static const double pi = 3.14159265358979323846;
 #define NCOEF (DEGREE + 1)
 
 static const char *const param_names[FU_IDENT_NPAR] = {
-    "alpha", "beta", "gamma", "delta", "tau_c", "tau_v",
+    "alpha", "beta", "beta_s", "gamma", "delta", "tau_c", "tau_v",
+    "tau_c_theta", "b_theta", "theta_offset",
 };
 
 const char *fu_ident_param_name(int k)
@@ -57,28 +59,52 @@ const char *fu_ident_param_name(int k)
     return k >= 0 && k < FU_IDENT_NPAR ? param_names[k] : "?";
 }
 
+int fu_ident_param_index(const char *name)
+{
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        if (strcmp(name, param_names[k]) == 0)
+            return k;
+    return -1;
+}
+
 void fu_ident_default_options(fu_ident_options *o)
 {
+    memset(o, 0, sizeof *o);
     o->cutoff = 15.0;
     o->eq_cutoff = 3.0;
     o->trim_start = 0.0;
     o->trim_end = 0.0;
     o->weight_theta = 1.0;
     o->min_speed = 0.05;
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        o->role[k] = FU_IDENT_FREE;
+    o->role[FU_IDENT_BETA_S] = FU_IDENT_TIED;
+    o->role[FU_IDENT_TAU_C_THETA] = FU_IDENT_FIXED;
+    o->role[FU_IDENT_B_THETA] = FU_IDENT_FIXED;
+    o->role[FU_IDENT_THETA_OFFSET] = FU_IDENT_FIXED;
+}
+
+void fu_ident_default_read_options(fu_ident_read_options *ro)
+{
+    memset(ro, 0, sizeof *ro);
+    ro->need_phi = 1;
+    ro->need_input = 1;
 }
 
 /* ---- reading DATA.csv ------------------------------------------------- */
 
-enum { COL_T, COL_PHI, COL_THETA, COL_TAU, NREQ };
-static const char *const required_names[NREQ] = { "t", "phi", "theta",
-                                                  "tau_u" };
+enum { COL_T, COL_PHI, COL_THETA, COL_TAU, COL_U, NCOLS };
+static const char *const column_names[NCOLS] = { "t", "phi", "theta",
+                                                 "tau_u", "u" };
 
 typedef struct reader {
     const char *name;
     fu_error *err;
+    const fu_ident_read_options *ro;
     int line;
     int nfields;              /* from the header; 0 before it */
-    int where[NREQ];          /* field index of each required column */
+    int where[NCOLS];         /* field index of each column, or -1 */
+    int input_col;            /* COL_TAU, COL_U or -1 */
     size_t cap;
     fu_ident_data *d;
 } reader;
@@ -89,13 +115,19 @@ static int grow(reader *rd)
     if (d->n < rd->cap)
         return 0;
     const size_t cap = rd->cap ? 2 * rd->cap : 1024;
-    double **cols[NREQ] = { &d->t, &d->phi, &d->theta, &d->tau };
-    for (int c = 0; c < NREQ; c++) {
+    double **cols[4] = { &d->t, &d->phi, &d->theta, &d->tau };
+    for (int c = 0; c < 4; c++) {
+        if (c == 3 && rd->input_col < 0)
+            continue;
         double *p = realloc(*cols[c], cap * sizeof *p);
         if (p == NULL)
             return -1;
         *cols[c] = p;
     }
+    int *l = realloc(d->line, cap * sizeof *l);
+    if (l == NULL)
+        return -1;
+    d->line = l;
     rd->cap = cap;
     return 0;
 }
@@ -120,15 +152,23 @@ static int split_fields(char *s, char **fields, int max)
 
 #define MAX_FIELDS 256
 
+static int missing_column(reader *rd, int c)
+{
+    return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
+                       "column '%s' (identify needs t, phi, theta and "
+                       "tau_u, named in the first line)", column_names[c]);
+}
+
 static int read_header(reader *rd, char *s)
 {
     char *fields[MAX_FIELDS];
     char q[FU_INI_QUOTE_MAX];
+    const fu_ident_read_options *ro = rd->ro;
     const int n = split_fields(s, fields, MAX_FIELDS);
     if (n < 0)
         return fu_error_at(rd->err, rd->name, rd->line, "the header has "
                            "more than %d columns", MAX_FIELDS);
-    for (int c = 0; c < NREQ; c++)
+    for (int c = 0; c < NCOLS; c++)
         rd->where[c] = -1;
     for (int i = 0; i < n; i++) {
         for (int j = 0; j < i; j++)
@@ -136,19 +176,54 @@ static int read_header(reader *rd, char *s)
                 return fu_error_at(rd->err, rd->name, rd->line, "column "
                                    "'%s' appears twice in the header",
                                    fu_ini_quote(fields[i], q));
-        for (int c = 0; c < NREQ; c++)
-            if (strcmp(fields[i], required_names[c]) == 0)
+        for (int c = 0; c < NCOLS; c++)
+            if (strcmp(fields[i], column_names[c]) == 0)
                 rd->where[c] = i;
     }
-    for (int c = 0; c < NREQ; c++) {
-        if (rd->where[c] < 0)
-            return fu_error_at(rd->err, rd->name, rd->line, "the header "
-                               "has no column '%s' (identify needs t, phi, "
-                               "theta and tau_u, named in the first line)",
-                               required_names[c]);
+    if (ro->rate > 0.0 && rd->where[COL_T] >= 0)
+        return fu_error_at(rd->err, rd->name, rd->line, "the header has a "
+                           "column 't', and --rate was given: time stamps "
+                           "or a rate, not both (drop --rate)");
+    if (ro->rate <= 0.0 && rd->where[COL_T] < 0)
+        return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
+                           "column 't' (identify needs t, phi, theta and "
+                           "tau_u, named in the first line; a log without "
+                           "time stamps needs --rate HZ)");
+    if (rd->where[COL_THETA] < 0)
+        return missing_column(rd, COL_THETA);
+    if (rd->where[COL_PHI] < 0 && ro->need_phi)
+        return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
+                           "column 'phi' (identify needs t, phi, theta and "
+                           "tau_u, named in the first line; with the arm "
+                           "locked, --pendulum-only reads phi as 0)");
+    rd->input_col = -1;
+    if (ro->need_input) {
+        if (ro->volts) {
+            if (rd->where[COL_U] < 0)
+                return fu_error_at(rd->err, rd->name, rd->line, "the header "
+                                   "has no column 'u' (the motor's voltage, "
+                                   "which identify reads when the motor is "
+                                   "given)");
+            rd->input_col = COL_U;
+        } else if (rd->where[COL_TAU] < 0) {
+            if (rd->where[COL_U] >= 0)
+                return fu_error_at(rd->err, rd->name, rd->line, "the header "
+                                   "has a column 'u' (the motor's voltage) "
+                                   "but no 'tau_u': give the motor's "
+                                   "constants, --scenario FILE (its [motor] "
+                                   "section) or --motor R_m=OHM,k_t=NM_A,"
+                                   "k_m=VS_RAD, to use u");
+            return missing_column(rd, COL_TAU);
+        } else {
+            rd->input_col = COL_TAU;
+        }
     }
     rd->nfields = n;
     rd->d->header_line = rd->line;
+    rd->d->no_phi = rd->where[COL_PHI] < 0;
+    rd->d->input = rd->input_col == COL_TAU ? FU_IDENT_IN_TAU
+                   : rd->input_col == COL_U ? FU_IDENT_IN_VOLTS
+                                            : FU_IDENT_IN_NONE;
     return 0;
 }
 
@@ -165,16 +240,18 @@ static int read_row(reader *rd, char *s)
         return fu_error_at(rd->err, rd->name, rd->line, "%d fields, but the "
                            "header (line %d) names %d", n,
                            rd->d->header_line, rd->nfields);
-    double v[NREQ];
-    for (int c = 0; c < NREQ; c++) {
+    double v[NCOLS] = { 0 };
+    for (int c = 0; c < NCOLS; c++) {
+        if (rd->where[c] < 0 || (c >= COL_TAU && c != rd->input_col))
+            continue;
         const char *text = fields[rd->where[c]];
         const char *why = fu_ini_parse_real(text, &v[c]);
         if (why != NULL)
             return *text == '\0'
                    ? fu_error_at(rd->err, rd->name, rd->line, "%s: %s",
-                                 required_names[c], why)
+                                 column_names[c], why)
                    : fu_error_at(rd->err, rd->name, rd->line, "%s = %s: %s",
-                                 required_names[c], fu_ini_quote(text, q),
+                                 column_names[c], fu_ini_quote(text, q),
                                  why);
     }
     /* an angle beyond 1e9 rad is no measurement, and unwrapping such
@@ -182,12 +259,14 @@ static int read_row(reader *rd, char *s)
     for (int c = COL_PHI; c <= COL_THETA; c++) {
         if (fabs(v[c]) > FU_IDENT_MAX_ANGLE)
             return fu_error_at(rd->err, rd->name, rd->line, "%s = %s: not an "
-                               "angle (|%s| > %g rad)", required_names[c],
+                               "angle (|%s| > %g)", column_names[c],
                                fu_ini_quote(fields[rd->where[c]], q),
-                               required_names[c], FU_IDENT_MAX_ANGLE);
+                               column_names[c], FU_IDENT_MAX_ANGLE);
     }
     fu_ident_data *d = rd->d;
-    if (d->n > 0 && !(v[COL_T] > d->t[d->n - 1]))
+    if (rd->ro->rate > 0.0)
+        v[COL_T] = (double)d->n / rd->ro->rate;
+    else if (d->n > 0 && !(v[COL_T] > d->t[d->n - 1]))
         return fu_error_at(rd->err, rd->name, rd->line, "t = %s is not "
                            "after the previous row's t = %.17g (times must "
                            "increase strictly)", fu_ini_quote(fields[
@@ -197,7 +276,9 @@ static int read_row(reader *rd, char *s)
     d->t[d->n] = v[COL_T];
     d->phi[d->n] = v[COL_PHI];
     d->theta[d->n] = v[COL_THETA];
-    d->tau[d->n] = v[COL_TAU];
+    if (rd->input_col >= 0)
+        d->tau[d->n] = v[rd->input_col];
+    d->line[d->n] = rd->line;
     d->n++;
     return 0;
 }
@@ -223,13 +304,60 @@ static long unwrap(size_t n, double *x)
     return count;
 }
 
+/* The quantisation step of x: the smallest non-zero step between rows,
+ * when (nearly) every step is a whole multiple of it; else 0. */
+static double quantum(size_t n, const double *x)
+{
+    double q = INFINITY;
+    for (size_t i = 0; i + 1 < n; i++) {
+        const double s = fabs(x[i + 1] - x[i]);
+        if (s > 0.0 && s < q)
+            q = s;
+    }
+    if (!isfinite(q))
+        return 0.0;
+    size_t off = 0, steps = 0;
+    for (size_t i = 0; i + 1 < n; i++) {
+        const double k = fabs(x[i + 1] - x[i]) / q;
+        if (k == 0.0)
+            continue;
+        steps++;
+        if (fabs(k - nearbyint(k)) > 1e-3)
+            off++;
+    }
+    return steps > 0 && off * 100 <= steps ? q : 0.0;
+}
+
+/* 1 when q is 360 / 2^k for some k in 6..24 (an encoder's step in
+ * degrees). */
+static int degrees_step(double q)
+{
+    for (int k = 6; k <= 24; k++)
+        if (fabs(q * ldexp(1.0, k) / 360.0 - 1.0) < 1e-5)
+            return 1;
+    return 0;
+}
+
 int fu_ident_read(FILE *in, const char *name, fu_ident_data *d,
                   fu_error *err)
 {
+    return fu_ident_read_with(in, name, NULL, d, err);
+}
+
+int fu_ident_read_with(FILE *in, const char *name,
+                       const fu_ident_read_options *ro, fu_ident_data *d,
+                       fu_error *err)
+{
+    fu_ident_read_options defaults;
+    if (ro == NULL) {
+        fu_ident_default_read_options(&defaults);
+        ro = &defaults;
+    }
     reader rd;
     memset(&rd, 0, sizeof rd);
     rd.name = name;
     rd.err = err;
+    rd.ro = ro;
     rd.d = d;
     memset(d, 0, sizeof *d);
     char *buf = NULL;
@@ -264,6 +392,14 @@ int fu_ident_read(FILE *in, const char *name, fu_ident_data *d,
                     FU_IDENT_MIN_ROWS);
         goto cleanup;
     }
+    const double qraw = quantum(d->n, d->theta);
+    d->looks_degrees = !ro->degrees && qraw > 0.0 && degrees_step(qraw);
+    const double f = ro->degrees ? pi / 180.0 : 1.0;
+    for (size_t i = 0; i < d->n; i++) {
+        d->phi[i] *= f;
+        d->theta[i] = d->theta[i] * f + (ro->theta_hanging ? pi : 0.0);
+    }
+    d->step = qraw * f;
     d->unwrapped = unwrap(d->n, d->phi) + unwrap(d->n, d->theta);
     rc = 0;
 
@@ -274,16 +410,17 @@ cleanup:
     return rc;
 }
 
-int fu_ident_load(const char *path, fu_ident_data *d, fu_error *err)
+int fu_ident_load(const char *path, const fu_ident_read_options *ro,
+                  fu_ident_data *d, fu_error *err)
 {
     if (strcmp(path, "-") == 0)
-        return fu_ident_read(stdin, "<stdin>", d, err);
+        return fu_ident_read_with(stdin, "<stdin>", ro, d, err);
     FILE *f = fopen(path, "r");
     if (f == NULL) {
         memset(d, 0, sizeof *d);
         return fu_error_at(err, path, 0, "cannot open: %s", strerror(errno));
     }
-    const int rc = fu_ident_read(f, path, d, err);
+    const int rc = fu_ident_read_with(f, path, ro, d, err);
     fclose(f);
     return rc;
 }
@@ -294,6 +431,7 @@ void fu_ident_data_free(fu_ident_data *d)
     free(d->phi);
     free(d->theta);
     free(d->tau);
+    free(d->line);
     memset(d, 0, sizeof *d);
 }
 
@@ -308,6 +446,14 @@ static double biweight(double u)
 /* Which samples a fit uses: all, or only those of even or odd index (two
  * fits with independent noise, for the noise estimate of step 4). */
 enum { SET_ALL, SET_EVEN, SET_ODD, NSETS };
+
+/* A fourth set of fits: all samples with uniform dither of +-step/2 added
+ * (quantised angles only): the response to white noise at the
+ * quantisation's level, which the even/odd split misses where the angle
+ * moves less than a count per sample (both halves then see the same
+ * staircase). */
+#define SET_DITHER NSETS
+#define NFITS (NSETS + 1)
 
 /* The first index >= lo in the set, and the step between its members. */
 static size_t set_first(int set, size_t lo)
@@ -425,89 +571,97 @@ static void distance_to_marked(size_t n, const double *t,
     }
 }
 
-/* ---- the work arrays --------------------------------------------------- */
+/* ---- the run: recordings, segments, work arrays ------------------------- */
 
-enum { S_PHI, S_PHID, S_PHIDD, S_TH, S_THD, S_THDD, S_TAU, NSERIES };
+/* Columns of an equation: the parameters, the motor's back-EMF (known
+ * coefficient k_t k_m / R_m) and y (coefficient -1): sum a_k P_k = 0. */
+enum { COL_EMF = FU_IDENT_NPAR, COL_Y, NCOLX };
 
-typedef struct work {
-    size_t n;
-    const double *t;
-    /* smoothed signals and derivatives of each set (the even and odd sets
-     * only S_PHID .. S_THDD) */
-    double *s[NSETS][NSERIES];
-    unsigned char *ok, *slow, *fast, *edge, *use1, *use2;
-    double *dist;
-    double *a, *y;                /* the least-squares problem */
-    size_t m;
-    /* sum over the equations of d d^T, d = the difference of an equation
-     * built from the even and from the odd samples */
-    double dd[FU_IDENT_NPAR][FU_IDENT_NPAR];
-} work;
+enum { S_PHI, S_PHID, S_PHIDD, S_TH, S_THD, S_THDD, S_IN, S_SGTH, NSERIES };
 
-static void free_work(work *wk)
+/* A stretch of one recording with no jump in it. */
+typedef struct segment {
+    int file;
+    size_t first, n;              /* rows first .. first + n - 1 */
+    const double *t;              /* d->t + first */
+    double *s[NFITS][NSERIES];    /* fits (even/odd/dither: S_PHID ..
+                                     S_THDD) */
+    double *acc2[NFITS][2];       /* phiddot, thetaddot at 2 cutoff */
+    int dithered;                 /* the SET_DITHER fits exist */
+    unsigned char *ok, *ok2, *slow, *fast, *edge, *slow_th, *use1, *use2;
+    double *dist, *xin;
+} segment;
+
+/* One equation: the filtered entries from all samples, and the even- minus
+ * the odd-sample entries (noise, step 4). */
+typedef struct equation {
+    double a[NCOLX], d[NCOLX];
+    double q[NCOLX];              /* dithered minus plain (0: none) */
+    int file, row;
+} equation;
+
+typedef struct run {
+    const fu_ident_data *d;
+    size_t nd;
+    const fu_ident_options *o;
+    fu_ident_result *r;
+    double w, w2, spacing;
+    double y_gain, emf;           /* y = y_gain * input; P[COL_EMF] */
+    int pend_friction;            /* row 2 excludes slow pendulum samples */
+    double theta_shift;           /* a fixed theta_offset */
+    segment *seg;
+    size_t nseg, segcap;
+    equation *eq;
+    size_t m, eqcap;
+    double pfull[NCOLX];          /* P of the last solve */
+} run;
+
+static void free_segment(segment *g)
 {
-    for (int set = 0; set < NSETS; set++)
+    for (int set = 0; set < NFITS; set++) {
         for (int k = 0; k < NSERIES; k++)
-            free(wk->s[set][k]);
-    free(wk->ok);
-    free(wk->slow);
-    free(wk->fast);
-    free(wk->edge);
-    free(wk->use1);
-    free(wk->use2);
-    free(wk->dist);
-    free(wk->a);
-    free(wk->y);
+            free(g->s[set][k]);
+        for (int k = 0; k < 2; k++)
+            free(g->acc2[set][k]);
+    }
+    unsigned char *flags[] = { g->ok, g->ok2, g->slow, g->fast, g->edge,
+                               g->slow_th, g->use1, g->use2 };
+    for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
+        free(flags[k]);
+    free(g->dist);
+    free(g->xin);
 }
 
-static int alloc_work(work *wk, size_t n)
+static int alloc_segment(segment *g)
 {
-    memset(wk, 0, sizeof *wk);
-    wk->n = n;
-    for (int set = 0; set < NSETS; set++)
+    const size_t n = g->n;
+    for (int set = 0; set < NFITS; set++) {
         for (int k = 0; k < NSERIES; k++)
-            if ((set == SET_ALL || (k != S_PHI && k != S_TAU))
-                && (wk->s[set][k] = calloc(n, sizeof(double))) == NULL)
+            if ((set == SET_ALL || (k != S_PHI && k != S_IN && k != S_SGTH))
+                && (g->s[set][k] = calloc(n, sizeof(double))) == NULL)
                 return -1;
-    unsigned char **flags[] = { &wk->ok, &wk->slow, &wk->fast, &wk->edge,
-                                &wk->use1, &wk->use2 };
+        for (int k = 0; k < 2; k++)
+            if ((g->acc2[set][k] = calloc(n, sizeof(double))) == NULL)
+                return -1;
+    }
+    unsigned char **flags[] = { &g->ok, &g->ok2, &g->slow, &g->fast,
+                                &g->edge, &g->slow_th, &g->use1, &g->use2 };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
         if ((*flags[k] = calloc(n, 1)) == NULL)
             return -1;
-    if ((wk->dist = calloc(n, sizeof(double))) == NULL)
+    if ((g->dist = calloc(n, sizeof(double))) == NULL
+        || (g->xin = calloc(n, sizeof(double))) == NULL)
         return -1;
     return 0;
 }
 
-/* Regressor row `row` (1 or 2) at sample i from the fits of `set`: a[0..5]
- * and y (eq. 44). sgn(phidot) and y always come from all samples. */
-static void regressor(const work *wk, int set, int row, size_t i, double *a,
-                      double *y)
+static void free_run(run *rn)
 {
-    double *const *f = wk->s[set];
-    const double phid = f[S_PHID][i], phidd = f[S_PHIDD][i];
-    const double thd = f[S_THD][i], thdd = f[S_THDD][i];
-    const double s = sin(f[S_TH][i]), c = cos(f[S_TH][i]);
-    if (row == 1) {
-        a[0] = phidd;
-        a[1] = s * s * phidd + 2.0 * c * s * phid * thd;
-        a[2] = c * thdd - s * thd * thd;
-        a[3] = 0.0;
-        a[4] = wk->s[SET_ALL][S_PHID][i] > 0.0 ? 1.0 : -1.0;
-        a[5] = phid;
-        *y = wk->s[SET_ALL][S_TAU][i];
-    } else {
-        a[0] = 0.0;
-        a[1] = thdd - c * s * phid * phid;
-        a[2] = c * phidd;
-        a[3] = -s;
-        a[4] = 0.0;
-        a[5] = 0.0;
-        *y = 0.0;
-    }
+    for (size_t k = 0; k < rn->nseg; k++)
+        free_segment(&rn->seg[k]);
+    free(rn->seg);
+    free(rn->eq);
 }
-
-/* ---- the run ----------------------------------------------------------- */
 
 static void warn(fu_ident_result *r, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
@@ -528,71 +682,379 @@ static int compare_doubles(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The median spacing of t[0..n-1] (n >= 2). */
-static int median_spacing(size_t n, const double *t, double *h)
+/* The median of x[0..n-1] (n >= 1; x is sorted in place). */
+static double median(size_t n, double *x)
 {
-    double *dt = malloc((n - 1) * sizeof *dt);
-    if (dt == NULL)
+    qsort(x, n, sizeof *x, compare_doubles);
+    return x[(n - 1) / 2];
+}
+
+static const char *data_name(const fu_ident_data *d)
+{
+    return d->name ? d->name : "DATA";
+}
+
+static int data_line(const fu_ident_data *d, size_t i)
+{
+    return d->line ? d->line[i] : (int)i + d->header_line + 1;
+}
+
+/* Step 0: the rows [i0, i1] of recording f cut at jumps into segments.
+ * Marks in cut[i] = 1 that rows i and i + 1 must not share a fit. */
+static int find_jumps(run *rn, int f, size_t i0, size_t i1,
+                      unsigned char *cut)
+{
+    const fu_ident_data *d = &rn->d[f];
+    const size_t n = i1 - i0 + 1;
+    const double *t = d->t + i0;
+    double *dev = malloc(n * sizeof *dev), *tmp = malloc(n * sizeof *tmp);
+    if (dev == NULL || tmp == NULL) {
+        free(dev);
+        free(tmp);
         return -1;
-    for (size_t i = 0; i + 1 < n; i++)
-        dt[i] = t[i + 1] - t[i];
-    qsort(dt, n - 1, sizeof *dt, compare_doubles);
-    *h = dt[(n - 1) / 2];
-    free(dt);
+    }
+    const double *xs[2] = { d->phi + i0, d->theta + i0 };
+    const char *names[2] = { "phi", "theta" };
+    for (int a = d->no_phi ? 1 : 0; a < 2; a++) {
+        const double *x = xs[a];
+        /* dev[i]: step i (rows i, i+1) against its neighbours' rates */
+        size_t k = 0;
+        for (size_t i = 0; i + 1 < n; i++) {
+            dev[i] = 0.0;
+            if (i == 0 || i + 2 >= n)
+                continue;
+            const double v0 = (x[i] - x[i - 1]) / (t[i] - t[i - 1]);
+            const double v1 = (x[i + 1] - x[i]) / (t[i + 1] - t[i]);
+            const double v2 = (x[i + 2] - x[i + 1]) / (t[i + 2] - t[i + 1]);
+            dev[i] = fabs(v1 - 0.5 * (v0 + v2)) * (t[i + 1] - t[i]);
+            tmp[k++] = dev[i];
+        }
+        if (k == 0)
+            continue;
+        const double typical = median(k, tmp);
+        const double thr = fmax(d->step > 0.0
+                                ? FU_IDENT_JUMP_COUNTS * d->step
+                                : FU_IDENT_JUMP_RAD,
+                                FU_IDENT_JUMP_SPREAD * typical);
+        for (size_t i = 1; i + 2 < n; i++) {
+            if (!(dev[i] > thr) || dev[i] < dev[i - 1] || dev[i] < dev[i + 1]
+                || cut[i])
+                continue;
+            cut[i] = 1;
+            fu_ident_file_result *fr = &rn->r->file[f];
+            fr->jumps++;
+            if (fr->jumps <= 3) {
+                const double jump = x[i + 1] - x[i];
+                if (d->step > 0.0)
+                    warn(rn->r, "%s:%d: %s jumps by %.0f counts (%.4g rad) "
+                         "in one step, %.3g rad off what its neighbours "
+                         "predict: a lost sample or a glitch; the fits do "
+                         "not cross it", data_name(d),
+                         data_line(d, i0 + i + 1), names[a],
+                         jump / d->step, jump, dev[i]);
+                else
+                    warn(rn->r, "%s:%d: %s jumps by %.4g rad in one step, "
+                         "%.3g rad off what its neighbours predict: a lost "
+                         "sample or a glitch; the fits do not cross it",
+                         data_name(d), data_line(d, i0 + i + 1), names[a],
+                         jump, dev[i]);
+            }
+        }
+    }
+    free(dev);
+    free(tmp);
     return 0;
 }
 
-/* Steps 2: slow samples, edges, and the usable samples of each row. */
-static void classify(work *wk, double w, double min_speed, fu_ident_result *r)
+static int add_segment(run *rn, int f, size_t first, size_t n)
 {
-    const size_t n = wk->n;
-    const double *phid = wk->s[SET_ALL][S_PHID];
-    size_t prev = n;   /* the previous sample with an estimate */
+    if (rn->nseg == rn->segcap) {
+        const size_t cap = rn->segcap ? 2 * rn->segcap : 8;
+        segment *p = realloc(rn->seg, cap * sizeof *p);
+        if (p == NULL)
+            return -1;
+        rn->seg = p;
+        rn->segcap = cap;
+    }
+    segment *g = &rn->seg[rn->nseg++];
+    memset(g, 0, sizeof *g);
+    g->file = f;
+    g->first = first;
+    g->n = n;
+    g->t = rn->d[f].t + first;
+    rn->r->file[f].segments++;
+    return alloc_segment(g);
+}
+
+/* Step 1 on the angles of a segment: all, even and odd samples, at the
+ * cutoff and at twice it (for the test of unresolved content). */
+static void differentiate(run *rn, segment *g)
+{
+    const fu_ident_data *d = &rn->d[g->file];
+    const double *xs[2] = { d->phi + g->first, d->theta + g->first };
+    memset(g->ok, 1, g->n);
+    memset(g->ok2, 1, g->n);
+    for (int set = 0; set < NSETS; set++) {
+        double *const *f = g->s[set];
+        double *out[2][3] = {
+            { f[S_PHI], f[S_PHID], f[S_PHIDD] },
+            { f[S_TH], f[S_THD], f[S_THDD] },
+        };
+        smooth_many(g->n, g->t, xs, 2, set, rn->w, out, g->ok);
+        double *out2[2][3] = {
+            { NULL, NULL, g->acc2[set][0] },
+            { NULL, NULL, g->acc2[set][1] },
+        };
+        smooth_many(g->n, g->t, xs, 2, set, 0.5 * rn->w, out2, g->ok2);
+    }
+    if (!(d->step > 0.0))
+        return;
+    double *x2[2];
+    x2[0] = malloc(g->n * sizeof(double));
+    x2[1] = malloc(g->n * sizeof(double));
+    unsigned char *ok = malloc(g->n);
+    if (x2[0] != NULL && x2[1] != NULL && ok != NULL) {
+        /* a fixed xorshift64* stream: the same data, the same figures */
+        uint64_t state = 0x9e3779b97f4a7c15u + (uint64_t)g->first;
+        for (int a = 0; a < 2; a++)
+            for (size_t i = 0; i < g->n; i++) {
+                state ^= state >> 12;
+                state ^= state << 25;
+                state ^= state >> 27;
+                const double u = (double)((state * 0x2545f4914f6cdd1du)
+                                          >> 11) * 0x1.0p-53 - 0.5;
+                x2[a][i] = xs[a][i] + (a == 0 && d->no_phi ? 0.0
+                                                           : d->step * u);
+            }
+        const double *xd[2] = { x2[0], x2[1] };
+        double *const *f = g->s[SET_DITHER];
+        double *out[2][3] = {
+            { NULL, f[S_PHID], f[S_PHIDD] },
+            { f[S_TH], f[S_THD], f[S_THDD] },
+        };
+        memset(ok, 1, g->n);
+        smooth_many(g->n, g->t, xd, 2, SET_ALL, rn->w, out, ok);
+        double *out2[2][3] = {
+            { NULL, NULL, g->acc2[SET_DITHER][0] },
+            { NULL, NULL, g->acc2[SET_DITHER][1] },
+        };
+        smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * rn->w, out2, ok);
+        g->dithered = 1;
+    }
+    free(x2[0]);
+    free(x2[1]);
+    free(ok);
+}
+
+/* Step 1 on the pendulum's friction sign: sgn(thetadot) of the fits,
+ * smoothed by the same local fits as the angles, so that the column
+ * follows a reversal as the smoothed thetaddot does (the friction torque
+ * jumps there; a raw sign column would not match the smoothed jump).
+ * Samples whose window reaches a sample without an estimate lose theirs. */
+static int smooth_sign(run *rn, segment *g)
+{
+    const size_t n = g->n;
+    double *sg = malloc(n * sizeof *sg);
+    unsigned char *bad = malloc(n), *ok = malloc(n);
+    if (sg == NULL || bad == NULL || ok == NULL) {
+        free(sg);
+        free(bad);
+        free(ok);
+        return -1;
+    }
     for (size_t i = 0; i < n; i++) {
-        if (!wk->ok[i])
+        sg[i] = g->s[SET_ALL][S_THD][i] > 0.0 ? 1.0 : -1.0;
+        bad[i] = !g->ok[i];
+    }
+    distance_to_marked(n, g->t, bad, g->dist);
+    memset(ok, 1, n);
+    const double *xs[1] = { sg };
+    double *out[1][3] = { { g->s[SET_ALL][S_SGTH], NULL, NULL } };
+    smooth_many(n, g->t, xs, 1, SET_ALL, rn->w, out, ok);
+    for (size_t i = 0; i < n; i++)
+        g->ok[i] = g->ok[i] && ok[i] && g->dist[i] >= rn->w;
+    free(sg);
+    free(bad);
+    free(ok);
+    return 0;
+}
+
+/* Step 1 on the input of a segment, delayed by `delay`: the input acting
+ * at t is the logged one at t - delay (linear interpolation; before the
+ * first row, the first row's value). */
+static void smooth_input(run *rn, segment *g, double delay)
+{
+    const fu_ident_data *d = &rn->d[g->file];
+    if (d->input == FU_IDENT_IN_NONE || rn->o->pendulum_only)
+        return;
+    size_t j = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        const double tt = g->t[i] - delay;
+        while (j + 1 < d->n && d->t[j + 1] <= tt)
+            j++;
+        if (tt <= d->t[0])
+            g->xin[i] = d->tau[0];
+        else if (j + 1 >= d->n)
+            g->xin[i] = d->tau[d->n - 1];
+        else {
+            const double u = (tt - d->t[j]) / (d->t[j + 1] - d->t[j]);
+            g->xin[i] = d->tau[j] + u * (d->tau[j + 1] - d->tau[j]);
+        }
+    }
+    const double *xs[1] = { g->xin };
+    double *out[1][3] = { { g->s[SET_ALL][S_IN], NULL, NULL } };
+    unsigned char *ok = malloc(g->n);
+    if (ok == NULL) {
+        memset(g->s[SET_ALL][S_IN], 0, g->n * sizeof(double));
+        return;
+    }
+    memset(ok, 1, g->n);
+    smooth_many(g->n, g->t, xs, 1, SET_ALL, rn->w, out, ok);
+    free(ok);
+}
+
+/* Marks slow[i] for |v| < min_speed or a sign change of v (ok samples). */
+static void mark_slow(size_t n, const unsigned char *ok, const double *v,
+                      double min_speed, unsigned char *slow)
+{
+    size_t prev = n;
+    for (size_t i = 0; i < n; i++) {
+        if (!ok[i])
             continue;
-        if (fabs(phid[i]) < min_speed)
-            wk->slow[i] = 1;
-        if (prev < n && (phid[prev] > 0.0) != (phid[i] > 0.0))
-            wk->slow[prev] = wk->slow[i] = 1;
+        if (fabs(v[i]) < min_speed)
+            slow[i] = 1;
+        if (prev < n && (v[prev] > 0.0) != (v[i] > 0.0))
+            slow[prev] = slow[i] = 1;
         prev = i;
-    }
-    for (size_t i = 0; i < n; i++) {
-        wk->fast[i] = wk->ok[i] && !wk->slow[i];
-        r->slow += wk->slow[i];
-        r->estimated += wk->ok[i];
-    }
-    /* row 1: no slow sample within w */
-    distance_to_marked(n, wk->t, wk->slow, wk->dist);
-    for (size_t i = 0; i < n; i++)
-        wk->use1[i] = wk->ok[i] && wk->dist[i] > w;
-    /* row 2: no edge of a slow stretch within w */
-    distance_to_marked(n, wk->t, wk->fast, wk->dist);
-    for (size_t i = 0; i < n; i++)
-        wk->edge[i] = wk->slow[i] && wk->dist[i] <= w;
-    distance_to_marked(n, wk->t, wk->edge, wk->dist);
-    for (size_t i = 0; i < n; i++) {
-        wk->use2[i] = wk->ok[i] && wk->dist[i] > w;
-        r->usable_arm += wk->use1[i];
-        r->usable_pendulum += wk->use2[i];
     }
 }
 
-/* Step 3 for one row: the equations, spaced `spacing` apart, each the
- * biweight average (half-width w2) of the row's usable samples about it.
- * Appends to wk->a (column-major, column stride cap) and wk->y from wk->m
- * on, and adds d d^T to wk->dd, d the same equation from the even-sample
- * fits minus that from the odd-sample fits; returns the count added. */
-static size_t add_equations(work *wk, int row, const unsigned char *use,
-                            double w2, double spacing, double weight,
-                            size_t cap)
+/* Marks rest[i] on the stretches of ok samples with |v| < min_speed that
+ * last at least w: a joint at rest, not one passing through a reversal. */
+static void mark_rest(size_t n, const double *t, const unsigned char *ok,
+                      const double *v, double min_speed, double w,
+                      unsigned char *rest)
 {
-    const size_t n = wk->n;
-    const double *t = wk->t;
-    size_t added = 0, lo = 0, hi = 0;
+    size_t start = 0;
+    int in = 0;
+    for (size_t i = 0; i <= n; i++) {
+        const int slow = i < n && ok[i] && fabs(v[i]) < min_speed;
+        if (slow && !in) {
+            start = i;
+            in = 1;
+        } else if (!slow && in) {
+            in = 0;
+            if (t[i - 1] - t[start] >= w)
+                for (size_t j = start; j < i; j++)
+                    rest[j] = 1;
+        }
+    }
+}
+
+/* Step 2 for a segment. */
+static void classify(run *rn, segment *g)
+{
+    const size_t n = g->n;
+    const double w = rn->w;
+    fu_ident_file_result *fr = &rn->r->file[g->file];
+    const int arm_moves = !rn->d[g->file].no_phi;
+    if (arm_moves)
+        mark_slow(n, g->ok, g->s[SET_ALL][S_PHID], rn->o->min_speed,
+                  g->slow);
+    mark_rest(n, g->t, g->ok, g->s[SET_ALL][S_THD], rn->o->min_speed, w,
+              g->slow_th);
+    for (size_t i = 0; i < n; i++) {
+        g->fast[i] = g->ok[i] && !g->slow[i];
+        fr->slow += g->slow[i];
+        fr->estimated += g->ok[i];
+    }
+    /* row 1: no slow sample within w */
+    distance_to_marked(n, g->t, g->slow, g->dist);
+    for (size_t i = 0; i < n; i++)
+        g->use1[i] = g->ok[i] && g->dist[i] > w && arm_moves
+                     && !rn->o->pendulum_only;
+    /* row 2: no edge of a slow stretch of the arm within w */
+    distance_to_marked(n, g->t, g->fast, g->dist);
+    for (size_t i = 0; i < n; i++)
+        g->edge[i] = g->slow[i] && g->dist[i] <= w;
+    distance_to_marked(n, g->t, g->edge, g->dist);
+    for (size_t i = 0; i < n; i++)
+        g->use2[i] = g->ok[i] && g->dist[i] > w;
+    /* and with pendulum friction, no pendulum at rest within w (its
+     * reversals are not excluded: the sign column is smoothed alike) */
+    if (rn->pend_friction) {
+        distance_to_marked(n, g->t, g->slow_th, g->dist);
+        for (size_t i = 0; i < n; i++)
+            g->use2[i] = g->use2[i] && g->dist[i] > w;
+    }
+    for (size_t i = 0; i < n; i++) {
+        fr->usable_arm += g->use1[i];
+        fr->usable_pendulum += g->use2[i];
+    }
+}
+
+/* Regressor row `row` (1 or 2) at sample i of a segment from the fits of
+ * `set`: a[NCOLX] (see the header's rows). The sign columns and y always
+ * come from all samples. beta_s tied: its column added to beta's. */
+static void regressor(const run *rn, const segment *g, int set, int row,
+                      size_t i, double *a)
+{
+    double *const *f = g->s[set];
+    double *const *all = g->s[SET_ALL];
+    const double phid = f[S_PHID][i], phidd = f[S_PHIDD][i];
+    const double thd = f[S_THD][i], thdd = f[S_THDD][i];
+    const double th = f[S_TH][i] + rn->theta_shift;
+    const double s = sin(th), c = cos(th);
+    for (int k = 0; k < NCOLX; k++)
+        a[k] = 0.0;
+    if (row == 1) {
+        a[FU_IDENT_ALPHA] = phidd;
+        a[FU_IDENT_BETA_S] = s * s * phidd + 2.0 * c * s * phid * thd;
+        a[FU_IDENT_GAMMA] = c * thdd - s * thd * thd;
+        a[FU_IDENT_TAU_C] = all[S_PHID][i] > 0.0 ? 1.0 : -1.0;
+        a[FU_IDENT_TAU_V] = phid;
+        a[COL_EMF] = phid;
+        a[COL_Y] = rn->y_gain * all[S_IN][i];
+    } else {
+        a[FU_IDENT_BETA] = thdd;
+        a[FU_IDENT_BETA_S] = -c * s * phid * phid;
+        a[FU_IDENT_GAMMA] = c * phidd;
+        a[FU_IDENT_DELTA] = -s;
+        a[FU_IDENT_TAU_C_THETA] = all[S_SGTH][i];
+        a[FU_IDENT_B_THETA] = thd;
+        a[FU_IDENT_THETA_OFFSET] = -c;
+    }
+    if (rn->o->role[FU_IDENT_BETA_S] == FU_IDENT_TIED) {
+        a[FU_IDENT_BETA] += a[FU_IDENT_BETA_S];
+        a[FU_IDENT_BETA_S] = 0.0;
+    }
+}
+
+static equation *new_equation(run *rn)
+{
+    if (rn->m == rn->eqcap) {
+        const size_t cap = rn->eqcap ? 2 * rn->eqcap : 1024;
+        equation *p = realloc(rn->eq, cap * sizeof *p);
+        if (p == NULL)
+            return NULL;
+        rn->eq = p;
+        rn->eqcap = cap;
+    }
+    return &rn->eq[rn->m++];
+}
+
+/* Step 3 for one row of a segment: equations `spacing` apart, each the
+ * biweight average (half-width w2) of the row's usable samples about it. */
+static int add_equations(run *rn, const segment *g, int row)
+{
+    const unsigned char *use = row == 1 ? g->use1 : g->use2;
+    const size_t n = g->n;
+    const double *t = g->t;
+    const double w2 = rn->w2;
+    size_t lo = 0, hi = 0;
     double last = -INFINITY;
     for (size_t i = 0; i < n; i++) {
-        if (!use[i] || t[i] - last < spacing)
+        if (!use[i] || t[i] - last < rn->spacing)
             continue;
         last = t[i];
         while (t[i] - t[lo] >= w2)
@@ -601,136 +1063,121 @@ static size_t add_equations(work *wk, int row, const unsigned char *use,
             hi = i;
         while (hi + 1 < n && t[hi + 1] - t[i] < w2)
             hi++;
-        double sum[NSETS][FU_IDENT_NPAR] = { { 0 } }, ysum = 0.0;
+        double sum[NFITS][NCOLX] = { { 0 } };
+        const int nfits = g->dithered ? NFITS : NSETS;
         double ksum = 0.0;
         for (size_t j = lo; j <= hi; j++) {
             if (!use[j])
                 continue;
             const double k = biweight((t[j] - t[i]) / w2);
-            for (int set = 0; set < NSETS; set++) {
-                double a[FU_IDENT_NPAR], y;
-                regressor(wk, set, row, j, a, &y);
-                for (int q = 0; q < FU_IDENT_NPAR; q++)
+            for (int set = 0; set < nfits; set++) {
+                double a[NCOLX];
+                regressor(rn, g, set, row, j, a);
+                for (int q = 0; q < NCOLX; q++)
                     sum[set][q] += k * a[q];
-                if (set == SET_ALL)
-                    ysum += k * y;
             }
             ksum += k;
         }
-        const size_t e = wk->m + added;
-        double d[FU_IDENT_NPAR];
-        for (int q = 0; q < FU_IDENT_NPAR; q++) {
-            wk->a[(size_t)q * cap + e] = weight * sum[SET_ALL][q] / ksum;
-            d[q] = weight * (sum[SET_EVEN][q] - sum[SET_ODD][q]) / ksum;
+        equation *e = new_equation(rn);
+        if (e == NULL)
+            return -1;
+        e->file = g->file;
+        e->row = row;
+        for (int q = 0; q < NCOLX; q++) {
+            e->a[q] = sum[SET_ALL][q] / ksum;
+            e->d[q] = q == COL_Y || q == FU_IDENT_TAU_C
+                      || q == FU_IDENT_TAU_C_THETA
+                      ? 0.0 : (sum[SET_EVEN][q] - sum[SET_ODD][q]) / ksum;
+            e->q[q] = g->dithered && q != COL_Y && q != FU_IDENT_TAU_C
+                      && q != FU_IDENT_TAU_C_THETA
+                      ? (sum[SET_DITHER][q] - sum[SET_ALL][q]) / ksum : 0.0;
         }
-        for (int q = 0; q < FU_IDENT_NPAR; q++)
-            for (int r = 0; r < FU_IDENT_NPAR; r++)
-                wk->dd[q][r] += d[q] * d[r];
-        wk->y[e] = weight * ysum / ksum;
-        added++;
+        if (row == 1)
+            rn->r->file[g->file].eq_arm++;
+        else
+            rn->r->file[g->file].eq_pendulum++;
     }
-    return added;
+    return 0;
 }
 
-/* Step 1 for all samples and for the even and odd ones alone, on the data
- * rows from `first` on. */
-static void differentiate(work *wk, const fu_ident_data *d, size_t first,
-                          double w)
+/* Steps 1 (input) and 3 for every segment at the given delay. */
+static int build_equations(run *rn, double delay)
 {
-    const double *xs[3] = { d->phi + first, d->theta + first,
-                            d->tau + first };
-    memset(wk->ok, 1, wk->n);
-    for (int set = 0; set < NSETS; set++) {
-        double *const *f = wk->s[set];
-        double *out[3][3] = {
-            { f[S_PHI], f[S_PHID], f[S_PHIDD] },
-            { f[S_TH], f[S_THD], f[S_THDD] },
-            { f[S_TAU], NULL, NULL },
-        };
-        smooth_many(wk->n, wk->t, xs, set == SET_ALL ? 3 : 2, set, w, out,
-                    wk->ok);
+    rn->m = 0;
+    for (size_t f = 0; f < rn->nd; f++)
+        rn->r->file[f].eq_arm = rn->r->file[f].eq_pendulum = 0;
+    for (size_t k = 0; k < rn->nseg; k++) {
+        segment *g = &rn->seg[k];
+        smooth_input(rn, g, delay);
+        if (add_equations(rn, g, 1) != 0 || add_equations(rn, g, 2) != 0)
+            return -1;
     }
+    return 0;
 }
 
-/* Step 3 for both rows: wk->a (column-major, stride wk->m) and wk->y. */
-static fu_ident_status build_equations(work *wk, const fu_ident_options *o,
-                                       fu_ident_result *r, fu_error *err)
+/* The relative RMS of the accelerations' content that the cutoff does not
+ * resolve: the fits at twice the cutoff minus those at the cutoff, less
+ * the former's noise (from its even/odd difference), against the
+ * accelerations' RMS, over the samples the rows use. -1: not measured. */
+static void unresolved_content(run *rn)
 {
-    const size_t cap = r->usable_arm + r->usable_pendulum;
-    wk->a = malloc(cap * FU_IDENT_NPAR * sizeof *wk->a);
-    wk->y = malloc(cap * sizeof *wk->y);
-    if (wk->a == NULL || wk->y == NULL) {
-        fu_error_set(err, "out of memory");
-        return FU_IDENT_NOMEM;
+    for (size_t f = 0; f < rn->nd; f++) {
+        double diff = 0.0, noise = 0.0, sig = 0.0;
+        size_t count = 0;
+        for (size_t k = 0; k < rn->nseg; k++) {
+            const segment *g = &rn->seg[k];
+            if (g->file != (int)f)
+                continue;
+            for (size_t i = 0; i < g->n; i++) {
+                if (!(g->use1[i] || g->use2[i]) || !g->ok2[i])
+                    continue;
+                const int series[2] = { S_PHIDD, S_THDD };
+                for (int a = 0; a < 2; a++) {
+                    const double e = g->acc2[SET_ALL][a][i]
+                                     - g->s[SET_ALL][series[a]][i];
+                    const double nz = g->acc2[SET_EVEN][a][i]
+                                      - g->acc2[SET_ODD][a][i];
+                    const double nq = g->dithered
+                                      ? g->acc2[SET_DITHER][a][i]
+                                        - g->acc2[SET_ALL][a][i] : 0.0;
+                    diff += e * e;
+                    noise += fmax(0.25 * nz * nz, nq * nq);
+                    sig += g->s[SET_ALL][series[a]][i]
+                           * g->s[SET_ALL][series[a]][i];
+                }
+                count++;
+            }
+        }
+        rn->r->file[f].content = count > 0 && sig > 0.0
+                                 ? sqrt(fmax(diff - noise, 0.0) / sig)
+                                 : -1.0;
     }
-    r->eq_arm = add_equations(wk, 1, wk->use1, r->avg_window, r->spacing,
-                              1.0, cap);
-    wk->m = r->eq_arm;
-    r->eq_pendulum = add_equations(wk, 2, wk->use2, r->avg_window,
-                                   r->spacing, o->weight_theta, cap);
-    wk->m += r->eq_pendulum;
-    if (wk->m < 2 * FU_IDENT_NPAR) {
-        fu_error_set(err, "only %zu equations (%zu of the arm, %zu of the "
-                     "pendulum, one every %.3g s of usable data) for %d "
-                     "parameters: record longer", wk->m, r->eq_arm,
-                     r->eq_pendulum, r->spacing, FU_IDENT_NPAR);
-        return FU_IDENT_NOT_IDENTIFIED;
-    }
-    /* the columns contiguous, stride m, as fu_lsq_qr wants them (moving
-     * down, column q never overwrites a column not yet moved) */
-    if (wk->m < cap)
-        for (int q = 1; q < FU_IDENT_NPAR; q++)
-            memmove(wk->a + (size_t)q * wk->m, wk->a + (size_t)q * cap,
-                    wk->m * sizeof *wk->a);
-    return FU_IDENT_OK;
 }
-
-/* Data rows [*first, *last] after trimming. */
-static fu_ident_status trim(const fu_ident_data *d, const fu_ident_options *o,
-                            size_t *first, size_t *last, fu_error *err)
-{
-    const double t0 = d->t[0] + o->trim_start;
-    const double t1 = d->t[d->n - 1] - o->trim_end;
-    size_t i0 = 0, i1 = d->n - 1;
-    while (i0 < d->n && d->t[i0] < t0)
-        i0++;
-    while (i1 > 0 && d->t[i1] > t1)
-        i1--;
-    if (i0 > i1 || i1 - i0 + 1 < FU_IDENT_MIN_ROWS) {
-        fu_error_set(err, "--trim-start %g and --trim-end %g leave %zu of "
-                     "the %zu rows (the data run from t = %.17g to %.17g); "
-                     "identify needs at least %d", o->trim_start,
-                     o->trim_end, i0 > i1 ? (size_t)0 : i1 - i0 + 1, d->n,
-                     d->t[0], d->t[d->n - 1], FU_IDENT_MIN_ROWS);
-        return FU_IDENT_BAD_OPTIONS;
-    }
-    *first = i0;
-    *last = i1;
-    return FU_IDENT_OK;
-}
+/* ---- step 4: least squares ---------------------------------------------- */
 
 /* The parameters in the combination that the data do not determine: the
  * right singular vector of a (near) zero singular value. */
-static void name_null_direction(const double *v, int k, char *buf,
-                                size_t size)
+static void name_null_direction(const fu_ident_result *r, const double *v,
+                                int k, char *buf, size_t size)
 {
+    const int nf = r->nfree;
     buf[0] = '\0';
-    for (int j = 0; j < FU_IDENT_NPAR; j++) {
-        if (fabs(v[j * FU_IDENT_NPAR + k]) >= 0.1) {
+    for (int j = 0; j < nf; j++) {
+        if (fabs(v[j * nf + k]) >= 0.1) {
             const size_t len = strlen(buf);
             snprintf(buf + len, size - len, "%s%s", len ? ", " : "",
-                     param_names[j]);
+                     param_names[r->free_index[j]]);
         }
     }
 }
 
-/* Scales the columns of wk->a to unit norm (scale[q] = 1 / norm, 1 for a
+/* Scales the m x nf columns of a to unit norm (scale[q] = 1 / norm, 1 for a
  * zero column, flagged in zero[q]). */
-static void scale_columns(work *wk, double *scale, int *zero)
+static void scale_columns(size_t m, int nf, double *a, double *scale,
+                          int *zero)
 {
-    const size_t m = wk->m;
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        double *col = wk->a + (size_t)q * m;
+    for (int q = 0; q < nf; q++) {
+        double *col = a + (size_t)q * m;
         double big = 0.0, ss = 0.0;
         for (size_t i = 0; i < m; i++)
             big = fmax(big, fabs(col[i]));
@@ -745,14 +1192,16 @@ static void scale_columns(work *wk, double *scale, int *zero)
 }
 
 /* The rank test on the singular values of R (scaled columns): names the
- * parameters the data do not determine. */
+ * parameters the data do not determine, and what to do. */
 static fu_ident_status check_rank(const fu_ident_result *r, const double *v,
-                                  const int *zero, fu_error *err)
+                                  const int *zero, int pendulum_only,
+                                  fu_error *err)
 {
-    char names[128] = "", more[128], zeros[128] = "";
-    for (int k = 0; k < FU_IDENT_NPAR; k++) {
+    char names[256] = "", more[256], zeros[256] = "";
+    const int nf = r->nfree;
+    for (int k = 0; k < nf; k++) {
         if (r->sv[k] < FU_IDENT_RANK_TOL * r->sv[0]) {
-            name_null_direction(v, k, more, sizeof more);
+            name_null_direction(r, v, k, more, sizeof more);
             const size_t len = strlen(names);
             snprintf(names + len, sizeof names - len, "%s%s",
                      len ? "; " : "", more);
@@ -760,268 +1209,658 @@ static fu_ident_status check_rank(const fu_ident_result *r, const double *v,
         if (zero[k]) {
             const size_t len = strlen(zeros);
             snprintf(zeros + len, sizeof zeros - len, "%s%s",
-                     len ? ", " : "", param_names[k]);
+                     len ? ", " : "", param_names[r->free_index[k]]);
         }
     }
     if (names[0] == '\0')
         return FU_IDENT_OK;
     fu_error_set(err, "the data do not determine %s (condition number "
-                 "%.3g%s%s%s): the motion does not excite %s", names,
+                 "%.3g%s%s%s): the motion does not excite %s; fix what is "
+                 "known (--fix KEY=VALUE)%s", names,
                  r->cond, zeros[0] ? "; the columns of " : "", zeros,
                  zeros[0] ? " are 0" : "",
                  strchr(names, ',') || strchr(names, ';')
-                 ? "these parameters separately" : "this parameter");
+                 ? "these parameters separately" : "this parameter",
+                 pendulum_only ? " or record the arm moving too" : "");
     return FU_IDENT_NOT_IDENTIFIED;
 }
 
-/* Errors in variables: E[p] = p - (A^T A)^-1 N p to first order, N the
- * noise's sum of squares in the columns, estimated as dd / 4 (ident.h,
- * step 4). In the scaled coordinates z, with the factor R of A. */
-static void noise_bias(const work *wk, const double *rr, const double *z,
-                       const double *scale, fu_ident_result *r)
+/* Step 4 on the equations of rn: fills r->p, se, raw, bias, sv, cond and
+ * the residual statistics. */
+static fu_ident_status solve(run *rn, fu_error *err)
 {
-    double np[FU_IDENT_NPAR], b[FU_IDENT_NPAR];
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        np[q] = 0.0;
-        for (int k = 0; k < FU_IDENT_NPAR; k++)
-            np[q] += 0.25 * wk->dd[q][k] * scale[q] * scale[k] * z[k];
-    }
-    if (fu_lsq_solve_rtr(FU_IDENT_NPAR, rr, np, b) != 0)
-        return;
-    for (int q = 0; q < FU_IDENT_NPAR; q++)
-        r->bias[q] = -b[q] * scale[q];
-}
+    fu_ident_result *r = rn->r;
+    const fu_ident_options *o = rn->o;
+    const size_t m = rn->m;
+    const int nf = r->nfree;
+    double P[NCOLX];
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        P[k] = r->role[k] == FU_IDENT_FIXED ? o->fixed[k] : 0.0;
+    P[FU_IDENT_THETA_OFFSET] = 0.0;   /* fixed: applied to theta */
+    P[COL_EMF] = rn->emf;
+    P[COL_Y] = -1.0;
+    int is_free[NCOLX] = { 0 };
+    for (int q = 0; q < nf; q++)
+        is_free[r->free_index[q]] = 1;
 
-/* Step 4: the least squares on wk->a (m x 6, column-major) and wk->y,
- * both destroyed. */
-static fu_ident_status solve(work *wk, fu_ident_result *r, fu_error *err)
-{
-    const size_t m = wk->m;
-    double scale[FU_IDENT_NPAR];
-    int zero[FU_IDENT_NPAR];
-    double rr[FU_IDENT_NPAR * FU_IDENT_NPAR], v[FU_IDENT_NPAR * FU_IDENT_NPAR];
-    double z[FU_IDENT_NPAR], d[FU_IDENT_NPAR];
-    fu_ident_status st = FU_IDENT_NOT_IDENTIFIED;
-
-    double ymax = 0.0;
-    for (size_t i = 0; i < m; i++)
-        ymax = fmax(ymax, fabs(wk->y[i]));
-    if (!(ymax > 0.0)) {
-        fu_error_set(err, "tau_u is 0 in every sample used: the equations "
-                     "are homogeneous and fix the parameters only up to a "
-                     "common factor (record a run driven by a known, "
-                     "non-zero torque)");
-        return st;
+    r->eq_arm = r->eq_pendulum = 0;
+    for (size_t i = 0; i < m; i++) {
+        if (rn->eq[i].row == 1)
+            r->eq_arm++;
+        else
+            r->eq_pendulum++;
     }
-    scale_columns(wk, scale, zero);
-    /* copies for the residuals: the QR overwrites a and y */
-    double *a0 = malloc(m * FU_IDENT_NPAR * sizeof *a0);
+    if (m < (size_t)(2 * nf) || m == 0) {
+        fu_error_set(err, "only %zu equations (%zu of the arm, %zu of the "
+                     "pendulum, one every %.3g s of usable data) for %d "
+                     "parameters: record longer", m, r->eq_arm,
+                     r->eq_pendulum, rn->spacing, nf);
+        return FU_IDENT_NOT_IDENTIFIED;
+    }
+    fu_ident_status st = FU_IDENT_NOMEM;
+    double *a = malloc(m * (size_t)nf * sizeof *a);
+    double *y = malloc(m * sizeof *y);
+    double *a0 = malloc(m * (size_t)nf * sizeof *a0);
     double *y0 = malloc(m * sizeof *y0);
-    if (a0 == NULL || y0 == NULL) {
-        st = FU_IDENT_NOMEM;
+    double *wt = malloc(m * sizeof *wt);
+    if (a == NULL || y == NULL || a0 == NULL || y0 == NULL || wt == NULL) {
         fu_error_set(err, "out of memory");
         goto cleanup;
     }
-    memcpy(a0, wk->a, m * FU_IDENT_NPAR * sizeof *a0);
-    memcpy(y0, wk->y, m * sizeof *y0);
-    fu_lsq_qr((int)m, FU_IDENT_NPAR, wk->a, wk->y, rr);
-    if (fu_lsq_svd(FU_IDENT_NPAR, rr, r->sv, v) != 0) {
+    double ymax = 0.0;
+    for (size_t i = 0; i < m; i++) {
+        const equation *e = &rn->eq[i];
+        wt[i] = e->row == 2 ? o->weight_theta : 1.0;
+        double yi = 0.0;
+        for (int k = 0; k < NCOLX; k++)
+            if (!is_free[k])
+                yi -= e->a[k] * P[k];
+        y[i] = wt[i] * yi;
+        ymax = fmax(ymax, fabs(y[i]));
+        for (int q = 0; q < nf; q++)
+            a[(size_t)q * m + i] = wt[i] * e->a[r->free_index[q]];
+    }
+    st = FU_IDENT_NOT_IDENTIFIED;
+    if (!(ymax > 0.0)) {
+        fu_error_set(err, "the equations are homogeneous (tau_u is 0 in "
+                     "every sample used, and no parameter is fixed): they "
+                     "fix the parameters only up to a common factor; fix "
+                     "one that is known (--fix beta=VALUE, e.g. a "
+                     "published value) or record a run driven by a known, "
+                     "non-zero torque");
+        goto cleanup;
+    }
+    double scale[FU_IDENT_NPAR], rr[FU_IDENT_NPAR * FU_IDENT_NPAR];
+    double v[FU_IDENT_NPAR * FU_IDENT_NPAR], z[FU_IDENT_NPAR];
+    double dg[FU_IDENT_NPAR];
+    int zero[FU_IDENT_NPAR];
+    scale_columns(m, nf, a, scale, zero);
+    memcpy(a0, a, m * (size_t)nf * sizeof *a0);
+    memcpy(y0, y, m * sizeof *y0);
+    fu_lsq_qr((int)m, nf, a, y, rr);
+    if (fu_lsq_svd(nf, rr, r->sv, v) != 0) {
         fu_error_set(err, "the singular value decomposition of R did not "
                      "converge");
         goto cleanup;
     }
-    r->cond = r->sv[FU_IDENT_NPAR - 1] > 0.0
-              ? r->sv[0] / r->sv[FU_IDENT_NPAR - 1] : INFINITY;
-    if (check_rank(r, v, zero, err) != FU_IDENT_OK)
+    r->cond = r->sv[nf - 1] > 0.0 ? r->sv[0] / r->sv[nf - 1] : INFINITY;
+    if (check_rank(r, v, zero, o->pendulum_only, err) != FU_IDENT_OK)
         goto cleanup;
-    if (fu_lsq_solve_r(FU_IDENT_NPAR, rr, wk->y, z) != 0
-        || fu_lsq_inverse_diag(FU_IDENT_NPAR, rr, d) != 0) {
+    if (fu_lsq_solve_r(nf, rr, y, z) != 0
+        || fu_lsq_inverse_diag(nf, rr, dg) != 0) {
         fu_error_set(err, "the least-squares problem is singular");
         goto cleanup;
     }
-    double rss = 0.0, rss1 = 0.0;
+    for (int q = 0; q < nf; q++)
+        P[r->free_index[q]] = z[q] * scale[q];
+    memcpy(rn->pfull, P, sizeof P);
+
+    /* residuals, and what the noise explains, per recording and row */
+    double rss = 0.0, rss_row[3] = { 0 }, noise_row[3] = { 0 };
+    double dith_row[3] = { 0 };
+    double dith_file[FU_IDENT_MAX_FILES][3];
+    memset(dith_file, 0, sizeof dith_file);
+    size_t cnt_row[3] = { 0 };
+    double nP[FU_IDENT_NPAR] = { 0 };
+    for (size_t f = 0; f < rn->nd; f++) {
+        fu_ident_file_result *fr = &r->file[f];
+        fr->rms_arm = fr->rms_pendulum = fr->noise_arm = 0.0;
+        fr->noise_pendulum = fr->scale_arm = fr->scale_pendulum = 0.0;
+    }
     for (size_t i = 0; i < m; i++) {
-        double e = y0[i];
-        for (int q = 0; q < FU_IDENT_NPAR; q++)
-            e -= a0[(size_t)q * m + i] * z[q];
-        rss += e * e;
-        if (i < r->eq_arm)
-            rss1 += e * e;
+        const equation *e = &rn->eq[i];
+        double res = 0.0, dn = 0.0, dq = 0.0, big = 0.0;
+        for (int k = 0; k < NCOLX; k++) {
+            res -= e->a[k] * P[k];
+            dn += e->d[k] * P[k];
+            dq += e->q[k] * P[k];
+            big = fmax(big, fabs(e->a[k] * P[k]));
+        }
+        rss += wt[i] * wt[i] * res * res;
+        rss_row[e->row] += res * res;
+        noise_row[e->row] += 0.25 * dn * dn;
+        dith_row[e->row] += dq * dq;
+        dith_file[e->file][e->row] += dq * dq;
+        cnt_row[e->row]++;
+        fu_ident_file_result *fr = &r->file[e->file];
+        if (e->row == 1) {
+            fr->rms_arm += res * res;
+            fr->noise_arm += 0.25 * dn * dn;
+            fr->scale_arm += big * big;
+        } else {
+            fr->rms_pendulum += res * res;
+            fr->noise_pendulum += 0.25 * dn * dn;
+            fr->scale_pendulum += big * big;
+        }
+        for (int q = 0; q < nf; q++)
+            nP[q] += 0.25 * wt[i] * wt[i] * e->d[r->free_index[q]] * dn
+                     * scale[q];
     }
-    const double s2 = rss / (double)(m - FU_IDENT_NPAR);
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        r->p[q] = r->raw[q] = z[q] * scale[q];
-        r->se[q] = sqrt(s2 * d[q]) * scale[q];
+    for (size_t f = 0; f < rn->nd; f++) {
+        fu_ident_file_result *fr = &r->file[f];
+        const double n1 = (double)fr->eq_arm, n2 = (double)fr->eq_pendulum;
+        fr->rms_arm = n1 > 0 ? sqrt(fr->rms_arm / n1) : 0.0;
+        /* white noise at the quantisation's level explains at least as
+         * much as the dither shows */
+        fr->noise_arm = n1 > 0 ? sqrt(fmax(fr->noise_arm,
+                                           dith_file[f][1]) / n1) : 0.0;
+        fr->scale_arm = n1 > 0 ? sqrt(fr->scale_arm / n1) : 0.0;
+        fr->rms_pendulum = n2 > 0 ? sqrt(fr->rms_pendulum / n2) : 0.0;
+        fr->noise_pendulum = n2 > 0 ? sqrt(fmax(fr->noise_pendulum,
+                                                dith_file[f][2]) / n2)
+                                    : 0.0;
+        fr->scale_pendulum = n2 > 0 ? sqrt(fr->scale_pendulum / n2) : 0.0;
     }
-    noise_bias(wk, rr, z, scale, r);
     r->rms = sqrt(rss / (double)m);
-    r->rms_arm = sqrt(rss1 / (double)r->eq_arm);
-    /* row 2 is weighted: its residual in N m */
-    r->rms_pendulum = r->eq_pendulum > 0
-                      ? sqrt((rss - rss1) / (double)r->eq_pendulum)
-                        / r->weight_theta : 0.0;
+    r->rms_arm = cnt_row[1] ? sqrt(rss_row[1] / (double)cnt_row[1]) : 0.0;
+    r->rms_pendulum = cnt_row[2] ? sqrt(rss_row[2] / (double)cnt_row[2])
+                                 : 0.0;
+    r->noise_arm = cnt_row[1] ? sqrt(fmax(noise_row[1], dith_row[1])
+                                      / (double)cnt_row[1]) : 0.0;
+    r->noise_pendulum = cnt_row[2] ? sqrt(fmax(noise_row[2], dith_row[2])
+                                          / (double)cnt_row[2]) : 0.0;
+    const double s2 = m > (size_t)nf ? rss / (double)(m - (size_t)nf) : 0.0;
+    for (int k = 0; k < FU_IDENT_NPAR; k++) {
+        r->p[k] = r->raw[k] = r->role[k] == FU_IDENT_TIED
+                              ? P[FU_IDENT_BETA] : P[k];
+        r->se[k] = r->bias[k] = 0.0;
+    }
+    for (int q = 0; q < nf; q++)
+        r->se[r->free_index[q]] = sqrt(s2 * dg[q]) * scale[q];
+    double b[FU_IDENT_NPAR];
+    if (fu_lsq_solve_rtr(nf, rr, nP, b) == 0)
+        for (int q = 0; q < nf; q++)
+            r->bias[r->free_index[q]] = -b[q] * scale[q];
+    r->se[FU_IDENT_BETA_S] = r->role[FU_IDENT_BETA_S] == FU_IDENT_TIED
+                             ? r->se[FU_IDENT_BETA] : r->se[FU_IDENT_BETA_S];
+    if (r->role[FU_IDENT_THETA_OFFSET] == FU_IDENT_FREE) {
+        /* the column's coefficient is delta theta_offset */
+        const double dl = fabs(P[FU_IDENT_DELTA]);
+        const int k = FU_IDENT_THETA_OFFSET;
+        r->p[k] = r->raw[k] = P[k] / P[FU_IDENT_DELTA];
+        r->se[k] /= dl;
+        r->bias[k] /= dl;
+    } else {
+        r->p[FU_IDENT_THETA_OFFSET] = r->raw[FU_IDENT_THETA_OFFSET] =
+            o->fixed[FU_IDENT_THETA_OFFSET];
+    }
     st = FU_IDENT_OK;
 
 cleanup:
-    free(y0);
+    free(a);
+    free(y);
     free(a0);
+    free(y0);
+    free(wt);
     return st;
 }
 
-/* The estimates must make a scenario furuta-sim accepts. */
-static fu_ident_status check_estimates(fu_ident_result *r, fu_error *err)
+/* A noise bias matters when it exceeds `rel` of the estimate and `nse`
+ * standard errors: an absolute bound, so a parameter that is truly 0 is
+ * tested too. */
+static int bias_matters(const fu_ident_result *r, int k, double rel,
+                        double nse)
 {
-    const fu_params p = { r->p[0], r->p[1], r->p[2], r->p[3] };
-    const char *why = fu_model_check(&p);
-    if (why != NULL) {
-        fu_error_set(err, "the estimates alpha = %.6g, beta = %.6g, "
-                     "gamma = %.6g, delta = %.6g are not a pendulum (%s): "
-                     "the data do not fit the model", p.alpha, p.beta,
-                     p.gamma, p.delta, why);
-        return FU_IDENT_NOT_IDENTIFIED;
-    }
-    for (int q = 4; q < FU_IDENT_NPAR; q++) {
-        if (r->p[q] >= 0.0)
-            continue;
-        if (r->p[q] < -3.0 * r->se[q]) {
-            fu_error_set(err, "%s = %.6g (standard error %.3g) is negative: "
-                         "the data do not fit Coulomb + viscous friction "
-                         "(eq. 42) on the arm and none on the pendulum",
-                         param_names[q], r->p[q], r->se[q]);
-            return FU_IDENT_NOT_IDENTIFIED;
-        }
-        warn(r, "%s = %.3g is negative but within 3 standard errors "
-             "(%.3g) of 0: written as 0", param_names[q], r->p[q], r->se[q]);
-        r->p[q] = 0.0;
-    }
-    return FU_IDENT_OK;
+    return fabs(r->bias[k]) > fmax(rel * fabs(r->raw[k]), nse * r->se[k]);
 }
 
-/* The noise's bias (step 4) as a fraction of the estimate: beyond
- * FU_IDENT_BIAS_FAIL the values are refused, beyond FU_IDENT_BIAS_WARN
- * flagged. */
 static fu_ident_status check_noise_bias(fu_ident_result *r, fu_error *err)
 {
-    char list[256] = "";
-    double worst = 0.0;
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        const double rel = r->bias[q] / fabs(r->raw[q]);
-        if (!(fabs(rel) <= FU_IDENT_BIAS_FAIL)) {
+    char list[512] = "";
+    for (int q = 0; q < r->nfree; q++) {
+        const int k = r->free_index[q];
+        if (bias_matters(r, k, FU_IDENT_BIAS_FAIL, 3.0)) {
             const size_t len = strlen(list);
-            snprintf(list + len, sizeof list - len, "%s%s %+.3g %%",
-                     len ? ", " : "", param_names[q], 100.0 * rel);
-            worst = fmax(worst, fabs(rel));
+            snprintf(list + len, sizeof list - len, "%s%s %+.3g %% (%.3g "
+                     "standard errors)", len ? ", " : "", param_names[k],
+                     100.0 * r->bias[k] / fabs(r->raw[k]),
+                     fabs(r->bias[k]) / r->se[k]);
         }
     }
     if (list[0] != '\0') {
         fu_error_set(err, "the noise in the measured angles biases the "
-                     "estimates by up to %.3g %% (%s; errors in variables): "
-                     "the motion is too weak for the noise; drive the arm "
-                     "harder, record longer or lower --eq-cutoff",
-                     100.0 * worst, list);
+                     "estimates (%s; errors in variables): the motion is "
+                     "too weak for the noise; drive the arm harder, record "
+                     "longer or lower --eq-cutoff", list);
         return FU_IDENT_NOT_IDENTIFIED;
     }
     return FU_IDENT_OK;
 }
 
-static void warn_weak(fu_ident_result *r)
+static int used(const fu_ident_result *r, int k)
 {
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        const double rel = r->bias[q] / fabs(r->raw[q]);
-        if (!(fabs(rel) <= FU_IDENT_BIAS_WARN))
-            warn(r, "%s is biased by the noise in the angles by about "
-                 "%+.3g %% (errors in variables; lower --eq-cutoff, or "
-                 "drive the arm harder)", param_names[q], 100.0 * rel);
+    return r->role[k] != FU_IDENT_UNUSED;
+}
+
+/* The estimates must make a scenario furuta-sim accepts. */
+static fu_ident_status check_estimates(const run *rn, fu_ident_result *r,
+                                       fu_error *err)
+{
+    const double *p = r->p;
+    const fu_ident_data *d = rn->d;
+    if (used(r, FU_IDENT_DELTA) && !(p[FU_IDENT_DELTA] > 0.0)) {
+        int hanging = 0;
+        for (size_t f = 0; f < rn->nd; f++) {
+            double c = 0.0;
+            for (size_t i = 0; i < d[f].n; i++)
+                c += cos(d[f].theta[i]);
+            hanging |= c > 0.0;
+        }
+        fu_error_set(err, "delta = %.6g is not > 0: the data do not fit the "
+                     "model%s", p[FU_IDENT_DELTA], hanging
+                     ? " (theta is near 0 most of the time: if 0 is the "
+                       "hanging position in these logs, --theta-zero "
+                       "hanging adds pi; furuta-sim measures theta from "
+                       "upright)" : "");
+        return FU_IDENT_NOT_IDENTIFIED;
     }
-    for (int q = 0; q < FU_IDENT_NPAR; q++) {
-        const double rse = r->se[q] / fabs(r->raw[q]);
+    if (used(r, FU_IDENT_BETA) && !(p[FU_IDENT_BETA] > 0.0)) {
+        fu_error_set(err, "beta = %.6g is not > 0: the data do not fit the "
+                     "model", p[FU_IDENT_BETA]);
+        return FU_IDENT_NOT_IDENTIFIED;
+    }
+    if (used(r, FU_IDENT_ALPHA) && used(r, FU_IDENT_GAMMA)) {
+        const fu_params q = { .alpha = p[FU_IDENT_ALPHA],
+                              .beta = p[FU_IDENT_BETA],
+                              .gamma = p[FU_IDENT_GAMMA],
+                              .delta = p[FU_IDENT_DELTA] };
+        const char *why = fu_model_check(&q);
+        if (why == NULL && !(p[FU_IDENT_ALPHA] + p[FU_IDENT_BETA_S] > 0.0))
+            why = "alpha + beta_s <= 0: the inertia about the vertical "
+                  "axis is not positive with the pendulum horizontal";
+        if (why != NULL) {
+            fu_error_set(err, "the estimates alpha = %.6g, beta = %.6g, "
+                         "beta_s = %.6g, gamma = %.6g, delta = %.6g are not "
+                         "a pendulum (%s): the data do not fit the model",
+                         q.alpha, q.beta, p[FU_IDENT_BETA_S], q.gamma,
+                         q.delta, why);
+            return FU_IDENT_NOT_IDENTIFIED;
+        }
+    }
+    for (int q = 0; q < r->nfree; q++) {
+        const int k = r->free_index[q];
+        if (k < FU_IDENT_TAU_C || k > FU_IDENT_B_THETA || r->p[k] >= 0.0)
+            continue;
+        if (r->p[k] < -3.0 * r->se[k]) {
+            fu_error_set(err, "%s = %.6g (standard error %.3g) is negative: "
+                         "the data do not fit Coulomb + viscous friction "
+                         "(eq. 42)", param_names[k], r->p[k], r->se[k]);
+            return FU_IDENT_NOT_IDENTIFIED;
+        }
+        warn(r, "%s = %.3g is negative but within 3 standard errors "
+             "(%.3g) of 0: written as 0", param_names[k], r->p[k], r->se[k]);
+        r->p[k] = 0.0;
+    }
+    return FU_IDENT_OK;
+}
+
+static void warn_weak(const run *rn, fu_ident_result *r)
+{
+    for (int q = 0; q < r->nfree; q++) {
+        const int k = r->free_index[q];
+        if (bias_matters(r, k, FU_IDENT_BIAS_WARN, 1.0))
+            warn(r, "%s is biased by the noise in the angles by about "
+                 "%.3g (%+.3g %%, %.3g standard errors; errors in "
+                 "variables; lower --eq-cutoff, or drive the arm harder)",
+                 param_names[k], r->bias[k],
+                 100.0 * r->bias[k] / fabs(r->raw[k]),
+                 fabs(r->bias[k]) / r->se[k]);
+    }
+    for (int q = 0; q < r->nfree; q++) {
+        const int k = r->free_index[q];
+        const double rse = r->se[k] / fabs(r->raw[k]);
         if (!(rse <= FU_IDENT_WEAK_RSE))
             warn(r, "%s is poorly determined: standard error %.3g, %.3g %% "
                  "of the estimate (the data excite it weakly)",
-                 param_names[q], r->se[q], 100.0 * rse);
+                 param_names[k], r->se[k], 100.0 * rse);
     }
     if (r->cond > FU_IDENT_ILL_COND)
         warn(r, "the regressor is ill-conditioned (condition number %.3g): "
              "the data hardly separate some parameters", r->cond);
+    for (size_t f = 0; f < rn->nd; f++) {
+        const fu_ident_file_result *fr = &r->file[f];
+        const char *name = data_name(&rn->d[f]);
+        const double rms[2] = { fr->rms_arm, fr->rms_pendulum };
+        const double nz[2] = { fr->noise_arm, fr->noise_pendulum };
+        const double sc[2] = { fr->scale_arm, fr->scale_pendulum };
+        for (int row = 0; row < 2; row++)
+            if (rms[row] > FU_IDENT_RESIDUAL_RATIO * nz[row]
+                && rms[row] > FU_IDENT_RESIDUAL_FLOOR * sc[row])
+                warn(r, "%s: the %s equation's residual RMS %.3g N m is "
+                     "%.3g times what the noise explains (%.3g N m): a term "
+                     "is missing from the model (%s)", name,
+                     row == 0 ? "arm's" : "pendulum's", rms[row],
+                     nz[row] > 0.0 ? rms[row] / nz[row] : INFINITY, nz[row],
+                     row == 0 ? "an input delay (--delay), friction of "
+                                "another kind, beta_s (--fit beta_s)?"
+                              : "pendulum friction (--fit tau_c_theta,"
+                                "b_theta), beta_s (--fit beta_s)?");
+        if (fr->content > FU_IDENT_CONTENT_WARN)
+            warn(r, "%s: the motion has content above what --cutoff %g Hz "
+                 "resolves (the accelerations change by %.3g %% RMS at "
+                 "twice the cutoff): raise --cutoff", name, rn->o->cutoff,
+                 100.0 * fr->content);
+        if (rn->d[f].looks_degrees)
+            warn(r, "%s: theta's steps are multiples of %.9g = 360/2^k: "
+                 "the angles look like degrees (--degrees)", name,
+                 rn->d[f].step);
+    }
+}
+/* ---- the run ------------------------------------------------------------ */
+
+/* The message prefix naming recording f when there are several. */
+static const char *prefix(const run *rn, size_t f, char *buf, size_t size)
+{
+    if (rn->nd > 1)
+        snprintf(buf, size, "%s: ", data_name(&rn->d[f]));
+    else
+        buf[0] = '\0';
+    return buf;
 }
 
-fu_ident_status fu_ident_run(const fu_ident_data *d,
-                             const fu_ident_options *o, fu_ident_result *r,
-                             fu_error *err)
+/* Step 0 to 2 for recording f: trimming, checks, segments, fits. */
+static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
+{
+    const fu_ident_data *d = &rn->d[f];
+    const fu_ident_options *o = rn->o;
+    fu_ident_file_result *fr = &rn->r->file[f];
+    char pre[300];
+    prefix(rn, f, pre, sizeof pre);
+    const double t0 = d->t[0] + o->trim_start;
+    const double t1 = d->t[d->n - 1] - o->trim_end;
+    size_t i0 = 0, i1 = d->n - 1;
+    while (i0 < d->n && d->t[i0] < t0)
+        i0++;
+    while (i1 > 0 && d->t[i1] > t1)
+        i1--;
+    if (i0 > i1 || i1 - i0 + 1 < FU_IDENT_MIN_ROWS) {
+        fu_error_set(err, "%s--trim-start %g and --trim-end %g leave %zu of "
+                     "the %zu rows (the data run from t = %.17g to %.17g); "
+                     "identify needs at least %d", pre, o->trim_start,
+                     o->trim_end, i0 > i1 ? (size_t)0 : i1 - i0 + 1, d->n,
+                     d->t[0], d->t[d->n - 1], FU_IDENT_MIN_ROWS);
+        return FU_IDENT_BAD_OPTIONS;
+    }
+    const size_t n = i1 - i0 + 1;
+    fr->rows = n;
+    fr->t_first = d->t[i0];
+    fr->t_last = d->t[i1];
+    double *dt = malloc((n - 1) * sizeof *dt);
+    unsigned char *cut = calloc(n, 1);
+    if (dt == NULL || cut == NULL) {
+        free(dt);
+        free(cut);
+        fu_error_set(err, "out of memory");
+        return FU_IDENT_NOMEM;
+    }
+    for (size_t i = 0; i + 1 < n; i++)
+        dt[i] = d->t[i0 + i + 1] - d->t[i0 + i];
+    const double h = median(n - 1, dt);
+    free(dt);
+    fr->h = h;
+    const double w = rn->w;
+    if (w < 2.0 * FU_IDENT_MIN_SIDE * h) {
+        free(cut);
+        fu_error_set(err, "%s--cutoff %g Hz is too high for samples %.3g s "
+                     "apart: the filter's half-width %.3g s must hold %d "
+                     "samples; use --cutoff %.3g or lower", pre, o->cutoff,
+                     h, w, 2 * FU_IDENT_MIN_SIDE,
+                     FU_IDENT_DIFF_NU / (2.0 * FU_IDENT_MIN_SIDE * h));
+        return FU_IDENT_BAD_OPTIONS;
+    }
+    if (fr->t_last - fr->t_first <= 2.0 * w) {
+        free(cut);
+        fu_error_set(err, "%sthe data span %.3g s, no more than the "
+                     "filter's window 2 W = %.3g s (--cutoff %g Hz): no "
+                     "sample can be differentiated; record longer or raise "
+                     "--cutoff", pre, fr->t_last - fr->t_first, 2.0 * w,
+                     o->cutoff);
+        return FU_IDENT_NOT_IDENTIFIED;
+    }
+    if (find_jumps(rn, (int)f, i0, i1, cut) != 0) {
+        free(cut);
+        fu_error_set(err, "out of memory");
+        return FU_IDENT_NOMEM;
+    }
+    size_t start = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (!cut[i] && i + 1 < n)
+            continue;
+        const size_t len = i - start + 1;
+        if (len >= 2 * FU_IDENT_MIN_SIDE + 1
+            && d->t[i0 + i] - d->t[i0 + start] > 2.0 * w) {
+            if (add_segment(rn, (int)f, i0 + start, len) != 0) {
+                free(cut);
+                fu_error_set(err, "out of memory");
+                return FU_IDENT_NOMEM;
+            }
+            segment *g = &rn->seg[rn->nseg - 1];
+            differentiate(rn, g);
+            if (rn->pend_friction && smooth_sign(rn, g) != 0) {
+                free(cut);
+                fu_error_set(err, "out of memory");
+                return FU_IDENT_NOMEM;
+            }
+            classify(rn, g);
+        }
+        start = i + 1;
+    }
+    free(cut);
+    return FU_IDENT_OK;
+}
+
+/* The roles for these data: row 1's parameters unused with row 2 alone,
+ * gamma (and a tied beta_s) unused when no recording has phi. */
+static void set_roles(run *rn)
+{
+    fu_ident_result *r = rn->r;
+    const fu_ident_options *o = rn->o;
+    int any_phi = 0;
+    for (size_t f = 0; f < rn->nd; f++)
+        any_phi |= !rn->d[f].no_phi;
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        r->role[k] = o->role[k];
+    if (o->pendulum_only) {
+        r->role[FU_IDENT_ALPHA] = FU_IDENT_UNUSED;
+        r->role[FU_IDENT_TAU_C] = FU_IDENT_UNUSED;
+        r->role[FU_IDENT_TAU_V] = FU_IDENT_UNUSED;
+        if (!any_phi) {
+            r->role[FU_IDENT_GAMMA] = FU_IDENT_UNUSED;
+            if (r->role[FU_IDENT_BETA_S] == FU_IDENT_TIED)
+                r->role[FU_IDENT_BETA_S] = FU_IDENT_UNUSED;
+        }
+    }
+    r->nfree = 0;
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        if (r->role[k] == FU_IDENT_FREE)
+            r->free_index[r->nfree++] = k;
+    rn->pend_friction = 0;
+    for (int k = FU_IDENT_TAU_C_THETA; k <= FU_IDENT_B_THETA; k++)
+        rn->pend_friction |= r->role[k] == FU_IDENT_FREE
+                             || (r->role[k] == FU_IDENT_FIXED
+                                 && o->fixed[k] != 0.0);
+}
+
+/* Builds and solves at `delay`; *score: the arm's residual RMS. */
+static fu_ident_status attempt(run *rn, double delay, double *score,
+                               fu_error *err)
+{
+    if (build_equations(rn, delay) != 0) {
+        fu_error_set(err, "out of memory");
+        return FU_IDENT_NOMEM;
+    }
+    const fu_ident_status st = solve(rn, err);
+    *score = st == FU_IDENT_OK ? rn->r->rms_arm : INFINITY;
+    return st;
+}
+
+/* The delay that minimises the arm's residual: a grid of half samples
+ * from 0 to 4 samples, refined by a parabola through the best three. */
+static fu_ident_status estimate_delay(run *rn, double *delay, fu_error *err)
+{
+    double h = INFINITY;
+    for (size_t f = 0; f < rn->nd; f++)
+        h = fmin(h, rn->r->file[f].h);
+    enum { NGRID = 9 };
+    double score[NGRID];
+    int best = 0;
+    for (int k = 0; k < NGRID; k++) {
+        fu_error e2;
+        fu_error_clear(&e2);
+        const fu_ident_status st = attempt(rn, 0.5 * h * k, &score[k], &e2);
+        if (st == FU_IDENT_NOMEM) {
+            fu_error_set(err, "out of memory");
+            return st;
+        }
+        if (score[k] < score[best])
+            best = k;
+    }
+    *delay = 0.5 * h * best;
+    if (best > 0 && best < NGRID - 1 && isfinite(score[best - 1])
+        && isfinite(score[best + 1])) {
+        /* the residual's square is near quadratic in the delay */
+        const double a = score[best - 1] * score[best - 1];
+        const double b = score[best] * score[best];
+        const double c = score[best + 1] * score[best + 1];
+        const double den = a - 2.0 * b + c;
+        if (den > 0.0)
+            *delay += 0.5 * h * 0.5 * (a - c) / den;
+    }
+    if (best == NGRID - 1)
+        warn(rn->r, "the input delay estimate reached the end of its "
+             "search, 4 samples (%.3g s): give it with --delay", *delay);
+    return FU_IDENT_OK;
+}
+
+fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
+                                  const fu_ident_options *o,
+                                  fu_ident_result *r, fu_error *err)
 {
     memset(r, 0, sizeof *r);
-    size_t first, last;
+    if (nd < 1 || nd > FU_IDENT_MAX_FILES) {
+        fu_error_set(err, "%zu recordings: identify takes 1 to %d", nd,
+                     FU_IDENT_MAX_FILES);
+        return FU_IDENT_BAD_OPTIONS;
+    }
     if (!(o->eq_cutoff <= o->cutoff)) {
         fu_error_set(err, "--eq-cutoff %g Hz is above --cutoff %g Hz: the "
                      "filter on the equations must not be wider than the "
                      "differentiation's", o->eq_cutoff, o->cutoff);
         return FU_IDENT_BAD_OPTIONS;
     }
-    fu_ident_status st = trim(d, o, &first, &last, err);
-    if (st != FU_IDENT_OK)
-        return st;
-    const size_t n = last - first + 1;
-    const double *t = d->t + first;
-    r->rows = n;
-    r->t_first = t[0];
-    r->t_last = t[n - 1];
-    const double w = FU_IDENT_DIFF_NU / o->cutoff;
-    r->window = w;
+    run rn;
+    memset(&rn, 0, sizeof rn);
+    rn.d = d;
+    rn.nd = nd;
+    rn.o = o;
+    rn.r = r;
+    r->nfiles = nd;
+    rn.w = FU_IDENT_DIFF_NU / o->cutoff;
+    rn.w2 = FU_IDENT_AVG_NU / o->eq_cutoff;
+    rn.spacing = FU_IDENT_SPACING / o->eq_cutoff;
+    r->window = rn.w;
+    r->avg_window = rn.w2;
+    r->spacing = rn.spacing;
     r->weight_theta = o->weight_theta;
-    r->avg_window = FU_IDENT_AVG_NU / o->eq_cutoff;
-    r->spacing = FU_IDENT_SPACING / o->eq_cutoff;
-
-    work wk;
-    double h;
-    st = FU_IDENT_NOMEM;
-    if (alloc_work(&wk, n) != 0 || median_spacing(n, t, &h) != 0) {
-        fu_error_set(err, "out of memory");
-        goto cleanup;
+    for (size_t f = 0; f < nd; f++) {
+        if (d[f].input == FU_IDENT_IN_VOLTS && !(o->R_m > 0.0)
+            && !o->pendulum_only) {
+            char pre[300];
+            fu_error_set(err, "%sthe recording gives the voltage u and no "
+                         "motor is given: --scenario FILE (its [motor]) or "
+                         "--motor R_m=OHM,k_t=NM_A,k_m=VS_RAD",
+                         prefix(&rn, f, pre, sizeof pre));
+            return FU_IDENT_BAD_OPTIONS;
+        }
+        if (d[f].input == FU_IDENT_IN_NONE && !o->pendulum_only) {
+            char pre[300];
+            fu_error_set(err, "%sthe recording has no input column (tau_u "
+                         "or u): row 1 needs it; --pendulum-only uses row 2 "
+                         "alone", prefix(&rn, f, pre, sizeof pre));
+            return FU_IDENT_BAD_OPTIONS;
+        }
     }
-    wk.t = t;
-    st = FU_IDENT_BAD_OPTIONS;
-    if (w < 2.0 * FU_IDENT_MIN_SIDE * h) {
-        fu_error_set(err, "--cutoff %g Hz is too high for samples %.3g s "
-                     "apart: the filter's half-width %.3g s must hold %d "
-                     "samples; use --cutoff %.3g or lower", o->cutoff, h, w,
-                     2 * FU_IDENT_MIN_SIDE,
-                     FU_IDENT_DIFF_NU / (2.0 * FU_IDENT_MIN_SIDE * h));
+    set_roles(&rn);
+    rn.emf = o->R_m > 0.0 ? o->k_t * o->k_m / o->R_m : 0.0;
+    rn.theta_shift = r->role[FU_IDENT_THETA_OFFSET] == FU_IDENT_FIXED
+                     ? o->fixed[FU_IDENT_THETA_OFFSET] : 0.0;
+    rn.y_gain = o->R_m > 0.0 ? o->k_t / o->R_m : 1.0;
+    fu_ident_status st = FU_IDENT_OK;
+    for (size_t f = 0; f < nd && st == FU_IDENT_OK; f++)
+        st = prepare_file(&rn, f, err);
+    if (st != FU_IDENT_OK)
         goto cleanup;
+    for (size_t f = 0; f < nd; f++) {
+        const fu_ident_file_result *fr = &r->file[f];
+        r->rows += fr->rows;
+        r->estimated += fr->estimated;
+        r->slow += fr->slow;
+        r->usable_arm += fr->usable_arm;
+        r->usable_pendulum += fr->usable_pendulum;
+        if (fr->jumps > 3)
+            warn(r, "%s: %zu jumps in all (lost samples or glitches); the "
+                 "data are split at each", data_name(&d[f]), fr->jumps);
     }
+    r->t_first = r->file[0].t_first;
+    r->t_last = r->file[0].t_last;
     st = FU_IDENT_NOT_IDENTIFIED;
-    if (t[n - 1] - t[0] <= 2.0 * w) {
-        fu_error_set(err, "the data span %.3g s, no more than the filter's "
-                     "window 2 W = %.3g s (--cutoff %g Hz): no sample can be "
-                     "differentiated; record longer or raise --cutoff",
-                     t[n - 1] - t[0], 2.0 * w, o->cutoff);
-        goto cleanup;
-    }
-
-    differentiate(&wk, d, first, w);
-    classify(&wk, w, o->min_speed, r);
-    if (r->usable_arm == 0) {
+    if (!o->pendulum_only && r->usable_arm == 0) {
         fu_error_set(err, "no sample of the arm's equation (row 1 of eq. "
                      "(44)) is usable: the arm is slow (|phidot| < %g rad/s, "
                      "--min-speed) or reverses in %.3g %% of the samples, "
                      "and never moves for longer than the filter's window "
                      "2 W = %.3g s; alpha, tau_c and tau_v cannot be "
                      "identified (and the pendulum's equation alone fixes "
-                     "only delta/beta): drive the arm harder",
+                     "only delta/beta: --pendulum-only with --fix beta="
+                     "VALUE): drive the arm harder",
                      o->min_speed, r->estimated ? 100.0 * (double)r->slow
-                     / (double)r->estimated : 100.0, 2.0 * w);
+                     / (double)r->estimated : 100.0, 2.0 * rn.w);
         goto cleanup;
     }
-    st = build_equations(&wk, o, r, err);
-    if (st == FU_IDENT_OK)
-        st = solve(&wk, r, err);
+    unresolved_content(&rn);
+    double delay = o->delay, score;
+    if (o->delay_auto && !o->pendulum_only) {
+        st = estimate_delay(&rn, &delay, err);
+        if (st != FU_IDENT_OK)
+            goto cleanup;
+    }
+    r->delay = delay;
+    st = attempt(&rn, delay, &score, err);
     if (st == FU_IDENT_OK)
         st = check_noise_bias(r, err);
     if (st == FU_IDENT_OK)
-        st = check_estimates(r, err);
+        st = check_estimates(&rn, r, err);
     if (st == FU_IDENT_OK)
-        warn_weak(r);
+        warn_weak(&rn, r);
 
 cleanup:
-    free_work(&wk);
+    free_run(&rn);
     return st;
+}
+
+fu_ident_status fu_ident_run(const fu_ident_data *d,
+                             const fu_ident_options *o, fu_ident_result *r,
+                             fu_error *err)
+{
+    return fu_ident_run_many(d, 1, o, r, err);
 }

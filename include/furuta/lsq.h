@@ -15,7 +15,7 @@
 #ifndef FURUTA_LSQ_H
 #define FURUTA_LSQ_H
 
-#define FU_LSQ_MAX 8
+#define FU_LSQ_MAX 10
 
 /* Householder QR of a (m x n, column-major, m >= n >= 1), in place, with y
  * (m entries) carried along: afterwards y holds Q^T y, and r (n x n,

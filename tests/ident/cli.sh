@@ -85,7 +85,7 @@ refused cutoff_missing 2 "needs an argument" identify "$tmp/exact.csv" --cutoff
 refused trim_negative 2 "--trim-start needs a number >= 0" identify --trim-start -1 "$tmp/exact.csv"
 refused weight_zero 2 "--weight-theta needs a number > 0" identify --weight-theta 0 "$tmp/exact.csv"
 refused min_speed_neg 2 "--min-speed needs a number > 0" identify --min-speed -0.1 "$tmp/exact.csv"
-refused two_data 2 "more than one DATA file" identify "$tmp/exact.csv" "$tmp/exact.csv"
+refused two_data 2 "DATA file .*given twice" identify "$tmp/exact.csv" "$tmp/exact.csv"
 refused eq_above 2 "--eq-cutoff 20 Hz is above --cutoff 15 Hz" identify --eq-cutoff 20 "$tmp/exact.csv"
 refused trim_all 2 "leave 0 of the 60001 rows" identify --trim-start 40 --trim-end 30 "$tmp/exact.csv"
 refused cutoff_high 2 "too high for samples 0.001 s apart" identify --cutoff 300 "$tmp/exact.csv"

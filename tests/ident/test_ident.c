@@ -250,7 +250,8 @@ static void test_run_refusals(void)
         theta[i] = PI + 0.1 * sin(3.0 * t[i]);
         tau[i] = 0.01 * cos(t[i]);
     }
-    fu_ident_data d = { N, t, phi, theta, tau, 1, 0 };
+    fu_ident_data d = { .n = N, .t = t, .phi = phi, .theta = theta,
+                        .tau = tau, .header_line = 1 };
     fu_ident_options o;
     fu_ident_result r;
     fu_error err;
@@ -280,7 +281,7 @@ static void test_run_refusals(void)
             check_failures++;
         }
     }
-    CHECK(strcmp(fu_ident_param_name(4), "tau_c") == 0);
+    CHECK(strcmp(fu_ident_param_name(FU_IDENT_TAU_C), "tau_c") == 0);
     CHECK(strcmp(fu_ident_param_name(9), "?") == 0);
 }
 
