@@ -217,6 +217,10 @@ static int read_header(reader *rd, char *s)
         } else {
             rd->input_col = COL_TAU;
         }
+    } else if (ro->volts && rd->where[COL_U] >= 0) {
+        rd->input_col = COL_U;      /* used if present */
+    } else if (!ro->volts && rd->where[COL_TAU] >= 0) {
+        rd->input_col = COL_TAU;
     }
     rd->nfields = n;
     rd->d->header_line = rd->line;
@@ -577,7 +581,7 @@ static void distance_to_marked(size_t n, const double *t,
  * coefficient k_t k_m / R_m) and y (coefficient -1): sum a_k P_k = 0. */
 enum { COL_EMF = FU_IDENT_NPAR, COL_Y, NCOLX };
 
-enum { S_PHI, S_PHID, S_PHIDD, S_TH, S_THD, S_THDD, S_IN, S_SGTH, NSERIES };
+enum { S_PHI, S_PHID, S_PHIDD, S_TH, S_THD, S_THDD, NSERIES };
 
 /* A stretch of one recording with no jump in it. */
 typedef struct segment {
@@ -588,6 +592,11 @@ typedef struct segment {
                                      S_THDD) */
     double *acc2[NFITS][2];       /* phiddot, thetaddot at 2 cutoff */
     int dithered;                 /* the SET_DITHER fits exist */
+    double *dphi, *dth;           /* the dithered angles */
+    double *ig[NFITS][9];         /* second derivatives of the integrated
+                                     series (step 1b) */
+    unsigned char *okint[NFITS];
+    double *u2d;                  /* ... of the input's double integral */
     unsigned char *ok, *ok2, *slow, *fast, *edge, *slow_th, *use1, *use2;
     double *dist, *xin;
 } segment;
@@ -609,6 +618,9 @@ typedef struct run {
     double y_gain, emf;           /* y = y_gain * input; P[COL_EMF] */
     int pend_friction;            /* row 2 excludes slow pendulum samples */
     double theta_shift;           /* a fixed theta_offset */
+    /* per recording and row: 1 / the residual RMS of a first, unweighted
+     * fit (step 4: each group of equations weighted by its own noise) */
+    double group_weight[FU_IDENT_MAX_FILES][3];
     segment *seg;
     size_t nseg, segcap;
     equation *eq;
@@ -623,7 +635,13 @@ static void free_segment(segment *g)
             free(g->s[set][k]);
         for (int k = 0; k < 2; k++)
             free(g->acc2[set][k]);
+        for (int k = 0; k < 9; k++)
+            free(g->ig[set][k]);
+        free(g->okint[set]);
     }
+    free(g->dphi);
+    free(g->dth);
+    free(g->u2d);
     unsigned char *flags[] = { g->ok, g->ok2, g->slow, g->fast, g->edge,
                                g->slow_th, g->use1, g->use2 };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
@@ -637,13 +655,20 @@ static int alloc_segment(segment *g)
     const size_t n = g->n;
     for (int set = 0; set < NFITS; set++) {
         for (int k = 0; k < NSERIES; k++)
-            if ((set == SET_ALL || (k != S_PHI && k != S_IN && k != S_SGTH))
+            if ((set == SET_ALL || k != S_PHI)
                 && (g->s[set][k] = calloc(n, sizeof(double))) == NULL)
                 return -1;
         for (int k = 0; k < 2; k++)
             if ((g->acc2[set][k] = calloc(n, sizeof(double))) == NULL)
                 return -1;
+        for (int k = 0; k < 9; k++)
+            if ((g->ig[set][k] = calloc(n, sizeof(double))) == NULL)
+                return -1;
+        if ((g->okint[set] = calloc(n, 1)) == NULL)
+            return -1;
     }
+    if ((g->u2d = calloc(n, sizeof(double))) == NULL)
+        return -1;
     unsigned char **flags[] = { &g->ok, &g->ok2, &g->slow, &g->fast,
                                 &g->edge, &g->slow_th, &g->use1, &g->use2 };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
@@ -840,72 +865,227 @@ static void differentiate(run *rn, segment *g)
         };
         smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * rn->w, out2, ok);
         g->dithered = 1;
+        g->dphi = x2[0];
+        g->dth = x2[1];
+        x2[0] = x2[1] = NULL;
     }
     free(x2[0]);
     free(x2[1]);
     free(ok);
 }
 
-/* Step 1 on the pendulum's friction sign: sgn(thetadot) of the fits,
- * smoothed by the same local fits as the angles, so that the column
- * follows a reversal as the smoothed thetaddot does (the friction torque
- * jumps there; a raw sign column would not match the smoothed jump).
- * Samples whose window reaches a sample without an estimate lose theirs. */
-static int smooth_sign(run *rn, segment *g)
+/* ---- step 1b: the equations' terms as second derivatives --------------
+ *
+ * Every term of both rows is the second derivative of something the
+ * angles give directly or through an integral:
+ *
+ *   row 1 = d2/dt2 [ alpha phi + beta_s int s^2 dphi + gamma s
+ *                    + tau_c iint sgn(phidot) + (tau_v + K) int phi dt
+ *                    - y_gain iint u dt ]
+ *   row 2 = d2/dt2 [ beta theta + gamma (int c dphi + iint s thetadot
+ *                    phidot dt) - beta_s iint c s phidot^2 dt - delta iint s
+ *                    + tau_c_theta iint sgn(thetadot) + b_theta int theta dt
+ *                    - (delta theta_offset) iint c ]
+ *
+ * (row 1 is d/dt of the arm's momentum; c phiddot = d/dt (c phidot) +
+ * s thetadot phidot). So each column is the local fit's second derivative
+ * (the same estimator as phiddot's) of that series: one linear filter on
+ * every term, and on the input, whatever the motion's content. An input
+ * that switches every few samples makes phiddot jump every few samples;
+ * the value filter on u and the second-derivative filter on phi then
+ * differ wherever the content lies above the cutoff / 4, and the old form
+ * (columns from the fitted derivatives, u smoothed) was biased by 1-2 % on
+ * such recordings. The integrals are exact for piecewise linear
+ * integrands (trapezoids; Stieltjes sums with the midpoint's angle;
+ * sgn integrated between the interpolated zero crossings); the input's
+ * double integral is exact for a held (zero-order hold) or a linearly
+ * interpolated input. */
+
+enum { I_J, I_SIN, I_IPHI, I_BS, I_G, I_S, I_SG, I_ITH, I_C, NINT };
+
+/* Appends the double integral of piecewise linear f: i1, i2 at b from a. */
+static void double_trapezoid(double fa, double fb, double dt, double *i1,
+                             double *i2)
 {
-    const size_t n = g->n;
-    double *sg = malloc(n * sizeof *sg);
-    unsigned char *bad = malloc(n), *ok = malloc(n);
-    if (sg == NULL || bad == NULL || ok == NULL) {
-        free(sg);
-        free(bad);
-        free(ok);
-        return -1;
-    }
-    for (size_t i = 0; i < n; i++) {
-        sg[i] = g->s[SET_ALL][S_THD][i] > 0.0 ? 1.0 : -1.0;
-        bad[i] = !g->ok[i];
-    }
-    distance_to_marked(n, g->t, bad, g->dist);
-    memset(ok, 1, n);
-    const double *xs[1] = { sg };
-    double *out[1][3] = { { g->s[SET_ALL][S_SGTH], NULL, NULL } };
-    smooth_many(n, g->t, xs, 1, SET_ALL, rn->w, out, ok);
-    for (size_t i = 0; i < n; i++)
-        g->ok[i] = g->ok[i] && ok[i] && g->dist[i] >= rn->w;
-    free(sg);
-    free(bad);
-    free(ok);
-    return 0;
+    *i2 += *i1 * dt + dt * dt * (2.0 * fa + fb) / 6.0;
+    *i1 += 0.5 * (fa + fb) * dt;
 }
 
-/* Step 1 on the input of a segment, delayed by `delay`: the input acting
- * at t is the logged one at t - delay (linear interpolation; before the
- * first row, the first row's value). */
+/* The double integral of sgn(v) over [ta, tb], v linear from va to vb. */
+static void double_sign(double va, double vb, double dt, double *i1,
+                        double *i2)
+{
+    const double sa = va > 0.0 ? 1.0 : -1.0, sb = vb > 0.0 ? 1.0 : -1.0;
+    if (sa == sb) {
+        double_trapezoid(sa, sa, dt, i1, i2);
+        return;
+    }
+    const double x = va / (va - vb) * dt;   /* the crossing */
+    double_trapezoid(sa, sa, x, i1, i2);
+    double_trapezoid(sb, sb, dt - x, i1, i2);
+}
+
+/* The series of set `set` (its samples only: each set is integrated on
+ * its own samples, so that the even and odd sets' noises stay
+ * independent), from the angles phi, th and the set's velocity fits. */
+static void integrate_set(const run *rn, const segment *g, int set,
+                          int fits, const double *phi, const double *th,
+                          double *const *out)
+{
+    const double *t = g->t;
+    const double *phid = g->s[fits][S_PHID], *thd = g->s[fits][S_THD];
+    const double sh = rn->theta_shift;
+    const size_t step = set == SET_EVEN || set == SET_ODD ? 2 : 1;
+    size_t j = set == SET_ODD ? 1 : 0;
+    double acc[NINT][2] = { { 0 } };   /* first and second integrals */
+    double jsum = 0.0, csum = 0.0;
+    for (int k = 0; k < NINT; k++)
+        out[k][j] = 0.0;
+    out[I_SIN][j] = sin(th[j] + sh);
+    for (size_t i = j + step; i < g->n; j = i, i += step) {
+        const double dt = t[i] - t[j];
+        const double sa = sin(th[j] + sh), sb = sin(th[i] + sh);
+        const double ca = cos(th[j] + sh), cb = cos(th[i] + sh);
+        const double thm = 0.5 * (th[i] + th[j]) + sh;
+        const double dphi = phi[i] - phi[j];
+        jsum += sin(thm) * sin(thm) * dphi;
+        csum += cos(thm) * dphi;
+        double_trapezoid(phi[j], phi[i], dt, &acc[I_IPHI][0],
+                         &acc[I_IPHI][1]);
+        double_trapezoid(-ca * sa * phid[j] * phid[j],
+                         -cb * sb * phid[i] * phid[i], dt, &acc[I_BS][0],
+                         &acc[I_BS][1]);
+        double_trapezoid(sa * thd[j] * phid[j], sb * thd[i] * phid[i], dt,
+                         &acc[I_G][0], &acc[I_G][1]);
+        double_trapezoid(-sa, -sb, dt, &acc[I_S][0], &acc[I_S][1]);
+        double_sign(thd[j], thd[i], dt, &acc[I_SG][0], &acc[I_SG][1]);
+        double_trapezoid(th[j], th[i], dt, &acc[I_ITH][0], &acc[I_ITH][1]);
+        double_trapezoid(-ca, -cb, dt, &acc[I_C][0], &acc[I_C][1]);
+        out[I_J][i] = jsum;
+        out[I_SIN][i] = sb;
+        out[I_IPHI][i] = acc[I_IPHI][0];
+        out[I_BS][i] = acc[I_BS][1];
+        out[I_G][i] = csum + acc[I_G][1];
+        out[I_S][i] = acc[I_S][1];
+        out[I_SG][i] = acc[I_SG][1];
+        out[I_ITH][i] = acc[I_ITH][0];
+        out[I_C][i] = acc[I_C][1];
+    }
+    /* the other set's samples: a neighbour's values (the fits centre on
+     * the value at the sample they are evaluated at; it cancels) */
+    if (step == 2)
+        for (size_t i = 0; i < g->n; i++)
+            if ((i % 2 == 1) != (set == SET_ODD))
+                for (int k = 0; k < NINT; k++)
+                    out[k][i] = i > 0 ? out[k][i - 1]
+                                : g->n > 1 ? out[k][1] : 0.0;
+}
+
+/* The second derivatives of the series, per set, into g->ig; samples
+ * whose window reaches a sample without velocity estimates (the
+ * integrands use them) lose their estimate. Returns -1 when out of
+ * memory. */
+static int integrate(run *rn, segment *g)
+{
+    const fu_ident_data *d = &rn->d[g->file];
+    const size_t n = g->n;
+    double *ser[NINT];
+    unsigned char *bad = malloc(n);
+    int rc = -1;
+    for (int k = 0; k < NINT; k++)
+        ser[k] = NULL;
+    for (int k = 0; k < NINT; k++)
+        if ((ser[k] = malloc(n * sizeof(double))) == NULL)
+            goto cleanup;
+    if (bad == NULL)
+        goto cleanup;
+    const int nfits = g->dithered ? NFITS : NSETS;
+    for (int set = 0; set < nfits; set++) {
+        const double *phi = d->phi + g->first, *th = d->theta + g->first;
+        if (set == SET_DITHER) {
+            phi = g->dphi;
+            th = g->dth;
+        }
+        integrate_set(rn, g, set == SET_DITHER ? SET_ALL : set, set, phi, th,
+                      ser);
+        unsigned char *ok = g->okint[set];
+        memset(ok, 1, n);
+        for (int k0 = 0; k0 < NINT; k0 += 3) {
+            const int m = NINT - k0 < 3 ? NINT - k0 : 3;
+            const double *xs[3] = { NULL, NULL, NULL };
+            double *out[3][3] = { { NULL } };
+            for (int q = 0; q < m; q++) {
+                xs[q] = ser[k0 + q];
+                out[q][2] = g->ig[set][k0 + q];
+            }
+            smooth_many(n, g->t, xs, m,
+                        set == SET_DITHER ? SET_ALL : set, rn->w, out, ok);
+        }
+    }
+    for (size_t i = 0; i < n; i++)
+        bad[i] = !g->ok[i];
+    distance_to_marked(n, g->t, bad, g->dist);
+    for (size_t i = 0; i < n; i++)
+        g->ok[i] = g->ok[i] && g->okint[SET_ALL][i] && g->dist[i] >= rn->w;
+    rc = 0;
+
+cleanup:
+    for (int k = 0; k < NINT; k++)
+        free(ser[k]);
+    free(bad);
+    return rc;
+}
+
+/* The input's double integral at the segment's samples and its second
+ * derivative (SET_ALL) in g->u2d: the input acting at t is the logged one
+ * at t - delay, held from each row's time to the next (zero-order hold,
+ * `hold`) or interpolated linearly; before the first row, the first
+ * row's value. */
 static void smooth_input(run *rn, segment *g, double delay)
 {
     const fu_ident_data *d = &rn->d[g->file];
     if (d->input == FU_IDENT_IN_NONE || rn->o->pendulum_only)
         return;
+    const int hold = rn->o->input_hold == 1
+                     || (rn->o->input_hold == 0
+                         && d->input == FU_IDENT_IN_VOLTS);
+    /* breakpoints b_j = t_j + delay carry u_j; integrate from b_0 */
     size_t j = 0;
+    double i1 = 0.0, i2 = 0.0, tb = d->t[0] + delay;
     for (size_t i = 0; i < g->n; i++) {
-        const double tt = g->t[i] - delay;
-        while (j + 1 < d->n && d->t[j + 1] <= tt)
+        const double tt = g->t[i];
+        /* advance whole pieces up to tt */
+        while (j + 1 < d->n && d->t[j + 1] + delay <= tt) {
+            const double te = d->t[j + 1] + delay, dt = te - tb;
+            if (dt > 0.0) {
+                if (hold)
+                    double_trapezoid(d->tau[j], d->tau[j], dt, &i1, &i2);
+                else
+                    double_trapezoid(d->tau[j], d->tau[j + 1], dt, &i1, &i2);
+            }
+            tb = te;
             j++;
-        if (tt <= d->t[0])
-            g->xin[i] = d->tau[0];
-        else if (j + 1 >= d->n)
-            g->xin[i] = d->tau[d->n - 1];
-        else {
-            const double u = (tt - d->t[j]) / (d->t[j + 1] - d->t[j]);
-            g->xin[i] = d->tau[j] + u * (d->tau[j + 1] - d->tau[j]);
         }
+        double a1 = i1, a2 = i2;
+        const double dt = tt - tb;
+        if (dt > 0.0) {
+            double ue = d->tau[j];
+            if (!hold && j + 1 < d->n) {
+                const double span = d->t[j + 1] - d->t[j];
+                ue = d->tau[j] + (d->tau[j + 1] - d->tau[j]) * dt / span;
+            }
+            double_trapezoid(d->tau[j], ue, dt, &a1, &a2);
+        } else if (dt < 0.0) {
+            /* before the first breakpoint: the first value */
+            double_trapezoid(d->tau[0], d->tau[0], dt, &a1, &a2);
+        }
+        g->xin[i] = a2;
     }
     const double *xs[1] = { g->xin };
-    double *out[1][3] = { { g->s[SET_ALL][S_IN], NULL, NULL } };
+    double *out[1][3] = { { NULL, NULL, g->u2d } };
     unsigned char *ok = malloc(g->n);
     if (ok == NULL) {
-        memset(g->s[SET_ALL][S_IN], 0, g->n * sizeof(double));
+        memset(g->u2d, 0, g->n * sizeof(double));
         return;
     }
     memset(ok, 1, g->n);
@@ -972,7 +1152,8 @@ static void classify(run *rn, segment *g)
     distance_to_marked(n, g->t, g->slow, g->dist);
     for (size_t i = 0; i < n; i++)
         g->use1[i] = g->ok[i] && g->dist[i] > w && arm_moves
-                     && !rn->o->pendulum_only;
+                     && !rn->o->pendulum_only
+                     && rn->d[g->file].input != FU_IDENT_IN_NONE;
     /* row 2: no edge of a slow stretch of the arm within w */
     distance_to_marked(n, g->t, g->fast, g->dist);
     for (size_t i = 0; i < n; i++)
@@ -994,35 +1175,32 @@ static void classify(run *rn, segment *g)
 }
 
 /* Regressor row `row` (1 or 2) at sample i of a segment from the fits of
- * `set`: a[NCOLX] (see the header's rows). The sign columns and y always
- * come from all samples. beta_s tied: its column added to beta's. */
+ * `set`: a[NCOLX] (step 1b). The arm's sign column and y always come from
+ * all samples (the arm's sign is constant within a window of row 1's
+ * samples). beta_s tied: its column added to beta's. */
 static void regressor(const run *rn, const segment *g, int set, int row,
                       size_t i, double *a)
 {
     double *const *f = g->s[set];
-    double *const *all = g->s[SET_ALL];
-    const double phid = f[S_PHID][i], phidd = f[S_PHIDD][i];
-    const double thd = f[S_THD][i], thdd = f[S_THDD][i];
-    const double th = f[S_TH][i] + rn->theta_shift;
-    const double s = sin(th), c = cos(th);
+    double *const *ig = g->ig[set];
     for (int k = 0; k < NCOLX; k++)
         a[k] = 0.0;
     if (row == 1) {
-        a[FU_IDENT_ALPHA] = phidd;
-        a[FU_IDENT_BETA_S] = s * s * phidd + 2.0 * c * s * phid * thd;
-        a[FU_IDENT_GAMMA] = c * thdd - s * thd * thd;
-        a[FU_IDENT_TAU_C] = all[S_PHID][i] > 0.0 ? 1.0 : -1.0;
-        a[FU_IDENT_TAU_V] = phid;
-        a[COL_EMF] = phid;
-        a[COL_Y] = rn->y_gain * all[S_IN][i];
+        a[FU_IDENT_ALPHA] = f[S_PHIDD][i];
+        a[FU_IDENT_BETA_S] = ig[I_J][i];
+        a[FU_IDENT_GAMMA] = ig[I_SIN][i];
+        a[FU_IDENT_TAU_C] = g->s[SET_ALL][S_PHID][i] > 0.0 ? 1.0 : -1.0;
+        a[FU_IDENT_TAU_V] = ig[I_IPHI][i];
+        a[COL_EMF] = ig[I_IPHI][i];
+        a[COL_Y] = rn->y_gain * g->u2d[i];
     } else {
-        a[FU_IDENT_BETA] = thdd;
-        a[FU_IDENT_BETA_S] = -c * s * phid * phid;
-        a[FU_IDENT_GAMMA] = c * phidd;
-        a[FU_IDENT_DELTA] = -s;
-        a[FU_IDENT_TAU_C_THETA] = all[S_SGTH][i];
-        a[FU_IDENT_B_THETA] = thd;
-        a[FU_IDENT_THETA_OFFSET] = -c;
+        a[FU_IDENT_BETA] = f[S_THDD][i];
+        a[FU_IDENT_BETA_S] = ig[I_BS][i];
+        a[FU_IDENT_GAMMA] = ig[I_G][i];
+        a[FU_IDENT_DELTA] = ig[I_S][i];
+        a[FU_IDENT_TAU_C_THETA] = ig[I_SG][i];
+        a[FU_IDENT_B_THETA] = ig[I_ITH][i];
+        a[FU_IDENT_THETA_OFFSET] = ig[I_C][i];
     }
     if (rn->o->role[FU_IDENT_BETA_S] == FU_IDENT_TIED) {
         a[FU_IDENT_BETA] += a[FU_IDENT_BETA_S];
@@ -1086,10 +1264,8 @@ static int add_equations(run *rn, const segment *g, int row)
         for (int q = 0; q < NCOLX; q++) {
             e->a[q] = sum[SET_ALL][q] / ksum;
             e->d[q] = q == COL_Y || q == FU_IDENT_TAU_C
-                      || q == FU_IDENT_TAU_C_THETA
                       ? 0.0 : (sum[SET_EVEN][q] - sum[SET_ODD][q]) / ksum;
             e->q[q] = g->dithered && q != COL_Y && q != FU_IDENT_TAU_C
-                      && q != FU_IDENT_TAU_C_THETA
                       ? (sum[SET_DITHER][q] - sum[SET_ALL][q]) / ksum : 0.0;
         }
         if (row == 1)
@@ -1270,7 +1446,8 @@ static fu_ident_status solve(run *rn, fu_error *err)
     double ymax = 0.0;
     for (size_t i = 0; i < m; i++) {
         const equation *e = &rn->eq[i];
-        wt[i] = e->row == 2 ? o->weight_theta : 1.0;
+        wt[i] = (e->row == 2 ? o->weight_theta : 1.0)
+                 * rn->group_weight[e->file][e->row];
         double yi = 0.0;
         for (int k = 0; k < NCOLX; k++)
             if (!is_free[k])
@@ -1321,7 +1498,11 @@ static fu_ident_status solve(run *rn, fu_error *err)
     double dith_file[FU_IDENT_MAX_FILES][3];
     memset(dith_file, 0, sizeof dith_file);
     size_t cnt_row[3] = { 0 };
-    double nP[FU_IDENT_NPAR] = { 0 };
+    /* the noise's N P (step 4) from the even/odd split and from the
+     * dither; the larger (by the trace of N) is taken: quantisation where
+     * the angles creep is seen by the dither only */
+    double nP[FU_IDENT_NPAR] = { 0 }, nQ[FU_IDENT_NPAR] = { 0 };
+    double tr_d = 0.0, tr_q = 0.0;
     for (size_t f = 0; f < rn->nd; f++) {
         fu_ident_file_result *fr = &r->file[f];
         fr->rms_arm = fr->rms_pendulum = fr->noise_arm = 0.0;
@@ -1352,9 +1533,14 @@ static fu_ident_status solve(run *rn, fu_error *err)
             fr->noise_pendulum += 0.25 * dn * dn;
             fr->scale_pendulum += big * big;
         }
-        for (int q = 0; q < nf; q++)
-            nP[q] += 0.25 * wt[i] * wt[i] * e->d[r->free_index[q]] * dn
-                     * scale[q];
+        for (int q = 0; q < nf; q++) {
+            const double wd = wt[i] * e->d[r->free_index[q]] * scale[q];
+            const double wq = wt[i] * e->q[r->free_index[q]] * scale[q];
+            nP[q] += 0.25 * wd * wt[i] * dn;
+            nQ[q] += wq * wt[i] * dq;
+            tr_d += 0.25 * wd * wd;
+            tr_q += wq * wq;
+        }
     }
     for (size_t f = 0; f < rn->nd; f++) {
         fu_ident_file_result *fr = &r->file[f];
@@ -1388,6 +1574,8 @@ static fu_ident_status solve(run *rn, fu_error *err)
     for (int q = 0; q < nf; q++)
         r->se[r->free_index[q]] = sqrt(s2 * dg[q]) * scale[q];
     double b[FU_IDENT_NPAR];
+    if (tr_q > tr_d)
+        memcpy(nP, nQ, sizeof nP);
     if (fu_lsq_solve_rtr(nf, rr, nP, b) == 0)
         for (int q = 0; q < nf; q++)
             r->bias[r->free_index[q]] = -b[q] * scale[q];
@@ -1656,7 +1844,7 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
             }
             segment *g = &rn->seg[rn->nseg - 1];
             differentiate(rn, g);
-            if (rn->pend_friction && smooth_sign(rn, g) != 0) {
+            if (integrate(rn, g) != 0) {
                 free(cut);
                 fu_error_set(err, "out of memory");
                 return FU_IDENT_NOMEM;
@@ -1709,7 +1897,27 @@ static fu_ident_status attempt(run *rn, double delay, double *score,
         fu_error_set(err, "out of memory");
         return FU_IDENT_NOMEM;
     }
-    const fu_ident_status st = solve(rn, err);
+    for (size_t f = 0; f < rn->nd; f++)
+        for (int row = 0; row < 3; row++)
+            rn->group_weight[f][row] = 1.0;
+    fu_ident_status st = solve(rn, err);
+    if (st == FU_IDENT_OK && rn->nd * 2 > 1) {
+        /* weighted by each group's residual: a free swing's quiet
+         * pendulum equations count for what they are worth beside a
+         * driven run's noisy ones */
+        int ok = 1;
+        for (size_t f = 0; f < rn->nd; f++) {
+            const fu_ident_file_result *fr = &rn->r->file[f];
+            const double rms[3] = { 0.0, fr->rms_arm, fr->rms_pendulum };
+            for (int row = 1; row < 3; row++)
+                if (rms[row] > 0.0)
+                    rn->group_weight[f][row] = 1.0 / rms[row];
+                else if ((row == 1 ? fr->eq_arm : fr->eq_pendulum) > 0)
+                    ok = 0;
+        }
+        if (ok)
+            st = solve(rn, err);
+    }
     *score = st == FU_IDENT_OK ? rn->r->rms_arm : INFINITY;
     return st;
 }
@@ -1792,13 +2000,15 @@ fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
                          prefix(&rn, f, pre, sizeof pre));
             return FU_IDENT_BAD_OPTIONS;
         }
-        if (d[f].input == FU_IDENT_IN_NONE && !o->pendulum_only) {
-            char pre[300];
-            fu_error_set(err, "%sthe recording has no input column (tau_u "
-                         "or u): row 1 needs it; --pendulum-only uses row 2 "
-                         "alone", prefix(&rn, f, pre, sizeof pre));
-            return FU_IDENT_BAD_OPTIONS;
-        }
+    }
+    int any_input = 0;
+    for (size_t f = 0; f < nd; f++)
+        any_input |= d[f].input != FU_IDENT_IN_NONE && !d[f].no_phi;
+    if (!any_input && !o->pendulum_only) {
+        fu_error_set(err, "no recording has both phi and an input column "
+                     "(tau_u, or u with a motor): the arm's equation needs "
+                     "them; --pendulum-only uses the pendulum's alone");
+        return FU_IDENT_BAD_OPTIONS;
     }
     set_roles(&rn);
     rn.emf = o->R_m > 0.0 ? o->k_t * o->k_m / o->R_m : 0.0;

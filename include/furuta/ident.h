@@ -244,6 +244,8 @@ typedef struct fu_ident_options {
     double R_m, k_t, k_m;   /* the motor (R_m > 0) for volts */
     double delay;           /* [s] >= 0: of the input */
     int delay_auto;         /* 1: estimated (minimum row-1 residual) */
+    int input_hold;         /* 0: u held, tau_u linear; 1: held; 2:
+                               linear between the rows */
 } fu_ident_options;
 
 /* cutoff 15 Hz, eq_cutoff 3 Hz, no trimming, weight 1, min_speed

@@ -69,6 +69,8 @@ static const char *const usage_text =
     "  --scenario FILE     the motor from FILE's [motor] section\n"
     "  --delay S|auto      the input acts S seconds late (default 0), or\n"
     "                      estimate it (0 to 4 samples)\n"
+    "  --input hold|linear the logged input between rows: held (a DAC;\n"
+    "                      the default for u) or linear (default for tau_u)\n"
     "  --rate HZ           the files have no t column: row k at k/HZ\n"
     "  --degrees           phi and theta are in degrees\n"
     "  --theta-zero up|hanging\n"
@@ -108,7 +110,7 @@ typedef struct args {
     int pendulum_only, degrees, theta_hanging, theta_zero_given;
     const char *motor, *scenario;
     double R_m, k_t, k_m;
-    int delay_given, delay_auto;
+    int delay_given, delay_auto, input_hold;
     double delay;
 } args;
 
@@ -237,7 +239,7 @@ static int parse_args(int argc, char **argv, args *a)
                 which = k;
         static const char *const with_value[] = {
             "--fix", "--fit", "--motor", "--scenario", "--delay",
-            "--theta-zero",
+            "--theta-zero", "--input",
         };
         int valued = which >= 0;
         for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
@@ -287,6 +289,16 @@ static int parse_args(int argc, char **argv, args *a)
             else if (strcmp(next, "up") != 0)
                 return usage_error("--theta-zero '%s': expected up or "
                                    "hanging", next);
+        } else if (strcmp(s, "--input") == 0) {
+            if (a->input_hold)
+                return usage_error("option '--input' given twice");
+            if (strcmp(next, "hold") == 0)
+                a->input_hold = 1;
+            else if (strcmp(next, "linear") == 0)
+                a->input_hold = 2;
+            else
+                return usage_error("--input '%s': expected hold or linear",
+                                   next);
         } else if (strcmp(s, "--pendulum-only") == 0) {
             if (a->pendulum_only)
                 return usage_error("option '%s' given twice", s);
@@ -510,6 +522,7 @@ static int make_options(const args *a, fu_ident_options *o,
     o->pendulum_only = a->pendulum_only;
     o->delay = a->delay;
     o->delay_auto = a->delay_auto;
+    o->input_hold = a->input_hold;
     if (a->motor != NULL) {
         o->R_m = a->R_m;
         o->k_t = a->k_t;
@@ -532,8 +545,10 @@ static int make_options(const args *a, fu_ident_options *o,
                                "k_t, k_m)", a->scenario);
     }
     fu_ident_default_read_options(ro);
-    ro->need_phi = !a->pendulum_only;
-    ro->need_input = !a->pendulum_only;
+    /* with several files, one may be a free swing with the arm locked
+     * (no phi, no input: row 2 alone) */
+    ro->need_phi = !a->pendulum_only && a->ndata == 1;
+    ro->need_input = !a->pendulum_only && a->ndata == 1;
     ro->volts = o->R_m > 0.0;
     ro->rate = a->given[OPT_RATE] ? a->num[OPT_RATE] : 0.0;
     ro->degrees = a->degrees;

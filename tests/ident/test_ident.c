@@ -282,7 +282,9 @@ static void test_run_refusals(void)
         }
     }
     CHECK(strcmp(fu_ident_param_name(FU_IDENT_TAU_C), "tau_c") == 0);
-    CHECK(strcmp(fu_ident_param_name(9), "?") == 0);
+    CHECK(strcmp(fu_ident_param_name(FU_IDENT_NPAR), "?") == 0);
+    CHECK(fu_ident_param_index("tau_c_theta") == FU_IDENT_TAU_C_THETA);
+    CHECK(fu_ident_param_index("tau") == -1);
 }
 
 int main(void)
