@@ -590,7 +590,7 @@ typedef struct segment {
     const double *t;              /* d->t + first */
     double *s[NFITS][NSERIES];    /* fits (even/odd/dither: S_PHID ..
                                      S_THDD) */
-    double *acc2[NFITS][2];       /* phiddot, thetaddot at 2 cutoff */
+    double *acc2[NFITS][2];       /* phidot, thetadot at 2 cutoff */
     int dithered;                 /* the SET_DITHER fits exist */
     double *dphi, *dth;           /* the dithered angles */
     double *ig[NFITS][9];         /* second derivatives of the integrated
@@ -762,8 +762,10 @@ static int find_jumps(run *rn, int f, size_t i0, size_t i1,
                                 : FU_IDENT_JUMP_RAD,
                                 FU_IDENT_JUMP_SPREAD * typical);
         for (size_t i = 1; i + 2 < n; i++) {
-            if (!(dev[i] > thr) || dev[i] < dev[i - 1] || dev[i] < dev[i + 1]
-                || cut[i])
+            /* a step's own deviation, not its neighbours' (half of it);
+             * both steps of a one-sample spike (equal deviations) */
+            if (!(dev[i] > thr)
+                || !(dev[i] > 0.75 * fmax(dev[i - 1], dev[i + 1])) || cut[i])
                 continue;
             cut[i] = 1;
             fu_ident_file_result *fr = &rn->r->file[f];
@@ -771,12 +773,12 @@ static int find_jumps(run *rn, int f, size_t i0, size_t i1,
             if (fr->jumps <= 3) {
                 const double jump = x[i + 1] - x[i];
                 if (d->step > 0.0)
-                    warn(rn->r, "%s:%d: %s jumps by %.0f counts (%.4g rad) "
-                         "in one step, %.3g rad off what its neighbours "
+                    warn(rn->r, "%s:%d: %s jumps by %.0f counts in one "
+                         "step, %.0f counts off what its neighbours "
                          "predict: a lost sample or a glitch; the fits do "
                          "not cross it", data_name(d),
                          data_line(d, i0 + i + 1), names[a],
-                         jump / d->step, jump, dev[i]);
+                         jump / d->step, dev[i] / d->step);
                 else
                     warn(rn->r, "%s:%d: %s jumps by %.4g rad in one step, "
                          "%.3g rad off what its neighbours predict: a lost "
@@ -827,8 +829,8 @@ static void differentiate(run *rn, segment *g)
         };
         smooth_many(g->n, g->t, xs, 2, set, rn->w, out, g->ok);
         double *out2[2][3] = {
-            { NULL, NULL, g->acc2[set][0] },
-            { NULL, NULL, g->acc2[set][1] },
+            { NULL, g->acc2[set][0], NULL },
+            { NULL, g->acc2[set][1], NULL },
         };
         smooth_many(g->n, g->t, xs, 2, set, 0.5 * rn->w, out2, g->ok2);
     }
@@ -860,8 +862,8 @@ static void differentiate(run *rn, segment *g)
         memset(ok, 1, g->n);
         smooth_many(g->n, g->t, xd, 2, SET_ALL, rn->w, out, ok);
         double *out2[2][3] = {
-            { NULL, NULL, g->acc2[SET_DITHER][0] },
-            { NULL, NULL, g->acc2[SET_DITHER][1] },
+            { NULL, g->acc2[SET_DITHER][0], NULL },
+            { NULL, g->acc2[SET_DITHER][1], NULL },
         };
         smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * rn->w, out2, ok);
         g->dithered = 1;
@@ -1291,10 +1293,13 @@ static int build_equations(run *rn, double delay)
     return 0;
 }
 
-/* The relative RMS of the accelerations' content that the cutoff does not
+/* The relative RMS of the velocities' content that the cutoff does not
  * resolve: the fits at twice the cutoff minus those at the cutoff, less
- * the former's noise (from its even/odd difference), against the
- * accelerations' RMS, over the samples the rows use. -1: not measured. */
+ * the former's noise (from its even/odd difference or the dither),
+ * against the velocities' RMS, over the samples the rows use. Velocities,
+ * because they are what enters the products inside the integrals (step
+ * 1b); a jumping acceleration (a switching input) is harmless there.
+ * -1: not measured. */
 static void unresolved_content(run *rn)
 {
     for (size_t f = 0; f < rn->nd; f++) {
@@ -1307,7 +1312,7 @@ static void unresolved_content(run *rn)
             for (size_t i = 0; i < g->n; i++) {
                 if (!(g->use1[i] || g->use2[i]) || !g->ok2[i])
                     continue;
-                const int series[2] = { S_PHIDD, S_THDD };
+                const int series[2] = { S_PHID, S_THD };
                 for (int a = 0; a < 2; a++) {
                     const double e = g->acc2[SET_ALL][a][i]
                                      - g->s[SET_ALL][series[a]][i];
@@ -1745,7 +1750,7 @@ static void warn_weak(const run *rn, fu_ident_result *r)
                                 "b_theta), beta_s (--fit beta_s)?");
         if (fr->content > FU_IDENT_CONTENT_WARN)
             warn(r, "%s: the motion has content above what --cutoff %g Hz "
-                 "resolves (the accelerations change by %.3g %% RMS at "
+                 "resolves (the velocities change by %.3g %% RMS at "
                  "twice the cutoff): raise --cutoff", name, rn->o->cutoff,
                  100.0 * fr->content);
         if (rn->d[f].looks_degrees)

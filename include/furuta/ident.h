@@ -148,10 +148,9 @@ enum {
 #define FU_IDENT_RESIDUAL_RATIO 5.0
 #define FU_IDENT_RESIDUAL_FLOOR 1e-2
 
-/* The accelerations' unresolved content (fits at twice the cutoff against
+/* The velocities' unresolved content (fits at twice the cutoff against
  * those at it, less noise) above this fraction of their RMS is warned
- * about: on the Lund rig's recording 2.9 % at 15 Hz went with parameter
- * errors below 0.1 %, 8.6 % at 10 Hz with up to 1 %. */
+ * about. */
 #define FU_IDENT_CONTENT_WARN 0.05
 
 /* A step of an angle that differs from the mean of its neighbours' steps
@@ -281,7 +280,7 @@ typedef struct fu_ident_file_result {
     double rms_arm, rms_pendulum;      /* residual RMS [N m] */
     double noise_arm, noise_pendulum;  /* what the noise explains [N m] */
     double scale_arm, scale_pendulum;  /* RMS of the row's largest term */
-    double content;              /* relative RMS of the accelerations'
+    double content;              /* relative RMS of the velocities'
                                     content the cutoff does not resolve */
 } fu_ident_file_result;
 

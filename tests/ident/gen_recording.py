@@ -86,7 +86,7 @@ def main():
     # (nominal instants: the DAC's clock has no jitter)
     def applied(t):
         j = int(math.floor(t / h + 1e-9)) - a.delay
-        return u_log[min(max(j, 0), n - 1)] if j >= 0 else 0.0
+        return u_log[min(max(j, 0), n - 1)]
 
     # the pieces end where the applied input changes
     ch = [k for k in range(1, n) if u_log[k] != u_log[k - 1]]
@@ -154,6 +154,8 @@ def main():
         ev_phid.direction = -sp
         ev_thd.direction = -st
         teval = tk[(tk >= t) & (tk <= t_next)]
+        if len(teval) == 0 or teval[-1] < t_next:
+            teval = np.append(teval, t_next)
         sol = solve_ivp(rhs, (t, t_next), x, method="DOP853", rtol=1e-11,
                         atol=1e-13, t_eval=teval, args=(u, sp, st),
                         events=(ev_thd,) if a.arm_locked
@@ -161,7 +163,7 @@ def main():
         if sol.status < 0:
             sys.exit("gen_recording: the integration failed: " + sol.message)
         for j in range(len(sol.t)):
-            if sample < n and abs(sol.t[j] - tk[sample]) < 1e-12:
+            if sample < n and sol.t[j] == tk[sample]:
                 ts.append(sol.t[j])
                 xs.append(sol.y[:, j].copy())
                 sample += 1

@@ -16,4 +16,11 @@ test('ident-cli', find_program('sh'),
   args : [files('cli.sh'), furuta_exe, csvcmp_exe,
           meson.project_source_root()],
   suite : 'cli',
-  timeout : 300)
+  timeout : 600)
+# identify on what real rigs log: simulated QUBE-like recordings made by an
+# independent integrator (gen_recording.py, numpy + scipy; skips without
+# them) and the real QUBE-Servo 3 free oscillation in tests/data/qube3.
+test('ident-real', find_program('sh'),
+  args : [files('real.sh'), furuta_exe, meson.project_source_root()],
+  suite : 'cli',
+  timeout : 900)
