@@ -25,7 +25,7 @@ stick-slip friction
 *furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
 *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
 
-*furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+*furuta-sim identify* [_OPTIONS_] _DATA_...
 
 # DESCRIPTION
 
@@ -133,25 +133,58 @@ name one of these commands; each has its own *--help*.
 	placement, the closed-loop eigenvalues next to the requested poles, and
 	each discrete gain's relative difference.
 
-*identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+*identify* [_OPTIONS_] _DATA_...
 	Fit alpha, beta, gamma, delta (eq. 17), tau_c and tau_v (Coulomb +
-	viscous friction on the arm, eq. 42) to a recording by least squares
-	on the regressor form of eqs. (44)-(46), and print them as the
-	*[model]* and *[friction]* sections of a scenario, with standard
-	errors, the expected bias from the noise, the condition number and the
-	residual RMS as *# name = value* comments. _DATA_ is a CSV (- reads
-	standard input) whose header names at least *t*, *phi*, *theta* and
-	*tau_u*; time stamps need not be uniform. Velocities and
-	accelerations come from local degree-6 polynomial fits over
-	±1.3735/_HZ_ s (*--cutoff*, default 15); every regressor column and
-	tau_u are then low-passed alike at *--eq-cutoff* (default _HZ_/5).
-	The arm's equation is not used within one window of a sample where
-	the arm speed |phidot| < *--min-speed* (default 0.05 rad/s) or phidot changes
-	sign. *--weight-theta* weights the pendulum's equation (default 1);
-	*--trim-start*, *--trim-end* drop seconds at either end. Exit status
-	3 when the data do not determine the parameters (the arm never moves,
-	no torque, the noise dominates); warnings go to standard error and
-	into the output.
+	viscous friction on the arm, eq. 42), and when asked beta_s (the
+	general rigid body), the pendulum joint's Coulomb and viscous
+	friction tau_c_theta, b_theta and the logs' theta offset, to one or
+	more recordings by least squares, and print them as the *[model]*
+	and *[friction]* sections of a scenario, with standard errors, the
+	expected bias from the noise, the condition number and the residual
+	RMS against what the noise explains as *# name = value* comments,
+	overall and per recording (*recording.N.*). Each _DATA_ is a CSV (-
+	reads standard input) whose header names *t*, *phi*, *theta* and
+	*tau_u* (or *u* with a motor; other columns, logged velocities too,
+	are ignored); time stamps need not be uniform. Several files are
+	each differentiated on their own, at their own rate, and their
+	equations stacked, each recording's rows weighted by their residual;
+	with several files one may lack *phi* and the input (a free swing
+	with the arm locked: the pendulum's equation only). A step of an
+	angle far off its neighbours' (a lost sample, a glitch) is reported
+	as *FILE:LINE* and the recording split there.
+
+	Every column is the second derivative (a local degree-6 polynomial
+	fit over ±1.3735/_HZ_ s, *--cutoff*, default 15) of the angles or of
+	exact integrals of them and of the input, so inputs that switch
+	every few samples are fitted without bias; the equations are then
+	low-passed alike at *--eq-cutoff* (default _HZ_/5). The arm's
+	equation is not used within one window of a sample where |phidot| <
+	*--min-speed* (default 0.05 rad/s; about 1 for a switching input) or
+	phidot changes sign; the pendulum's, with its friction in the model,
+	not within a window of the pendulum at rest.
+
+	*--fix* _KEY_=_VALUE_ (repeatable) fixes a known parameter; *--fit*
+	_LIST_ adds beta_s, tau_c_theta, b_theta, theta_offset (by default
+	beta_s = beta, no pendulum friction). *--pendulum-only* uses the
+	pendulum's equation alone (phi may be missing: the arm locked); it
+	is homogeneous, so fix beta. *--motor* R_m=_OHM_,k_t=_NM_A_,k_m=_VS_RAD_
+	or *--scenario* _FILE_ (its *[motor]*) reads the voltage *u*:
+	tau_u = k_t (u - k_m phidot) / R_m. *--input* hold|linear: the
+	logged input between rows (default: held for u, linear for tau_u).
+	*--delay* _S_|auto: the input acts _S_ seconds late, or the delay
+	(0 to 4 samples) that minimises the arm's residual. *--rate* _HZ_:
+	the files have no *t*, row k is at k/_HZ_ (jitter of the real
+	instants shows as noise). *--degrees*: angles in degrees;
+	*--theta-zero* hanging: theta is 0 hanging (pi is added).
+	*--weight-theta* weights the pendulum's equation (default 1);
+	*--trim-start*, *--trim-end* drop seconds at either end of each file.
+	Exit status 2 for a bad command line or _DATA_ (a *u* column without
+	a motor, mixed *t* and *--rate*), 3 when the data do not determine the
+	parameters (the arm never moves, homogeneous equations, the noise
+	dominates, a negative delta: the hint names *--theta-zero*); warnings
+	(poorly determined parameters, a residual far above the noise, motion
+	the cutoff does not resolve, angles that look like degrees, jumps) go
+	to standard error and into the output.
 
 The analysis commands use only the scenario's *[model]* (and *--set*);
 their output is complete or absent: a failure leaves standard output empty.

@@ -132,6 +132,31 @@ _furuta_sim() {
             mapfile -t COMPREPLY < <(compgen -W 'upright hanging' -- "$rlword")
             return 0
             ;;
+        --scenario)
+            compopt -o filenames 2>/dev/null
+            mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
+            return 0
+            ;;
+        --theta-zero)
+            mapfile -t COMPREPLY < <(compgen -W 'up hanging' -- "$rlword")
+            return 0
+            ;;
+        --input)
+            mapfile -t COMPREPLY < <(compgen -W 'hold linear' -- "$rlword")
+            return 0
+            ;;
+        --fit)
+            mapfile -t COMPREPLY < <(compgen -W 'beta_s tau_c_theta b_theta
+                theta_offset' -- "$rlword")
+            return 0
+            ;;
+        --delay)
+            mapfile -t COMPREPLY < <(compgen -W 'auto' -- "$rlword")
+            return 0
+            ;;
+        --fix|--motor|--rate)
+            return 0
+            ;;
         --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period)
             return 0   # a number
             ;;
@@ -146,7 +171,10 @@ _furuta_sim() {
             gains) opts='--about --omega1 --zeta1 --omega2 --zeta2 --period
                          --set -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
-                            --weight-theta --min-speed -h --help' ;;
+                            --weight-theta --min-speed --fix --fit
+                            --pendulum-only --motor --scenario --input
+                            --delay --rate --degrees --theta-zero -h
+                            --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
