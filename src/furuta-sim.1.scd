@@ -27,6 +27,8 @@ stick-slip friction
 
 *furuta-sim identify* [_OPTIONS_] _DATA_...
 
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+
 # DESCRIPTION
 
 *furuta-sim* integrates the equations of motion of the Furuta pendulum
@@ -98,8 +100,8 @@ name one of these commands; each has its own *--help*.
 *describe* [*--set* ...] _SCENARIO_
 	Print the fully resolved scenario: every key with its value (defaults
 	filled in, numbers with 17 significant digits, a table's path made
-	absolute) and, for a physical parameter set, the derived *alpha*,
-	*beta*, *gamma* and *delta* as comments. The document is itself a
+	absolute) and, for a physical or rigid-body parameter set, the derived
+	*alpha*, *beta*, *beta_s*, *gamma* and *delta* as comments. The document is itself a
 	scenario that gives the identical run: *furuta-sim describe x.ini |
 	furuta-sim -* writes the same bytes as *furuta-sim x.ini*. The options
 	*-o*, *--events*, *--format*, *--stats* and *--max-rows* do not go with
@@ -108,8 +110,9 @@ name one of these commands; each has its own *--help*.
 *equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
 	The equilibria of eq. (26) for the scenario's parameters with the arm
 	spinning steadily at _W_ rad/s (default 0): hanging (theta = pi),
-	upright (theta = 0) and, when |_W_| >= sqrt(delta/beta), the spinning
-	pair ±theta0, theta0 = pi - arccos(delta / (beta _W_^2)). CSV (the
+	upright (theta = 0) and, when |_W_| >= sqrt(delta/|beta_s|), the
+	spinning pair ±theta0, cos(theta0) = -delta / (beta_s _W_^2) (theta0 =
+	pi - arccos(delta / (beta _W_^2)) in Gäfvert's model). CSV (the
 	default) has the columns *phidot,theta,kind*; INI has one section per
 	equilibrium.
 
@@ -186,6 +189,39 @@ name one of these commands; each has its own *--help*.
 	the cutoff does not resolve, angles that look like degrees, jumps) go
 	to standard error and into the output.
 
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+	How well the scenario's model predicts recordings of the rig. Each
+	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
+	input, *tau_u*; with a *[motor]* in the scenario the input is the
+	voltage) is simulated from its measured state with its measured input
+	applied as a zero-order hold, each value from its time stamp until the
+	next (as the rig's DAC applied it), _S_ seconds late (*--delay*;
+	default the scenario's *[input]* *delay*, else 0). The measured state
+	is that of the local polynomial fit *identify* differentiates with
+	(*--cutoff*, default 15 Hz), at the first sample whose fit window lies
+	inside the data. The scenario gives the model, friction, motor and
+	solver; its *[initial]*, *[input]* and *[output]* are not used.
+	*--trim-start* and *--trim-end* (seconds) replay each recording as if
+	it began that much later and ended that much earlier (e.g. to leave
+	out a hand-held start). Printed as CSV on standard output, header
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
+	recording a line *open* (one run over the whole recording, compared
+	with the recorded angles at every sample) and one per horizon _H_
+	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
+	restarted from the measured state every _H_ seconds, each compared at
+	its last sample within _H_ of its start, the k-step-ahead prediction
+	error; *n* counts the comparisons, errors are in rad. Then the same
+	pooled over all recordings, recording *all*. *-o* _DIR_ writes each
+	open-loop simulation to _DIR_/_NAME_.replay.csv (_NAME_ the
+	recording's file name without *.csv*) with the columns
+	*t,phi,phidot,theta,thetadot,u,tau_u* at the recording's samples
+	from the start on (angles by cubic Hermite interpolation of the
+	solver's rows); *tools/plot* _NAME_.replay.csv *--overlay* _DATA_
+	draws measured over simulated. Everything is computed before anything
+	is written: on a failure standard output is empty and _DIR_ unchanged.
+	Exit status 2 for a bad command line, scenario or _DATA_ (too short for
+	one rate estimate), 3 when a simulation fails.
+
 The analysis commands use only the scenario's *[model]* (and *--set*);
 their output is complete or absent: a failure leaves standard output empty.
 Their options:
@@ -230,12 +266,22 @@ the default (or "required") and the range.
 
 ## [model]
 
-Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
-*l_a*, *M*, *J*, optionally *g*) or the lumped one (*alpha*, *beta*,
-*gamma*, *delta*). Both, neither, or a partial set is an error.
+Exactly one of three parameter sets: Gäfvert's physical one (*m_p*, *l_p*,
+*m_a*, *l_a*, *M*, *J*, optionally *g*; slender rods), the rigid body
+(*J_arm*, *l_a*, *m_p*, *l_cm*, *J_px*, optionally *J_py*, *J_pz*, *g*) or
+the lumped one (*alpha*, *beta*, *gamma*, *delta*, optionally *beta_s*).
+*m_p*, *l_a* and *g* belong to the physical and the rigid-body set; every
+other key names its set. Two sets, none, or a partial set is an error.
+
+The model is the general rigid-body one (Cazzolato & Prime 2011): mass
+matrix D = [alpha + beta_s sin^2 theta, gamma cos theta; gamma cos theta,
+beta]. Gäfvert's eq. (24) is the case beta_s = beta, which the physical set
+and a lumped set without *beta_s* give.
 
 *m_p*
-	Pendulum rod mass (Table 1) [kg]. Required (physical set); >= 0.
+	Pendulum rod mass (Table 1) [kg]; for a rigid body the pendulum's whole
+	mass, tip mass included. Required (physical and rigid-body set); >= 0
+	(> 0 for a rigid body).
 
 *l_p*
 	Pendulum rod length [m]. Required (physical set); > 0.
@@ -244,7 +290,8 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	Arm mass [kg]. Required (physical set); >= 0.
 
 *l_a*
-	Arm length [m]. Required (physical set); > 0.
+	Arm length: from the vertical axis to the pendulum joint [m]. Required
+	(physical and rigid-body set); > 0.
 
 *M*
 	Point mass at the pendulum's end [kg]. Required (physical set); >= 0.
@@ -253,7 +300,27 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	Pillar inertia [kg m^2]. Required (physical set); >= 0.
 
 *g*
-	Gravity [m/s^2]. Default 9.81 (physical set only); > 0.
+	Gravity [m/s^2]. Default 9.81 (physical and rigid-body set); > 0.
+
+*J_arm*
+	Rigid body: inertia about the vertical axis of everything that turns
+	with the arm, the pendulum excluded [kg m^2]. Required (rigid-body
+	set); >= 0.
+
+*l_cm*
+	Rigid body: the distance from the pendulum joint to the pendulum's
+	centre of mass [m]. Required (rigid-body set); > 0.
+
+*J_px*, *J_py*, *J_pz*
+	Rigid body: the pendulum's principal moments of inertia about its
+	centre of mass [kg m^2]: about the axis parallel to the joint, the
+	third axis, and the pendulum's long axis. *J_px* required, *J_py*
+	default *J_px*, *J_pz* default 0; each >= 0, and they must obey the
+	triangle inequalities J_px <= J_py + J_pz (and cyclic), else no
+	physical body has them (use the lumped set for such a model). They give
+	alpha = J_arm + m_p l_a^2 + J_pz, beta = J_px + m_p l_cm^2,
+	beta_s = J_py + m_p l_cm^2 - J_pz, gamma = m_p l_a l_cm,
+	delta = m_p g l_cm.
 
 *alpha*, *beta*, *gamma*, *delta*
 	The lumped parameters of eq. (17) [kg m^2; delta in kg m^2/s^2].
@@ -261,6 +328,13 @@ Exactly one of two parameter sets: the physical one (*m_p*, *l_p*, *m_a*,
 	alpha\*beta - gamma^2 > 0: otherwise the mass matrix D(theta) is
 	singular at theta = 0 (the report's remark that alpha = beta = gamma =
 	delta = 1 "leads to instability" is this case).
+
+*beta_s*
+	Lumped set: the coefficient of sin^2 theta in the inertia about the
+	vertical axis, D11 = alpha + beta_s sin^2 theta [kg m^2]. Default
+	*beta* (Gäfvert's model); any sign, but alpha + beta_s > 0 (D11 > 0 at
+	every theta; with the conditions above D(theta) is then positive
+	definite for every theta).
 
 *b_theta*
 	Viscous damping of the pendulum joint [N m s/rad]:
@@ -341,7 +415,7 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	- *multisine*: *frequencies*, *amplitude*, *offset*: offset +
 	  amplitude\*sum sin(2 pi f_k t + phi_k), Schroeder's phases
 	  phi_k = -pi k (k - 1) / N.
-	- *table*: *file*.
+	- *table*: *file*, *interpolation*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
 	  *zeta2*; *about*, *period*, *limit*.
 	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
@@ -386,9 +460,24 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	numbers > 0. Required by *multisine*.
 
 *file*
-	A CSV of *t,tau_u* rows (header optional, t strictly increasing),
-	linearly interpolated and held constant outside it; the path is relative
-	to the scenario file. Required by *table*.
+	A CSV of *t,tau_u* rows (header *t,tau_u* or *t,u* optional, t
+	strictly increasing), held constant outside it (u[0] before the first
+	stamp, the last value after the last); the path is relative to the
+	scenario file. Required by *table*.
+
+*interpolation*
+	How *table* is read between its stamps: *linear* (default) or *hold*,
+	each value from its stamp until the next (a DAC's zero-order hold):
+	every change of value is a discontinuity where the integrator stops and
+	restarts, and the row at a stamp shows the value after the jump.
+
+*delay*
+	The input's latency [s]: the input applied is u(t - delay), and before
+	t = delay u(0-), its value just before the run began (its value at 0
+	for an input continuous there; 0 for a *step* at *time* = 0). Default 0;
+	>= 0. For the open-loop types *constant*, *step*, *ramp*, *sine*,
+	*table*, *chirp*, *multisine*; *feedback* and *swingup* refuse it (a
+	delayed measurement or actuation has memory, which is not modelled).
 
 *about*
 	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
@@ -426,8 +515,8 @@ Continuous feedback's saturation corners and the wrap of the angle error at
 ±pi are roots located by CVODE (*saturate*, *desaturate* events). The
 swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
 at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
-arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta sin^2(theta)
-phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta
+arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta)
+phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta_s
 sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
 saturated at *limit*. Hanging exactly at rest there is no direction to push
 in: start with a small *thetadot*. Every controller works with every
@@ -435,7 +524,8 @@ friction model.
 
 The integrator never steps across a discontinuity of the input: at a step
 time, a ramp's start and every table breakpoint it stops exactly there and
-restarts. A sine is also cut at its extrema, so that within one solver step
+restarts; with a *delay* these instants move by *delay* exactly, and
+t = delay is one more where the input was already changing at t = 0. A sine is also cut at its extrema, so that within one solver step
 tau_u is monotonic.
 
 ## [motor]
@@ -552,7 +642,7 @@ The CSV has a header line naming its columns, then one row per output time.
 	The energy E: kinetic energy plus delta\*cos(theta) [J].
 
 *p_phi*
-	The arm's angular momentum (alpha + beta sin^2 theta) phidot + gamma
+	The arm's angular momentum (alpha + beta_s sin^2 theta) phidot + gamma
 	cos(theta) thetadot [kg m^2/s].
 
 # EVENTS
@@ -627,7 +717,9 @@ behaviour, which no finite run resolves), and once more than
 	*table-input.ini* (with *data/torque.csv*), *lund-balance.ini*,
 	*lund-balance-sampled.ini*, *lund-balance-stiction.ini*,
 	*lund-swingup.ini*, *lund-spinning.ini*, *qube-servo2.ini* (the Quanser
-	QUBE-Servo 2 driven by its motor), *identification.ini* (recording
+	QUBE-Servo 2 driven by its motor, a rigid body from the published
+	masses and lengths), *qube-servo2-quanser.ini* (the same rig as
+	Quanser's workbook models it), *identification.ini* (recording
 	data for *identify*: a chirp, encoders and noise) and
 	*viscous-spin.ini*. Each file's
 	comments say what it shows. Copy one to start a scenario of your own

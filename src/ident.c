@@ -414,8 +414,13 @@ cleanup:
     return rc;
 }
 
-int fu_ident_load(const char *path, const fu_ident_read_options *ro,
-                  fu_ident_data *d, fu_error *err)
+int fu_ident_load(const char *path, fu_ident_data *d, fu_error *err)
+{
+    return fu_ident_load_with(path, NULL, d, err);
+}
+
+int fu_ident_load_with(const char *path, const fu_ident_read_options *ro,
+                       fu_ident_data *d, fu_error *err)
 {
     if (strcmp(path, "-") == 0)
         return fu_ident_read_with(stdin, "<stdin>", ro, d, err);
@@ -1173,6 +1178,33 @@ static void classify(run *rn, segment *g)
     for (size_t i = 0; i < n; i++) {
         fr->usable_arm += g->use1[i];
         fr->usable_pendulum += g->use2[i];
+    }
+}
+
+void fu_ident_regressor(int row, double phidot, double phiddot, double theta,
+                        double thetadot, double thetaddot, double sgn_phi,
+                        double sgn_theta, double tau_u,
+                        double a[FU_IDENT_NPAR], double *y)
+{
+    const double s = sin(theta), c = cos(theta);
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        a[k] = 0.0;
+    if (row == 1) {
+        a[FU_IDENT_ALPHA] = phiddot;
+        a[FU_IDENT_BETA_S] = s * s * phiddot + 2.0 * c * s * phidot * thetadot;
+        a[FU_IDENT_GAMMA] = c * thetaddot - s * thetadot * thetadot;
+        a[FU_IDENT_TAU_C] = sgn_phi;
+        a[FU_IDENT_TAU_V] = phidot;
+        *y = tau_u;
+    } else {
+        a[FU_IDENT_BETA] = thetaddot;
+        a[FU_IDENT_BETA_S] = -c * s * phidot * phidot;
+        a[FU_IDENT_GAMMA] = c * phiddot;
+        a[FU_IDENT_DELTA] = -s;
+        a[FU_IDENT_TAU_C_THETA] = sgn_theta;
+        a[FU_IDENT_B_THETA] = thetadot;
+        a[FU_IDENT_THETA_OFFSET] = -c;
+        *y = 0.0;
     }
 }
 

@@ -214,9 +214,10 @@ int fu_ident_read_with(FILE *in, const char *name,
                        fu_error *err);
 
 /* fu_ident_read_with of the file at path ("-": standard input, "<stdin>"
- * in messages). */
-int fu_ident_load(const char *path, const fu_ident_read_options *ro,
-                  fu_ident_data *d, fu_error *err);
+ * in messages); fu_ident_load with the default read options. */
+int fu_ident_load_with(const char *path, const fu_ident_read_options *ro,
+                       fu_ident_data *d, fu_error *err);
+int fu_ident_load(const char *path, fu_ident_data *d, fu_error *err);
 
 void fu_ident_data_free(fu_ident_data *d);
 
@@ -336,6 +337,20 @@ fu_ident_status fu_ident_run(const fu_ident_data *d,
  * (the outputs there are 0). Returns 0, or -1 when out of memory. */
 int fu_ident_smooth(size_t n, const double *t, const double *x, double w,
                     double *v0, double *v1, double *v2, unsigned char *ok);
+
+/* Row `row` (1: the arm, 2: the pendulum) of the equations at the top of
+ * this header at one sample, in the pointwise form: the coefficients
+ * a[0..FU_IDENT_NPAR-1] (beta_s's column apart from beta's; theta_offset's
+ * column -cos(theta) in row 2) and the row's left-hand side *y (tau_u for
+ * row 1, 0 for row 2), from the sample's phidot, phiddot, theta, thetadot,
+ * thetaddot, the friction signs sgn_phi = sgn(phidot), sgn_theta =
+ * sgn(thetadot) and tau_u. fu_ident_run uses the equivalent
+ * second-derivative form (step 1b); this one is the definition that tests
+ * hold against eq. (18). Pure arithmetic, no checks. */
+void fu_ident_regressor(int row, double phidot, double phiddot, double theta,
+                        double thetadot, double thetaddot, double sgn_phi,
+                        double sgn_theta, double tau_u,
+                        double a[FU_IDENT_NPAR], double *y);
 
 /* The scenario key of parameter k: "alpha", "beta", "beta_s", "gamma",
  * "delta", "tau_c", "tau_v", "tau_c_theta", "b_theta", "theta_offset"; "?"

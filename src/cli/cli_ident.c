@@ -579,7 +579,7 @@ int fu_cli_ident(int argc, char **argv)
     status = -1;
     for (; nread < a.ndata; nread++) {
         fu_error_clear(&err);
-        if (fu_ident_load(a.data[nread], &ro, &d[nread], &err) != 0) {
+        if (fu_ident_load_with(a.data[nread], &ro, &d[nread], &err) != 0) {
             fprintf(stderr, "%s\n", err.msg);
             status = strstr(err.msg, "out of memory") ? EXIT_INTERNAL
                                                       : EXIT_USAGE;

@@ -16,6 +16,7 @@
 
 #include "cli_analysis.h"
 #include "cli_ident.h"
+#include "cli_replay.h"
 #include "cli_util.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
@@ -50,6 +51,8 @@ static const char *const usage_text =
     "                                            furuta-sim COMMAND --help\n"
     "       furuta-sim identify [OPTIONS] DATA...\n"
     "                                            fit the model to recordings\n"
+    "       furuta-sim replay [OPTIONS] SCENARIO DATA...\n"
+    "                                            the model against recordings\n"
     "\n"
     "SCENARIO is an INI file; - reads it from standard input.\n"
     "\n"
@@ -443,6 +446,8 @@ int main(int argc, char **argv)
         return fu_cli_analysis(argc - 1, argv + 1);
     if (argc > 1 && strcmp(argv[1], "identify") == 0)
         return fu_cli_ident(argc - 1, argv + 1);
+    if (argc > 1 && strcmp(argv[1], "replay") == 0)
+        return fu_cli_replay(argc - 1, argv + 1);
     options o = {0};
     o.max_rows = DEFAULT_MAX_ROWS;
     o.npy = -1;

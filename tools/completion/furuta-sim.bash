@@ -14,7 +14,8 @@
 
 _furuta_sim_keys='
 model.m_p model.l_p model.m_a model.l_a model.M model.J model.g
-model.alpha model.beta model.gamma model.delta model.b_theta
+model.J_arm model.l_cm model.J_px model.J_py model.J_pz
+model.alpha model.beta model.gamma model.delta model.beta_s model.b_theta
 friction.model friction.tau_c friction.tau_s friction.tau_v
 friction.phidot_eps
 initial.phi initial.phidot initial.theta initial.thetadot
@@ -22,6 +23,7 @@ input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
 input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
+input.interpolation input.delay
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
@@ -38,6 +40,7 @@ _furuta_sim_values() {
         input.type) echo none constant step ramp sine chirp multisine table \
                          feedback swingup ;;
         input.about) echo upright hanging ;;
+        input.interpolation) echo linear hold ;;
         solver.method) echo adams bdf ;;
         output.events) echo true false ;;
     esac
@@ -72,7 +75,7 @@ _furuta_sim() {
     local cmd=''
     if [[ $n -ge 3 ]]; then
         case ${words[1]} in
-            describe|equilibria|linearize|gains|identify) cmd=${words[1]} ;;
+            describe|equilibria|linearize|gains|identify|replay) cmd=${words[1]} ;;
         esac
     fi
 
@@ -117,7 +120,16 @@ _furuta_sim() {
             COMPREPLY=("${COMPREPLY[@]#"$cut"}")
             return 0
             ;;
-        -o|--events)
+        -o)
+            compopt -o filenames 2>/dev/null
+            if [[ $cmd == replay ]]; then   # a directory
+                mapfile -t COMPREPLY < <(compgen -d -- "$rlword")
+            else
+                mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
+            fi
+            return 0
+            ;;
+        --events)
             compopt -o filenames 2>/dev/null
             mapfile -t COMPREPLY < <(compgen -f -- "$rlword")
             return 0
@@ -157,7 +169,7 @@ _furuta_sim() {
         --fix|--motor|--rate)
             return 0
             ;;
-        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period)
+        --max-rows|--phidot|--omega1|--zeta1|--omega2|--zeta2|--period|--horizon|--cutoff|--trim-start|--trim-end)
             return 0   # a number
             ;;
     esac
@@ -175,6 +187,8 @@ _furuta_sim() {
                             --pendulum-only --motor --scenario --input
                             --delay --rate --degrees --theta-zero -h
                             --help' ;;
+            replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
+                          -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
@@ -186,12 +200,25 @@ _furuta_sim() {
     # command.
     compopt -o filenames 2>/dev/null
     if [[ $n -eq 2 ]]; then
-        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify' \
+        mapfile -t cand < <(compgen -W 'describe equilibria linearize gains identify replay' \
             -- "$rlword")
+    fi
+    # identify's DATA and replay's after the scenario are recordings
+    local data=''
+    [[ $cmd == identify ]] && data=yes
+    if [[ $cmd == replay ]]; then
+        local i
+        for ((i = 2; i < n - 1; i++)); do
+            case ${words[i]} in
+                --horizon|--cutoff|--delay|--trim-start|--trim-end|-o|--set) ((i++)) ;;
+                -*) ;;
+                *) data=yes ;;
+            esac
+        done
     fi
     local f
     while IFS= read -r f; do
-        if [[ -d $f || $f == *.ini ]]; then
+        if [[ -d $f || ( -z $data && $f == *.ini ) || ( -n $data && $f == *.csv ) ]]; then
             cand+=("$f")
         fi
     done < <(compgen -f -- "$rlword")
