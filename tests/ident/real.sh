@@ -115,11 +115,57 @@ run stack_sc 0 identify --min-speed 1 --scenario "$root/scenarios/qube-servo2.in
 grep -v '^# furuta-sim identify' "$tmp/stack.out" >"$tmp/a"
 grep -v '^# furuta-sim identify' "$tmp/stack_sc.out" >"$tmp/b"
 cmp -s "$tmp/a" "$tmp/b" || fail "--scenario and --motor with the same constants differ"
-# the fitted fragment is a scenario (its [model] and [friction]; beta_s
-# waits for the general model's keys)
-{ sed -n '/^\[model\]/,$p' "$tmp/stack.out" | grep -v '^# ' | grep -v '^beta_s'; \
+# the fitted fragment is a scenario (its [model] with beta_s, [friction])
+{ sed -n '/^\[model\]/,$p' "$tmp/stack.out" | grep -v '^# '; \
   printf '[solver]\nt_end = 1\n'; } >"$tmp/frag.ini"
 run frag 0 describe "$tmp/frag.ini"
+
+# ---- furuta-sim's own recording: the rigid-body QUBE-Servo 2 preset -------
+# J_pz = 1e-5 (so beta_s = beta - 1e-5), b_theta = 2e-5, Coulomb + viscous
+# on the arm, its motor driven by a held (interpolation = hold) +-7 V PRBS,
+# 2048-count encoders, 250 Hz; the motor's constants from the scenario.
+"$py" - "$tmp/prbs.csv" <<'PY'
+import sys
+import numpy as np
+rng = np.random.default_rng(7)
+h = 0.004
+n = int(40 / h) + 1
+u = np.empty(n)
+k = 0
+while k < n:
+    s = int(rng.integers(1, 5))
+    u[k:k + s] = 7.0 if rng.random() < 0.5 else -7.0
+    k += s
+with open(sys.argv[1], "w") as f:
+    f.write("t,u\n")
+    for i in range(n):
+        f.write("%.17g,%.17g\n" % (i * h, u[i]))
+PY
+{ sed -n '/^\[model\]/,/^\[initial\]/p' "$root/scenarios/qube-servo2.ini" \
+      | sed '/^\[initial\]/d; s/^J_pz = 0$/J_pz = 1e-5\nb_theta = 2e-5/'
+  printf '[friction]\nmodel = coulomb\ntau_c = 1.5e-3\ntau_v = 4e-4\n'
+  printf '[initial]\ntheta = 3.141592653589793\n'
+  printf '[input]\ntype = table\nfile = prbs.csv\ninterpolation = hold\n'
+  sed -n '/^\[motor\]/,/^u_max/p' "$root/scenarios/qube-servo2.ini"
+  printf '[solver]\nt_end = 40\n[output]\ndt = 0.004\ncolumns = t,phi,theta,u\nencoder_counts = 2048\n'
+} >"$tmp/qube_e2e.ini"
+run e2e_sim 0 "$tmp/qube_e2e.ini"
+cp "$tmp/e2e_sim.out" "$tmp/e2e.csv"
+run e2e 0 identify --min-speed 1 --scenario "$tmp/qube_e2e.ini" --fit beta_s,b_theta "$tmp/e2e.csv"
+# the truth: the preset's lumped values (describe) with J_pz = 1e-5
+"$bin" describe "$tmp/qube_e2e.ini" >"$tmp/e2e_describe" || fail "describe qube_e2e.ini"
+awk -F ' = ' -v file=e2e.out '
+    BEGIN { w["b_theta"] = 2e-5; w["tau_c"] = 1.5e-3; w["tau_v"] = 4e-4 }
+    FNR == NR { if ($1 ~ /^# (alpha|beta|beta_s|gamma|delta)$/) w[substr($1, 3)] = $2; next }
+    { line = $0; sub(/^# /, "", line); split(line, kv, " = ") }
+    (kv[1] in w) { got[kv[1]] = kv[2] }
+    END { for (k in w) { e = (got[k] - w[k]) / w[k]
+              printf "%s: %s %+.3f %%\n", file, k, 100 * e
+              tol = (k == "tau_c" || k == "tau_v") ? 0.07 : 0.02
+              if (!(e < tol && e > -tol)) bad = 1 }
+          exit bad }' "$tmp/e2e_describe" "$tmp/e2e.out" >"$tmp/e2e.errors" \
+    || fail "the QUBE preset's recording: $(cat "$tmp/e2e.errors")"
+cat "$tmp/e2e.errors"
 
 # ---- an input that acts a sample late ---------------------------------------
 run late0 0 identify --min-speed 1 $motor --fit beta_s "$tmp/s3.csv"
