@@ -55,7 +55,8 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	name the *--set*. Also accepted by every subcommand.
 
 *-o* _FILE_
-	Write the trajectory to _FILE_ instead of standard output. It is written
+	Write the trajectory to _FILE_ instead of standard output (*-o -* is
+	standard output). It is written
 	under a temporary name in the same directory and renamed into place only
 	when the run succeeds: a failed run leaves an existing _FILE_ untouched
 	and never a truncated one. A run that stops early (solver failure or
@@ -64,16 +65,19 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--events* _FILE_
 	Write every mode switch to _FILE_ as CSV *t,from_mode,to_mode,cause*
-	(see *EVENTS*), with the same all-or-nothing rule as *-o*.
+	(see *EVENTS*), with the same all-or-nothing rule as *-o* (*-* is
+	standard output).
 
 *--format* csv|npy
 	The trajectory's format. Default: *npy* when the _FILE_ of *-o* ends in
-	*.npy*, else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
+	*.npy* (in any case: *.NPY* too), else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
 	a structured array with one float64 field per column, named like the
 	CSV columns (the mode as a float), which *numpy.load* reads with no
 	parsing (*a = numpy.load("out.npy"); a["theta"]*). Its header holds the
-	row count, rewritten at the end, so npy output needs a regular file:
-	give *-o* _FILE_*.npy*.
+	row count, rewritten at the end, so npy output needs a file of its own
+	to seek in: give *-o* _FILE_*.npy*, or redirect standard output to a
+	file with *>*. A pipe, a file opened for appending (*>>*) and a file that
+	already holds other output before it are refused (exit status 4).
 
 *--stats*
 	Print solver statistics on standard error as *name = value* lines:
@@ -91,6 +95,12 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 
 *--version*
 	Print the version and the SUNDIALS version it was built with.
+
+Every option but *--set* may be given once. An option of another command
+is refused with "does not go with", an unknown one with "unknown option";
+numbers are plain decimals as in scenario files (*0x10*, *nan*, *1e400*
+and empty values are errors). Messages quote the user's text with its
+control characters written as \\xNN.
 
 # COMMANDS
 
@@ -338,7 +348,9 @@ and a lumped set without *beta_s* give.
 
 *b_theta*
 	Viscous damping of the pendulum joint [N m s/rad]:
-	tau_theta = -b_theta\*thetadot. Default 0; >= 0.
+	tau_theta = -b_theta\*thetadot. Default 0; >= 0. The name of
+	*[pendulum_friction]* *tau_v* in scenarios without that section;
+	giving both is an error.
 
 ## [friction]
 
@@ -388,6 +400,40 @@ The models:
   pushed back in), furuta-sim follows its Filippov solution, which slides
   along the edge phidot = ±phidot_eps (a *slide* event, ended by
   *band_enter* or *slide_end*).
+
+## [pendulum_friction]
+
+Friction on the pendulum joint, with the arm's models and keys (a key the
+model does not use is an error). The friction torque F_p acts as
+tau_theta = -F_p.
+
+*model*
+	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
+	band model is the arm's only). Default *none*.
+
+*tau_c*
+	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.
+
+*tau_s*
+	Breakaway level [N m]. >= *tau_c*; required by *stiction*.
+
+*tau_v*
+	Viscous coefficient [N m s/rad], *[model]* *b_theta* in scenarios
+	without this section. >= 0; required by *viscous*, optional (default 0)
+	for *coulomb* and *stiction*.
+
+With *coulomb* or *stiction* the pendulum joint has the exact modes too,
+switched at located events (*stick_theta*, *breakaway_theta*,
+*reversal_theta*). While it is stuck, thetadot = thetaddot = 0 exactly,
+the arm moves alone, phiddot = (tau_u - tau_F)/(alpha + beta_s sin^2
+theta), and F_p is the constraint torque F_p = delta sin(theta) + beta_s
+cos(theta) sin(theta) phidot^2 - gamma cos(theta) phiddot (eq. 18, second
+row); it breaks away when the size of F_p reaches tau_s. Both joints stuck
+(the rig at rest): tau_F = tau_u and F_p = delta sin(theta). When one joint
+sticks or breaks away, the other's constraint torque jumps, and a stuck
+other joint is decided again at that instant (when both break away at
+once, each the way its own constraint torque pushes). The derivation is in
+*src/friction.c*.
 
 ## [initial]
 
@@ -645,6 +691,27 @@ The CSV has a header line naming its columns, then one row per output time.
 	The arm's angular momentum (alpha + beta_s sin^2 theta) phidot + gamma
 	cos(theta) thetadot [kg m^2/s].
 
+*tau_f_theta*
+	The friction torque on the pendulum joint, F_p [N m]: b_theta\*thetadot,
+	plus ±tau_c while slipping with *[pendulum_friction]*; while stuck, the
+	constraint torque.
+
+*mode_theta*
+	The pendulum joint's mode, coded as *mode*.
+
+*work_f*
+	The work done against friction since t = 0, on both joints: the
+	integral of phidot\*tau_F + thetadot\*F_p [J] (>= 0, the energy
+	dissipated).
+
+*work_u*
+	The work done by the drive since t = 0, the integral of
+	phidot\*tau_u [J]. energy(t) - energy(0) = work_u - work_f holds in every
+	run, to the solver's accuracy (about 1e-9 J at the default tolerances
+	for the Lund rig). Both are integrated only when selected, by 5-point
+	Gauss-Legendre quadrature along the solver's interpolant over each of its
+	steps: selecting them changes no other column.
+
 # EVENTS
 
 *--events* _FILE_ writes the header *t,from_mode,to_mode,cause* and one line
@@ -658,6 +725,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *reversal*
 	phidot reached 0 and the arm slips on backwards.
+
+*stick_theta*, *breakaway_theta*, *reversal_theta*
+	The same for the pendulum joint (*[pendulum_friction]* *coulomb* or
+	*stiction*); the mode codes are then the pendulum joint's. When both
+	joints switch at one instant, the arm's line comes first.
 
 *band_enter*, *band_exit*
 	The arm enters or leaves karnopp's band.
@@ -674,6 +746,11 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *catch*
 	The swing-up hands over to the balancing law.
+
+Several switches can happen at one instant (a controller's saturation
+corner where the arm breaks away or sticks): all are handled and reported,
+the friction mode's first, then the controller's (saturation corners, then
+the angle wrap or the catch), each with its own line at the same *t*.
 
 A run stops (exit status 3, "chattering") once 100 mode switches in a row
 each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno
@@ -697,12 +774,15 @@ behaviour, which no finite run resolves), and once more than
 	mode and why (CVODE's flag and message, a NaN met in the right-hand side
 	or a root function, the *max_steps* or *max_events* bound, or
 	chattering); the rows already written stay on standard output (with
-	*-o*, in _FILE_*.partial*).
+	*-o*, in _FILE_*.partial*). *linearize* and *gains*: an eigenvalue
+	iteration did not converge. *identify*: the data do not determine the
+	parameters.
 
 *4*
 	Output failure: an output file cannot be created, or writing standard
 	output or a file failed (disk full, standard output closed); a message
-	says which.
+	says which and why (*furuta-sim: writing standard output: No space left
+	on device*).
 
 *5*
 	Interrupted by SIGINT or SIGTERM: the run stops at the next solver step,

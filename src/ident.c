@@ -276,7 +276,8 @@ static int read_row(reader *rd, char *s)
                            "increase strictly)", fu_ini_quote(fields[
                            rd->where[COL_T]], q), d->t[d->n - 1]);
     if (grow(rd) != 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "out of memory");
+        return fu_error_code_at(rd->err, FU_ERR_NOMEM, rd->name, rd->line,
+                                "out of memory");
     d->t[d->n] = v[COL_T];
     d->phi[d->n] = v[COL_PHI];
     d->theta[d->n] = v[COL_THETA];
@@ -1477,7 +1478,7 @@ static fu_ident_status solve(run *rn, fu_error *err)
     double *y0 = malloc(m * sizeof *y0);
     double *wt = malloc(m * sizeof *wt);
     if (a == NULL || y == NULL || a0 == NULL || y0 == NULL || wt == NULL) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     double ymax = 0.0;
@@ -1835,7 +1836,7 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
     if (dt == NULL || cut == NULL) {
         free(dt);
         free(cut);
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         return FU_IDENT_NOMEM;
     }
     for (size_t i = 0; i + 1 < n; i++)
@@ -1864,7 +1865,7 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
     }
     if (find_jumps(rn, (int)f, i0, i1, cut) != 0) {
         free(cut);
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         return FU_IDENT_NOMEM;
     }
     size_t start = 0;
@@ -1876,14 +1877,14 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
             && d->t[i0 + i] - d->t[i0 + start] > 2.0 * w) {
             if (add_segment(rn, (int)f, i0 + start, len) != 0) {
                 free(cut);
-                fu_error_set(err, "out of memory");
+                fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
                 return FU_IDENT_NOMEM;
             }
             segment *g = &rn->seg[rn->nseg - 1];
             differentiate(rn, g);
             if (integrate(rn, g) != 0) {
                 free(cut);
-                fu_error_set(err, "out of memory");
+                fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
                 return FU_IDENT_NOMEM;
             }
             classify(rn, g);
@@ -1931,7 +1932,7 @@ static fu_ident_status attempt(run *rn, double delay, double *score,
                                fu_error *err)
 {
     if (build_equations(rn, delay) != 0) {
-        fu_error_set(err, "out of memory");
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         return FU_IDENT_NOMEM;
     }
     for (size_t f = 0; f < rn->nd; f++)
@@ -1974,7 +1975,7 @@ static fu_ident_status estimate_delay(run *rn, double *delay, fu_error *err)
         fu_error_clear(&e2);
         const fu_ident_status st = attempt(rn, 0.5 * h * k, &score[k], &e2);
         if (st == FU_IDENT_NOMEM) {
-            fu_error_set(err, "out of memory");
+            fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
             return st;
         }
         if (score[k] < score[best])
@@ -2102,6 +2103,8 @@ fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
 
 cleanup:
     free_run(&rn);
+    if (st == FU_IDENT_NOT_IDENTIFIED)
+        fu_error_set_code(err, FU_ERR_NOT_IDENTIFIED);
     return st;
 }
 

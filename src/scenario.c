@@ -9,7 +9,12 @@
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
  * keys) and fill in the defaults. Errors name the place a value came from:
- * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ". */
+ * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ *
+ * The loader stores what the file says and checks limits cheaply; what
+ * only a run needs is computed when one starts (fu_sim_run): the gains
+ * designed from poles (fu_control_resolve) and the input's pieces, such as
+ * a multisine's extrema (fu_input_prepare). */
 /* realpath() is an XSI function, beyond the project's POSIX.1-2008 base. */
 #define _XOPEN_SOURCE 700
 
@@ -24,11 +29,12 @@
 
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_MOTOR, SEC_SOLVER,
-    SEC_OUTPUT, SEC_COUNT
+    SEC_OUTPUT, SEC_PENDULUM_FRICTION, SEC_COUNT
 } section;
 
 static const char *const section_names[SEC_COUNT] = {
     "model", "friction", "initial", "input", "motor", "solver", "output",
+    "pendulum_friction",
 };
 
 typedef enum key_id {
@@ -48,6 +54,7 @@ typedef enum key_id {
     KEY_MAX_EVENTS,
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
     KEY_ENCODER_COUNTS, KEY_NOISE_STD, KEY_SEED,
+    KEY_PF_MODEL, KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
     KEY_COUNT
 } key_id;
 
@@ -57,6 +64,7 @@ typedef enum kind {
     KIND_BOOL,       /* true | false */
     KIND_METHOD,     /* adams | bdf */
     KIND_FRICTION,   /* fu_friction_model_parse */
+    KIND_PEND_FRICTION,   /* the same but karnopp */
     KIND_INPUT,      /* fu_input_type_parse */
     KIND_COLUMNS,    /* fu_csv_parse_columns */
     KIND_ABOUT,      /* fu_control_about_parse */
@@ -157,6 +165,14 @@ static const key_spec keys[KEY_COUNT] = {
     [KEY_NOISE_STD] = { SEC_OUTPUT, "noise_std", KIND_REAL,
                         RANGE_NONNEGATIVE },
     [KEY_SEED] = { SEC_OUTPUT, "seed", KIND_LONG, RANGE_NONNEGATIVE },
+    [KEY_PF_MODEL] = { SEC_PENDULUM_FRICTION, "model", KIND_PEND_FRICTION,
+                       RANGE_ANY },
+    [KEY_PF_TAU_C] = { SEC_PENDULUM_FRICTION, "tau_c", KIND_REAL,
+                       RANGE_NONNEGATIVE },
+    [KEY_PF_TAU_S] = { SEC_PENDULUM_FRICTION, "tau_s", KIND_REAL,
+                       RANGE_NONNEGATIVE },
+    [KEY_PF_TAU_V] = { SEC_PENDULUM_FRICTION, "tau_v", KIND_REAL,
+                       RANGE_NONNEGATIVE },
 };
 
 /* The three parameter sets of [model], required keys first, then the
@@ -205,6 +221,21 @@ static const unsigned char friction_uses[][N_FRICTION_KEYS] = {
     [FU_FRICTION_COULOMB]  = { REQUIRED, UNUSED,   OPTIONAL, UNUSED },
     [FU_FRICTION_STICTION] = { REQUIRED, REQUIRED, OPTIONAL, UNUSED },
     [FU_FRICTION_KARNOPP]  = { REQUIRED, REQUIRED, OPTIONAL, REQUIRED },
+};
+
+/* [pendulum_friction]: the arm's models but karnopp, the same keys; its
+ * tau_v is what [model] b_theta says in scenarios without the section. */
+static const key_id pend_friction_keys[] = {
+    KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
+};
+#define N_PEND_FRICTION_KEYS 3
+static const unsigned char pend_friction_uses[][N_PEND_FRICTION_KEYS] = {
+    /*                         tau_c     tau_s     tau_v */
+    [FU_FRICTION_NONE]     = { UNUSED,   UNUSED,   UNUSED },
+    [FU_FRICTION_VISCOUS]  = { UNUSED,   UNUSED,   REQUIRED },
+    [FU_FRICTION_COULOMB]  = { REQUIRED, UNUSED,   OPTIONAL },
+    [FU_FRICTION_STICTION] = { REQUIRED, REQUIRED, OPTIONAL },
+    [FU_FRICTION_KARNOPP]  = { UNUSED,   UNUSED,   UNUSED },   /* refused */
 };
 
 static const key_id input_keys[] = {
@@ -457,6 +488,18 @@ static const char *parse_name(kind kd, const char *text, long *out)
         *out = (long)m;
         return NULL;
     }
+    case KIND_PEND_FRICTION: {
+        fu_friction_model m;
+        if (fu_friction_model_parse(text, &m) != 0)
+            return "unknown friction model (known: none, viscous, coulomb, "
+                   "stiction)";
+        if (m == FU_FRICTION_KARNOPP)
+            return "karnopp's band model is for the arm joint only; the "
+                   "pendulum joint takes none, viscous, coulomb or stiction "
+                   "(exact stick-slip)";
+        *out = (long)m;
+        return NULL;
+    }
     case KIND_INPUT: {
         fu_input_type t;
         if (fu_input_type_parse(text, &t) != 0)
@@ -631,7 +674,8 @@ static int unknown_section(loader *ld, const char *name, const where *w)
 {
     char q[FU_INI_QUOTE_MAX];
     return fail(ld, w, "unknown section [%s] (known: [model], [friction], "
-                "[initial], [input], [motor], [solver], [output])",
+                "[pendulum_friction], [initial], [input], [motor], [solver], "
+                "[output])",
                 fu_ini_quote(name, q));
 }
 
@@ -657,8 +701,11 @@ static int apply_set(loader *ld, const char *arg)
     const where w = { ++ld->seq, 0, arg };
     char *copy = malloc(strlen(arg) + 1);
     int rc = -1;
-    if (copy == NULL)
-        return fail(ld, &w, "out of memory");
+    if (copy == NULL) {
+        fail(ld, &w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
+        return -1;
+    }
     strcpy(copy, arg);
 
     char *eq = strchr(copy, '=');
@@ -908,6 +955,53 @@ static int finish_friction(loader *ld, fu_scenario *sc)
     return 0;
 }
 
+/* tau_s >= tau_c in `sec`, blaming the one given later. */
+static int check_levels(loader *ld, key_id tau_s, key_id tau_c)
+{
+    if (!is_given(ld, tau_s) || !is_given(ld, tau_c)
+        || !(ld->val[tau_s].real < ld->val[tau_c].real))
+        return 0;
+    char s[32], c[32];
+    const key_id later = ld->given[tau_s].seq > ld->given[tau_c].seq
+                             ? tau_s : tau_c;
+    return fail(ld, &ld->given[later], "[%s] tau_s = %s is below tau_c = %s "
+                "(the breakaway level is at least the Coulomb level)",
+                section_names[keys[tau_s].sec],
+                real_text(ld->val[tau_s].real, s),
+                real_text(ld->val[tau_c].real, c));
+}
+
+/* [pendulum_friction] (after finish_model, which read b_theta). */
+static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
+{
+    const int given = given_at_end(ld, (const key_id[]){ KEY_PF_MODEL,
+                                   KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V },
+                                   4, 0);
+    if (given >= 0 && is_given(ld, KEY_B_THETA)) {
+        const where *w = ld->given[given].seq > ld->given[KEY_B_THETA].seq
+                         ? &ld->given[given] : &ld->given[KEY_B_THETA];
+        return fail(ld, w, "[model] b_theta given together with "
+                    "[pendulum_friction]: the pendulum joint's viscous "
+                    "friction is [pendulum_friction] tau_v (b_theta is its "
+                    "name in scenarios without that section)");
+    }
+    const fu_friction_model model = (fu_friction_model)
+        integer_or(ld, KEY_PF_MODEL, FU_FRICTION_NONE);   /* not karnopp */
+    if (check_uses(ld, pend_friction_keys, pend_friction_uses[model],
+                   N_PEND_FRICTION_KEYS, KEY_PF_MODEL,
+                   fu_friction_model_name(model)) != 0
+        || check_levels(ld, KEY_PF_TAU_S, KEY_PF_TAU_C) != 0)
+        return -1;
+    sc->frp.model = model;
+    sc->frp.tau_c = real_or(ld, KEY_PF_TAU_C, 0.0);
+    sc->frp.tau_s = model == FU_FRICTION_COULOMB
+                    ? sc->frp.tau_c : real_or(ld, KEY_PF_TAU_S, 0.0);
+    if (given >= 0)
+        sc->b_theta = real_or(ld, KEY_PF_TAU_V, 0.0);
+    sc->frp.tau_v = sc->b_theta;
+    return 0;
+}
+
 static int finish_initial(loader *ld, fu_scenario *sc)
 {
     sc->y0[0] = real_or(ld, KEY_PHI, 0.0);
@@ -944,6 +1038,7 @@ static int load_table(loader *ld, fu_input *in)
     path = table_path(ld->table_base, file);
     if (path == NULL) {
         fail(ld, w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
         goto cleanup;
     }
     resolved = realpath(path, NULL);
@@ -1023,10 +1118,9 @@ static const key_id design_keys[] = {
 };
 #define N_DESIGN_KEYS 4
 
-/* The balancing law of feedback and swingup: gains given, or designed from
- * the poles by eq. (40)/(41). */
-static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
-                        const char *type)
+/* The balancing law of feedback and swingup: gains given, or the poles
+ * that eq. (40)/(41) designs them from (stored, not designed here). */
+static int finish_gains(loader *ld, fu_control *c, const char *type)
 {
     const int design = given_at_end(ld, design_keys, N_DESIGN_KEYS, 0);
     if (is_given(ld, KEY_GAINS) && design >= 0) {
@@ -1049,19 +1143,12 @@ static int finish_gains(loader *ld, fu_control *c, const fu_params *p,
                     "zeta2: missing %s", type,
                     design >= 0 ? missing : "gains");
     }
+    /* the gains follow from these when a run starts (fu_control_resolve) */
     c->designed = 1;
     c->w1 = ld->val[KEY_OMEGA1].real;
     c->zeta1 = ld->val[KEY_ZETA1].real;
     c->w2 = ld->val[KEY_OMEGA2].real;
     c->zeta2 = ld->val[KEY_ZETA2].real;
-    fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
-    if (c->R_m > 0) {
-        /* torque gains to volts: u = (R_m / k_t) tau + k_m phidot gives the
-         * designed torque, back-EMF compensated */
-        for (int i = 0; i < 4; i++)
-            c->L[i] *= c->R_m / c->k_t;
-        c->L[1] -= c->k_m;
-    }
     return 0;
 }
 
@@ -1082,7 +1169,7 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->gain = real_or(ld, KEY_GAIN, 0.0);
     c->catch_angle = real_or(ld, KEY_CATCH_ANGLE, 0.3);
     c->b_theta = sc->b_theta;
-    return finish_gains(ld, c, &sc->p, fu_input_type_name(type));
+    return finish_gains(ld, c, fu_input_type_name(type));
 }
 
 static const key_id motor_keys[] = { KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX };
@@ -1191,11 +1278,11 @@ static int finish_limits(loader *ld, fu_scenario *sc)
 static int finish(loader *ld, fu_scenario *sc)
 {
     if (finish_model(ld, sc) != 0 || finish_friction(ld, sc) != 0
+        || finish_pendulum_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
-        || finish_limits(ld, sc) != 0
-        || fu_input_prepare(&sc->in, sc->t_end, ld->err) != 0)
+        || finish_limits(ld, sc) != 0)
         return -1;
     return 0;
 }
@@ -1269,6 +1356,9 @@ static double variant_value(const fu_scenario *sc, key_id k)
     case KEY_TAU_S: return sc->fr.tau_s;
     case KEY_TAU_V: return sc->fr.tau_v;
     case KEY_PHIDOT_EPS: return sc->fr.phidot_eps;
+    case KEY_PF_TAU_C: return sc->frp.tau_c;
+    case KEY_PF_TAU_S: return sc->frp.tau_s;
+    case KEY_PF_TAU_V: return sc->b_theta;
     case KEY_VALUE: return sc->in.value;
     case KEY_TIME: return sc->in.time;
     case KEY_START: return sc->in.start;
@@ -1375,7 +1465,8 @@ static void describe_model(FILE *out, const fu_scenario *sc)
         put_real(out, "beta_s", sc->p.beta_s);
         break;
     }
-    put_real(out, "b_theta", sc->b_theta);
+    if (!fu_friction_pend_exact(&sc->frp))   /* else [pendulum_friction] */
+        put_real(out, "b_theta", sc->b_theta);
 }
 
 static void describe_friction(FILE *out, const fu_scenario *sc)
@@ -1384,6 +1475,12 @@ static void describe_friction(FILE *out, const fu_scenario *sc)
             fu_friction_model_name(sc->fr.model));
     put_variant_keys(out, sc, friction_keys, friction_uses[sc->fr.model],
                      N_FRICTION_KEYS);
+    if (!fu_friction_pend_exact(&sc->frp))
+        return;   /* none or viscous: [model] b_theta says it */
+    fprintf(out, "\n[pendulum_friction]\nmodel = %s\n",
+            fu_friction_model_name(sc->frp.model));
+    put_variant_keys(out, sc, pend_friction_keys,
+                     pend_friction_uses[sc->frp.model], N_PEND_FRICTION_KEYS);
 }
 
 static void describe_initial(FILE *out, const fu_scenario *sc)

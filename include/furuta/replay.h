@@ -73,19 +73,13 @@ typedef struct fu_replay_result {
                                  (fu_replay_result_free) */
 } fu_replay_result;
 
-typedef enum fu_replay_status {
-    FU_REPLAY_OK = 0,
-    FU_REPLAY_NOMEM,       /* out of memory */
-    FU_REPLAY_BAD_DATA,    /* too few samples for the rate estimates
-                              (after trimming) */
-    FU_REPLAY_SOLVER       /* a simulation failed */
-} fu_replay_status;
-
 /* Replays the recording d (its `tau` column is the input: volts when sc
  * has a [motor], else the torque tau_u) through the scenario sc with
- * options o. FU_REPLAY_OK: r filled; otherwise err says why (a solver
- * failure: at which time of which run) and r holds nothing to free. */
-fu_replay_status fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
+ * options o. Returns 0 with r filled; otherwise -1 with err set (code
+ * FU_ERR_INPUT: too few samples for the rate estimates, after trimming;
+ * FU_ERR_SOLVER: a simulation failed, the message says which run and
+ * why; FU_ERR_NOMEM) and r holding nothing to free. */
+int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
                   const fu_replay_options *o, fu_replay_result *r,
                   fu_error *err);
 

@@ -1,6 +1,6 @@
 /* Scenario files: the INI document that describes one simulation run.
  *
- * Sections [model] [friction] [initial] [input] [solver] [output]; see the
+ * Sections [model] [friction] [pendulum_friction] [initial] [input] [solver] [output]; see the
  * README for every key with its unit, default and range. Loading validates
  * everything (unknown or duplicate keys, strict numbers, ranges, cross-key
  * rules) and reports the first problem as "FILE:LINE: message". */
@@ -34,6 +34,9 @@ typedef struct fu_scenario {
     double b_theta;           /* pendulum joint damping [N m s/rad] */
     /* [friction] */
     fu_friction fr;
+    /* [pendulum_friction]: model none, viscous (tau_v = b_theta), coulomb,
+     * stiction; with b_theta as its viscous part */
+    fu_friction frp;
     /* [initial] phi, phidot, theta, thetadot */
     double y0[4];
     /* [input] (open-loop types) and [motor] */
@@ -61,7 +64,11 @@ typedef struct fu_scenario {
  * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE"), and
  * validates. On success returns 0 and *sc owns its table (free with
  * fu_scenario_free). On failure returns -1, fills err, and *sc holds
- * nothing to free. */
+ * nothing to free. Loading computes nothing that only a run needs: with
+ * designed gains sc->ctl.L is zero until fu_control_resolve, and sc->in is
+ * not prepared (no multisine extrema, no delay pieces) until
+ * fu_input_prepare; fu_sim_run does both on its own copy, and any other
+ * user of L or of the input's pieces must do them itself. */
 int fu_scenario_load(const char *path, const char *const *sets, int nsets,
                      fu_scenario *sc, fu_error *err);
 

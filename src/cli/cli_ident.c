@@ -25,6 +25,9 @@ enum { EXIT_OK = FU_EXIT_OK, EXIT_INTERNAL = FU_EXIT_INTERNAL,
        EXIT_USAGE = FU_EXIT_USAGE, EXIT_NOT_IDENTIFIED = FU_EXIT_SOLVER,
        EXIT_OUTPUT = FU_EXIT_OUTPUT };
 
+/* identify parses its own options (more than cli_util's table knows);
+ * the messages are cli_util's. */
+
 static const char *const usage_text =
     "Usage: furuta-sim identify [OPTIONS] DATA...\n"
     "\n"
@@ -115,13 +118,32 @@ typedef struct args {
 } args;
 
 /* "furuta-sim identify: message" and the hint (cli_util.c). */
-#define usage_error(...) fu_cli_usage_error("identify", __VA_ARGS__)
+#define usage_error(...) fu_cli_usage_error(FU_CMD_IDENTIFY, __VA_ARGS__)
+
+/* A number option's value: strict decimal, given once, > 0 (positive ==
+ * 1), >= 0 (2) or any finite value (0); -1 to go on, else the status. */
+static int number_value(const char *name, int positive, const char *value,
+                        double *out, int *given)
+{
+    double x;
+    if (*given)
+        return usage_error("option '%s' given twice", name);
+    const char *why = fu_ini_parse_real(value, &x);
+    if (why != NULL)
+        return usage_error("%s '%s': %s", name, value, why);
+    if ((positive == 1 && !(x > 0.0)) || (positive == 2 && !(x >= 0.0)))
+        return usage_error("%s needs a number %s, not '%s'", name,
+                           positive == 1 ? "> 0" : ">= 0", value);
+    *out = x;
+    *given = 1;
+    return -1;
+}
 
 static int parse_number(args *a, int which, const char *value)
 {
     const number_option *o = &number_options[which];
-    return fu_cli_number("identify", o->name, o->positive, value,
-                         &a->num[which], &a->given[which]);
+    return number_value(o->name, o->positive, value, &a->num[which],
+                        &a->given[which]);
 }
 
 /* --fix KEY=VALUE */
@@ -244,11 +266,8 @@ static int parse_args(int argc, char **argv, args *a)
         int valued = which >= 0;
         for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
             valued |= strcmp(s, with_value[k]) == 0;
-        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return fflush(stdout) == 0 && !ferror(stdout) ? EXIT_OK
-                                                         : EXIT_OUTPUT;
-        }
+        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0)
+            return fu_cli_help(usage_text);
         if (valued && next == NULL)
             return usage_error("option '%s' needs an argument", s);
         int rc = -1;
@@ -277,8 +296,7 @@ static int parse_args(int argc, char **argv, args *a)
                 a->delay_auto = 1;
             } else {
                 int dummy = 0;
-                rc = fu_cli_number("identify", "--delay", 2, next, &a->delay,
-                                   &dummy);
+                rc = number_value("--delay", 2, next, &a->delay, &dummy);
             }
         } else if (strcmp(s, "--theta-zero") == 0) {
             if (a->theta_zero_given)
@@ -342,11 +360,19 @@ static void put_count(const char *key, size_t v)
     printf("# %s = %zu\n", key, v);
 }
 
+static void put_stats(const fu_ident_result *r, int k);
+
 static void put_param(const fu_ident_result *r, int k)
+{
+    printf("%s = %.17g\n", fu_ident_param_name(k), r->p[k]);
+    put_stats(r, k);
+}
+
+/* The comment lines of parameter k (named by identify's names). */
+static void put_stats(const fu_ident_result *r, int k)
 {
     char key[64];
     const char *name = fu_ident_param_name(k);
-    printf("%s = %.17g\n", name, r->p[k]);
     if (r->role[k] == FU_IDENT_FIXED) {
         snprintf(key, sizeof key, "fixed.%s", name);
         put_value(key, r->p[k]);
@@ -466,6 +492,8 @@ static void print_result(const args *a, const fu_ident_options *o,
         put_file(a, r, f);
     for (int k = 0; k < r->nwarnings; k++)
         printf("# warning: %s\n", r->warnings[k]);
+    const int pend_coulomb = r->role[FU_IDENT_TAU_C_THETA] != FU_IDENT_FIXED
+                             || r->p[FU_IDENT_TAU_C_THETA] != 0.0;
     puts("[model]");
     static const int model_keys[] = { FU_IDENT_ALPHA, FU_IDENT_BETA,
                                       FU_IDENT_BETA_S, FU_IDENT_GAMMA,
@@ -474,9 +502,11 @@ static void print_result(const args *a, const fu_ident_options *o,
         const int k = model_keys[j];
         if (r->role[k] == FU_IDENT_UNUSED || r->role[k] == FU_IDENT_TIED)
             continue;
-        /* the pendulum's viscous friction when it is in the model */
-        if (k == FU_IDENT_B_THETA && r->role[k] == FU_IDENT_FIXED
-            && r->p[k] == 0.0)
+        /* the pendulum's viscous friction when it is in the model, here
+         * when it has no Coulomb part ([pendulum_friction] below) */
+        if (k == FU_IDENT_B_THETA
+            && ((r->role[k] == FU_IDENT_FIXED && r->p[k] == 0.0)
+                || pend_coulomb))
             continue;
         put_param(r, k);
     }
@@ -487,8 +517,15 @@ static void print_result(const args *a, const fu_ident_options *o,
         put_param(r, FU_IDENT_TAU_C);
         put_param(r, FU_IDENT_TAU_V);
     }
-    put_comment_param(r, FU_IDENT_TAU_C_THETA,
-                      "the pendulum joint's Coulomb friction [N m]");
+    if (pend_coulomb) {
+        /* the scenario's keys: tau_c_theta is [pendulum_friction] tau_c,
+         * b_theta its tau_v */
+        printf("\n[pendulum_friction]\nmodel = coulomb\n");
+        printf("tau_c = %.17g\n", r->p[FU_IDENT_TAU_C_THETA]);
+        put_stats(r, FU_IDENT_TAU_C_THETA);
+        printf("tau_v = %.17g\n", r->p[FU_IDENT_B_THETA]);
+        put_stats(r, FU_IDENT_B_THETA);
+    }
     put_comment_param(r, FU_IDENT_THETA_OFFSET,
                       "the logs' theta offset [rad]: the true theta is the "
                       "logged one plus this");

@@ -56,7 +56,11 @@ check() {
             want["b_theta"] = 2e-5
             n = split(keys, k, " ")
         }
+        /^\[/ { sec = $0 }
         { line = $0; sub(/^# /, "", line); split(line, kv, " = ") }
+        # [pendulum_friction] tau_c and tau_v are tau_c_theta and b_theta
+        sec == "[pendulum_friction]" && kv[1] == "tau_c" { kv[1] = "tau_c_theta" }
+        sec == "[pendulum_friction]" && kv[1] == "tau_v" { kv[1] = "b_theta" }
         (kv[1] in want) { got[kv[1]] = kv[2] }
         (kv[1] ~ /^stderr\./) { se[substr(kv[1], 8)] = kv[2] }
         END {
@@ -107,7 +111,8 @@ awk -F ' = ' '$1 == "# recording.1.sample_spacing" { a = $2 }
     "$tmp/stack.out" || fail "the recordings' sample spacings are not 4 ms and 2 ms"
 has stack.out "^# recording.3.equations.arm = 0$"
 has stack.out "^beta_s = "
-has stack.out "^# tau_c_theta = "
+has stack.out "^\[pendulum_friction\]$"
+has stack.out "^# stderr.tau_c_theta = "
 # the motor from a scenario's [motor] (the QUBE-Servo 2 preset's constants)
 # shellcheck disable=SC2086
 run stack_sc 0 identify --min-speed 1 --scenario "$root/scenarios/qube-servo2.ini" \

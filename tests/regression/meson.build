@@ -29,10 +29,14 @@ shipped_scenarios = [
 
 test_scenarios = [
   'bdf-release',
+  'both-joints-stickslip',
+  'both-stuck-ramp',
   'events-all-columns',
+  'karnopp-pendulum-stiction',
   'karnopp-sine-events',
   'karnopp-viscous-edges',
   'lumped-upright-fall',
+  'pendulum-coulomb-decay',
   'step-coulomb',
 ]
 
