@@ -326,6 +326,11 @@ static int parse_args(int argc, char **argv, args *a)
                 return usage_error("option '%s' given twice", s);
             a->degrees = 1;
         } else if (s[0] == '-' && s[1] != '\0') {
+            /* another command's option: say so, as cli_util does */
+            for (int k = 0; k < FU_OPT_COUNT; k++)
+                if (strcmp(s, fu_cli_option_name((fu_cli_option)k)) == 0)
+                    return usage_error("option '%s' does not go with "
+                                       "identify", s);
             return usage_error("unknown option '%s'", s);
         } else {
             if (a->ndata == FU_IDENT_MAX_FILES)
