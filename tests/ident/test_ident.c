@@ -253,7 +253,8 @@ static void test_run_refusals(void)
         theta[i] = PI + 0.1 * sin(3.0 * t[i]);
         tau[i] = 0.01 * cos(t[i]);
     }
-    fu_ident_data d = { N, t, phi, theta, tau, 1, 0 };
+    fu_ident_data d = { .n = N, .t = t, .phi = phi, .theta = theta,
+                        .tau = tau, .header_line = 1 };
     fu_ident_options o;
     fu_ident_result r;
     fu_error err;
@@ -283,8 +284,10 @@ static void test_run_refusals(void)
             check_failures++;
         }
     }
-    CHECK(strcmp(fu_ident_param_name(4), "tau_c") == 0);
-    CHECK(strcmp(fu_ident_param_name(9), "?") == 0);
+    CHECK(strcmp(fu_ident_param_name(FU_IDENT_TAU_C), "tau_c") == 0);
+    CHECK(strcmp(fu_ident_param_name(FU_IDENT_NPAR), "?") == 0);
+    CHECK(fu_ident_param_index("tau_c_theta") == FU_IDENT_TAU_C_THETA);
+    CHECK(fu_ident_param_index("tau") == -1);
 }
 
 /* ---- the regressor rows of eq. (44) --------------------------------- */
@@ -299,23 +302,36 @@ typedef struct regressor_case {
     double row1[FU_IDENT_NPAR], row2[FU_IDENT_NPAR];
 } regressor_case;
 
+/* The general rows (ident.h) with beta_s tied to beta are these six
+ * columns: alpha, beta + beta_s, gamma, delta, tau_c, tau_v; row 2 also
+ * carries sgn(thetadot), thetadot and -c for the pendulum's friction and
+ * the theta offset. */
 static void check_rows(const regressor_case *rc, const char *what)
 {
+    static const int six[6] = { FU_IDENT_ALPHA, FU_IDENT_BETA,
+                                FU_IDENT_GAMMA, FU_IDENT_DELTA,
+                                FU_IDENT_TAU_C, FU_IDENT_TAU_V };
     for (int row = 1; row <= 2; row++) {
         double a[FU_IDENT_NPAR], y = NAN;
         fu_ident_regressor(row, rc->phidot, rc->phiddot, rc->theta,
-                           rc->thetadot, rc->thetaddot, rc->sgn, rc->tau_u, a,
-                           &y);
+                           rc->thetadot, rc->thetaddot, rc->sgn, -1.0,
+                           rc->tau_u, a, &y);
         const double *want = row == 1 ? rc->row1 : rc->row2;
-        for (int k = 0; k < FU_IDENT_NPAR; k++) {
+        for (int j = 0; j < 6; j++) {
+            const int k = six[j];
+            const double got = k == FU_IDENT_BETA
+                               ? a[FU_IDENT_BETA] + a[FU_IDENT_BETA_S] : a[k];
             /* sin, cos of a rounded angle: a few ulps of the largest term */
-            if (!(fabs(a[k] - want[k]) <= 1e-14 * (1 + fabs(want[k])))) {
+            if (!(fabs(got - want[j]) <= 1e-14 * (1 + fabs(want[j])))) {
                 fprintf(stderr, "%s: row %d column %d (%s) = %.17g, want "
-                        "%.17g\n", what, row, k, fu_ident_param_name(k), a[k],
-                        want[k]);
+                        "%.17g\n", what, row, j, fu_ident_param_name(k), got,
+                        want[j]);
                 check_failures++;
             }
         }
+        CHECK(a[FU_IDENT_TAU_C_THETA] == (row == 2 ? -1.0 : 0.0));
+        CHECK(a[FU_IDENT_B_THETA] == (row == 2 ? rc->thetadot : 0.0));
+        CHECK(a[FU_IDENT_THETA_OFFSET] == (row == 2 ? -cos(rc->theta) : 0.0));
         CHECK(y == (row == 1 ? rc->tau_u : 0.0));
     }
 }
@@ -360,49 +376,71 @@ static void test_regressor_by_hand(void)
     }
 }
 
-/* The rows are eq. (18) with Coulomb + viscous friction, linear in p: at
- * states whose accelerations come from eq. (24) (fu_model_accel, the
- * simulator's right-hand side, written from D^-1 (tau - C qdot - G)) with
- * tau_phi = tau_u - tau_c sgn(phidot) - tau_v phidot and tau_theta = 0,
- * row 1 . p = tau_u and row 2 . p = 0, to rounding. */
+/* The rows are eq. (18) of the general rigid body with Coulomb + viscous
+ * friction on both joints, linear in p: at states whose accelerations come
+ * from eq. (24) generalised (fu_model_accel, the simulator's right-hand
+ * side, written from D^-1 (tau - C qdot - G), beta_s in D11) with
+ * tau_phi = tau_u - tau_c sgn(phidot) - tau_v phidot and tau_theta =
+ * -tau_c_theta sgn(thetadot) - b_theta thetadot, row 1 . p = tau_u and
+ * row 2 . p = 0, to rounding: for Gäfvert's beta_s = beta without pendulum
+ * friction, and for beta_s = 0.6 beta with it. */
 static void test_regressor_is_eq18(void)
 {
-    const fu_params lund = {0.0033472, 0.003885234375, 0.002487890625,
-                            0.097624828125, 0.003885234375};
-    const double tau_c = 0.01, tau_v = 0.002;
-    const double p[FU_IDENT_NPAR] = {lund.alpha, lund.beta, lund.gamma,
-                                     lund.delta, tau_c, tau_v};
-    uint64_t state = 0x9E3779B97F4A7C15ull;
-    double worst[2] = {0, 0};
-    for (int i = 0; i < 2000; i++) {
-        double u[4];
-        for (int k = 0; k < 4; k++)
-            u[k] = rng_unit(rng_splitmix64(&state));
-        const double phidot = (u[0] - 0.5) * 20, theta = (u[1] - 0.5) * 14;
-        const double thetadot = (u[2] - 0.5) * 30, tau_u = (u[3] - 0.5) * 0.2;
-        if (phidot == 0.0)
-            continue;
-        const double sgn = phidot > 0 ? 1.0 : -1.0;
-        double phiddot, thetaddot;
-        fu_model_accel(&lund, phidot, theta, thetadot,
-                       tau_u - tau_c * sgn - tau_v * phidot, 0.0, &phiddot,
-                       &thetaddot);
-        for (int row = 1; row <= 2; row++) {
-            double a[FU_IDENT_NPAR], y, sum = 0, size = fabs(tau_u);
-            fu_ident_regressor(row, phidot, phiddot, theta, thetadot,
-                               thetaddot, sgn, tau_u, a, &y);
-            for (int k = 0; k < FU_IDENT_NPAR; k++) {
-                sum += a[k] * p[k];
-                size += fabs(a[k] * p[k]);
+    for (int general = 0; general <= 1; general++) {
+        const double beta = 0.003885234375;
+        const fu_params lund = { .alpha = 0.0033472, .beta = beta,
+                                 .gamma = 0.002487890625,
+                                 .delta = 0.097624828125,
+                                 .beta_s = general ? 0.6 * beta : beta };
+        const double tau_c = 0.01, tau_v = 0.002;
+        const double tc_th = general ? 3e-4 : 0.0, b_th = general ? 1e-4 : 0.0;
+        double p[FU_IDENT_NPAR] = { 0 };
+        p[FU_IDENT_ALPHA] = lund.alpha;
+        p[FU_IDENT_BETA] = lund.beta;
+        p[FU_IDENT_BETA_S] = lund.beta_s;
+        p[FU_IDENT_GAMMA] = lund.gamma;
+        p[FU_IDENT_DELTA] = lund.delta;
+        p[FU_IDENT_TAU_C] = tau_c;
+        p[FU_IDENT_TAU_V] = tau_v;
+        p[FU_IDENT_TAU_C_THETA] = tc_th;
+        p[FU_IDENT_B_THETA] = b_th;
+        uint64_t state = 0x9E3779B97F4A7C15ull;
+        double worst[2] = {0, 0};
+        for (int i = 0; i < 2000; i++) {
+            double u[4];
+            for (int k = 0; k < 4; k++)
+                u[k] = rng_unit(rng_splitmix64(&state));
+            const double phidot = (u[0] - 0.5) * 20, theta = (u[1] - 0.5) * 14;
+            const double thetadot = (u[2] - 0.5) * 30;
+            const double tau_u = (u[3] - 0.5) * 0.2;
+            if (phidot == 0.0 || thetadot == 0.0)
+                continue;
+            const double sgn = phidot > 0 ? 1.0 : -1.0;
+            const double sgn_th = thetadot > 0 ? 1.0 : -1.0;
+            double phiddot, thetaddot;
+            fu_model_accel(&lund, phidot, theta, thetadot,
+                           tau_u - tau_c * sgn - tau_v * phidot,
+                           -tc_th * sgn_th - b_th * thetadot, &phiddot,
+                           &thetaddot);
+            for (int row = 1; row <= 2; row++) {
+                double a[FU_IDENT_NPAR], y, sum = 0, size = fabs(tau_u);
+                fu_ident_regressor(row, phidot, phiddot, theta, thetadot,
+                                   thetaddot, sgn, sgn_th, tau_u, a, &y);
+                for (int k = 0; k < FU_IDENT_NPAR; k++) {
+                    sum += a[k] * p[k];
+                    size += fabs(a[k] * p[k]);
+                }
+                const double err = fabs(sum - y) / size;
+                worst[row - 1] = fmax(worst[row - 1], err);
             }
-            const double err = fabs(sum - y) / size;
-            worst[row - 1] = fmax(worst[row - 1], err);
         }
+        printf("regressor rows against eq. (24)%s: worst relative residual "
+               "row 1 %.3g, row 2 %.3g\n",
+               general ? " (beta_s = 0.6 beta, pendulum friction)" : "",
+               worst[0], worst[1]);
+        CHECK(worst[0] < 1e-13);
+        CHECK(worst[1] < 1e-13);
     }
-    printf("regressor rows against eq. (24): worst relative residual "
-           "row 1 %.3g, row 2 %.3g\n", worst[0], worst[1]);
-    CHECK(worst[0] < 1e-13);
-    CHECK(worst[1] < 1e-13);
 }
 
 int main(void)
