@@ -126,7 +126,7 @@ static int simulate(replay *rp, size_t i, double t_stop)
         hi++;
     for (size_t k = 0; k <= hi; k++) {
         rp->t[k] = d->t[k] - t0 + delay;
-        rp->u[k] = d->tau[k];
+        rp->u[k] = d->tau ? d->tau[k] : 0.0;
     }
     memset(&s.in, 0, sizeof s.in);
     s.in.type = FU_INPUT_TABLE;
@@ -205,7 +205,8 @@ static int open_loop(replay *rp, fu_replay_result *r)
          * delayed) by then, as the run's table holds it */
         while (held + 1 < d->n && d->t[held + 1] + rp->delay <= d->t[j])
             held++;
-        row[5] = d->t[held] + rp->delay <= d->t[j] ? d->tau[held] : d->tau[0];
+        row[5] = d->tau == NULL ? 0.0
+                 : d->t[held] + rp->delay <= d->t[j] ? d->tau[held] : d->tau[0];
         row[6] = fu_control_torque(&rp->sc->ctl, row[5], row[2]);
         err_count(&r->open, row[1] - d->phi[j], row[3] - d->theta[j]);
     }
@@ -253,7 +254,7 @@ int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
     view.t = d->t + lo;
     view.phi = d->phi + lo;
     view.theta = d->theta + lo;
-    view.tau = d->tau + lo;
+    view.tau = d->tau ? d->tau + lo : NULL;
     replay rp = { .sc = sc, .d = &view, .delay = o->delay, .err = err };
     d = &view;
     int ok = 0;

@@ -74,7 +74,7 @@ typedef struct fu_replay_result {
 } fu_replay_result;
 
 /* Replays the recording d (its `tau` column is the input: volts when sc
- * has a [motor], else the torque tau_u) through the scenario sc with
+ * has a [motor], else the torque tau_u; NULL: no input) through the scenario sc with
  * options o. Returns 0 with r filled; otherwise -1 with err set (code
  * FU_ERR_INPUT: too few samples for the rate estimates, after trimming;
  * FU_ERR_SOLVER: a simulation failed, the message says which run and

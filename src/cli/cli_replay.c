@@ -312,7 +312,15 @@ int fu_cli_replay(int argc, char **argv)
             status = fu_cli_report(&err);
             goto cleanup;
         }
-        const int bad = fu_ident_read(in.fp, in.name, &d[nloaded], &err);
+        /* as identify reads it; a recording of the pendulum alone may lack
+         * phi (the arm locked) and the input (none applied) */
+        fu_ident_read_options ro;
+        fu_ident_default_read_options(&ro);
+        ro.need_phi = 0;
+        ro.need_input = 0;
+        ro.volts = sc.ctl.R_m > 0;
+        const int bad = fu_ident_read_with(in.fp, in.name, &ro, &d[nloaded],
+                                           &err);
         fu_cli_close_input(&in);
         if (bad) {
             status = fu_cli_report(&err);

@@ -5,3 +5,10 @@ test('replay-cli', find_program('sh'),
   args : [files('run.sh'), furuta_exe, meson.project_source_root()],
   suite : 'cli',
   timeout : 120)
+
+# The real QUBE-Servo 3 free oscillation: identify's fit predicts the
+# measured decay better than the published parameters (suite 'cli').
+test('replay-real', find_program('sh'),
+  args : [files('real.sh'), furuta_exe, meson.project_source_root()],
+  suite : 'cli',
+  timeout : 300)
