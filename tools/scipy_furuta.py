@@ -42,6 +42,17 @@ the field outside pushes in, the Filippov solution slides along the edge
 ends when F reaches the outside friction (`slide_end`, out of the band) or
 the inside one (`band_enter`).
 
+Pendulum joint ([pendulum_friction], man page; F_p acts as tau_theta =
+-F_p): modes +1, -1, 0 as the arm's, events stop_theta (thetadot reaches 0:
+stick_theta if |F_p| <= tau_s, else on the way F_p pushes, reversal_theta)
+and |F_p| reaching tau_s (breakaway_theta). From eq. (18): pendulum stuck,
+phiddot = (r1 - tau_F)/(alpha + beta_s s^2) and F_p = r2 - gamma c phiddot
+(r2 = delta s + beta_s c s phidot^2); arm stuck too, tau_F = r1 (= tau_u)
+and F_p = r2. When one joint switches, the other, if stuck (or sliding on
+karnopp's edge), is decided again; then joints at rest are checked (stuck
+within their levels, slipping ones accelerating their way), else the first
+consistent choice, fewest slipping first. work_f, work_u: extra states.
+
 Model: the physical, rigid-body or lumped set (with beta_s: the general
 model's D11 = alpha + beta_s sin^2 theta, README [model]; its equations
 derived here from that D by Lagrange's equations).
@@ -88,7 +99,8 @@ IGNORED = {("solver", "method"), ("solver", "max_steps"),
            ("solver", "max_events"), ("output", "seed")}
 
 COLUMNS = ("t", "phi", "phidot", "theta", "thetadot", "u", "tau_u", "tau_f",
-           "mode", "energy", "p_phi")
+           "mode", "energy", "p_phi", "tau_f_theta", "mode_theta", "work_f",
+           "work_u")
 
 
 class ScenarioError(Exception):
@@ -166,13 +178,11 @@ def read_table(path):
 class Scenario:
     def __init__(self, keys, base_dir="."):
         self.keys = dict(DEFAULTS)
+        self.given = keys
         self.keys.update(keys)
         self.used = set(DEFAULTS)
         self.base_dir = base_dir
         self.motor = None
-        if any(s == "pendulum_friction" for s, _ in self.keys):
-            raise ScenarioError("[pendulum_friction] (friction on the pendulum "
-                                "joint) is not supported here")
         if any(s == "motor" for s, _ in self.keys):
             self.motor = tuple(self.num("motor", n) for n in ("R_m", "k_t", "k_m")) + (
                 self.num("motor", "u_max", "0"),)
@@ -252,6 +262,21 @@ class Scenario:
             self.delta = (M + m_p / 2.0) * g * l_p
             self.beta_s = self.beta
         self.b_theta = self.num("model", "b_theta")
+        # [pendulum_friction] (man page): the arm's models but karnopp;
+        # tau_theta = -F_p. Its tau_v is [model] b_theta without the section.
+        self.p_friction = "none"
+        self.p_tau_c = self.p_tau_s = 0.0
+        if any(s == "pendulum_friction" for s, _ in self.keys):
+            if ("model", "b_theta") in self.given:
+                raise ScenarioError("[model] b_theta and [pendulum_friction] together")
+            m = self.p_friction = self.get("pendulum_friction", "model", "none")
+            self.b_theta = self.num("pendulum_friction", "tau_v", "0")
+            if m in ("coulomb", "stiction"):
+                self.p_tau_c = self.num("pendulum_friction", "tau_c")
+                self.p_tau_s = (self.p_tau_c if m == "coulomb"
+                                else self.num("pendulum_friction", "tau_s"))
+            elif m not in ("none", "viscous"):
+                raise ScenarioError(f"[pendulum_friction] model = {m} is not supported here")
 
     def _friction(self):
         self.friction = self.get("friction", "model")
@@ -409,6 +434,10 @@ class Model:
         # restart at a break (the piece from there on)
         self.side = 0.0
         self.branch = 0        # continuous feedback: 2 pi branch of theta error
+        # the pendulum joint's mode: None (no switching friction there:
+        # none, viscous), +1/-1 slipping, 0 stuck (thetadot = thetaddot = 0)
+        self.pm = None if sc.p_friction in ("none", "viscous") else 1
+        self.works = any(c in ("work_f", "work_u") for c in sc.columns)
 
     # ---------------------------------------------------------- the input
     def u(self, t, y):
@@ -459,62 +488,116 @@ class Model:
         # C qdot: C = [bs c s thd, bs c s phd - g s thd; -bs c s phd, 0]
         r1 = (self.tau_u(t, y)
               - (bs * c * s * thd * phd + (bs * c * s * phd - g * s * thd) * thd))
-        r2 = -self.sc.b_theta * thd + bs * c * s * phd * phd + d * s
+        r2 = bs * c * s * phd * phd + d * s
         return r1, r2, a + bs * s * s, g * c
 
-    def accel(self, t, y, F):
+    def pend_slip_force(self, y, pm):
+        """F_p of a pendulum joint not stuck: b_theta thetadot (its tau_v),
+        plus pm tau_c while slipping."""
+        return (pm or 0) * self.sc.p_tau_c + self.sc.b_theta * y[3]
+
+    def accel(self, t, y, F, pm=False):
+        """(phiddot, thetaddot) with the arm's friction F, the pendulum in
+        mode pm (default: the current one): eq. (18)'s two rows, or with
+        the pendulum stuck (thetaddot = 0) its first row alone."""
+        pm = self.pm if pm is False else pm
         r1, r2, d11, d12 = self.parts(t, y)
         r1 -= F
+        if pm == 0:
+            return r1 / d11, 0.0
+        r2 -= self.pend_slip_force(y, pm)
         det = d11 * self.b - d12 * d12
         return (self.b * r1 - d12 * r2) / det, (d11 * r2 - d12 * r1) / det
 
-    def hold_force(self, t, y):
+    def hold_force(self, t, y, pm=False):
         """The friction F that makes phiddot = 0 (first row of D qddot with
-        phiddot = 0): the stuck arm's tau_stick, the sliding edge's F."""
+        phiddot = 0): the stuck arm's tau_stick, the sliding edge's F. With
+        the pendulum stuck too, r1 (S4: tau_u at rest)."""
+        pm = self.pm if pm is False else pm
         r1, r2, _, d12 = self.parts(t, y)
-        return r1 - d12 * r2 / self.b
+        if pm == 0:
+            return r1
+        return r1 - d12 * (r2 - self.pend_slip_force(y, pm)) / self.b
 
-    def tau_stick(self, t, y):
+    def tau_stick(self, t, y, pm=False):
         """MODEL.md: tau_u - gamma cos(theta) thetaddot + gamma sin(theta)
-        thetadot^2 with phidot = 0 (its own formula, not hold_force)."""
+        thetadot^2 with phidot = 0 (its own formula, not hold_force), with
+        tau_theta = -F_p; with the pendulum stuck too, tau_u (S4)."""
+        pm = self.pm if pm is False else pm
+        if pm == 0:
+            return self.tau_u(t, y)
         th, thd = y[2], y[3]
-        thdd = (self.d * math.sin(th) - self.sc.b_theta * thd) / self.b
+        thdd = (self.d * math.sin(th) - self.pend_slip_force(y, pm)) / self.b
         return (self.tau_u(t, y) - self.g * math.cos(th) * thdd
                 + self.g * math.sin(th) * thd * thd)
 
-    def friction(self, mode, t, y):
+    def pend_stick(self, t, y, mode):
+        """The stuck pendulum's constraint torque with the arm in `mode`:
+        eq. (18)'s second row with thetaddot = 0,
+        F_p = delta s + beta_s c s phidot^2 - gamma c phiddot."""
+        r1, r2, d11, d12 = self.parts(t, y)
+        if mode[0] in ("stuck", "slide"):
+            phdd = 0.0
+        else:
+            phdd = (r1 - self.friction(mode, t, y, 0)) / d11
+        return r2 - d12 * phdd
+
+    def pend_friction(self, mode, t, y):
+        if self.pm == 0:
+            return self.pend_stick(t, y, mode)
+        return self.pend_slip_force(y, self.pm)
+
+    def friction(self, mode, t, y, pm=False):
         """tau_F in `mode` (stuck: tau_stick; sliding: the holding force)."""
         sc = self.sc
         kind, sign = mode
         if kind == "stuck":
-            return self.tau_stick(t, y)
+            return self.tau_stick(t, y, pm)
         if kind == "smooth":
             return sc.tau_v * y[1]
         if kind in ("slip", "out"):
             return sign * sc.tau_c + sc.tau_v * y[1]   # eq. (42), per direction
         if kind == "band":
             return min(max(self.tau_u(t, y), -sc.tau_s), sc.tau_s)
-        return self.hold_force(t, y)                   # slide
+        return self.hold_force(t, y, pm)               # slide
 
     def rhs_factory(self, mode):
+        base = self.rhs_base(mode)
+        if not self.works:
+            return base
+
+        def rhs_works(t, y):   # + d work_f/dt, d work_u/dt
+            f = base(t, y)
+            pw = (y[1] * self.friction(mode, t, y)
+                  + y[3] * self.pend_friction(mode, t, y))
+            return f + [pw, y[1] * self.tau_u(t, y)]
+        return rhs_works
+
+    def rhs_base(self, mode):
         kind = mode[0]
+        pm = self.pm
         if kind == "stuck":
-            b, d, bt = self.b, self.d, self.sc.b_theta
+            if pm == 0:
+                return lambda t, y: [0.0, 0.0, 0.0, 0.0]
+            b, d = self.b, self.d
 
             def rhs_stuck(t, y):
-                return [0.0, 0.0, y[3], (d * math.sin(y[2]) - bt * y[3]) / b]
+                return [0.0, 0.0, y[3],
+                        (d * math.sin(y[2]) - self.pend_slip_force(y, pm)) / b]
             return rhs_stuck
         if kind == "slide":
             b = self.b
 
             def rhs_slide(t, y):
+                if pm == 0:
+                    return [y[1], 0.0, 0.0, 0.0]
                 _, r2, _, _ = self.parts(t, y)
-                return [y[1], 0.0, y[3], r2 / b]
+                return [y[1], 0.0, y[3], (r2 - self.pend_slip_force(y, pm)) / b]
             return rhs_slide
 
         def rhs(t, y):
             phdd, thdd = self.accel(t, y, self.friction(mode, t, y))
-            return [y[1], phdd, y[3], thdd]
+            return [y[1], phdd, y[3] if pm != 0 else 0.0, thdd]
         return rhs
 
     # ------------------------------------------------------------ events
@@ -546,6 +629,13 @@ class Model:
                                              - self.out_force(sign, y)), 1, "slide_end"))
             evs.append((lambda t, y: sign * (self.hold_force(t, y)
                                              - self.in_force(t, y)), -1, "band_enter"))
+        pm = self.pm
+        if pm in (1, -1):
+            evs.append((lambda t, y: y[3], -pm, "stop_theta"))
+        elif pm == 0:
+            plim = sc.p_tau_s
+            evs.append((lambda t, y: self.pend_stick(t, y, mode) - plim, 1, "pbreak+"))
+            evs.append((lambda t, y: self.pend_stick(t, y, mode) + plim, -1, "pbreak-"))
         sc_fb = sc.open_loop is None and sc.period == 0
         if sc_fb:   # the wrap of the theta error at +-pi
             th0 = sc.theta0 + 2.0 * math.pi * self.branch
@@ -582,6 +672,170 @@ class Model:
         if abs(ts) < sc.tau_s:   # strictly: at the threshold it breaks away
             return STUCK
         return ("slip", 1 if ts > 0 else -1)
+
+    # ------------------------------------- both joints (pendulum friction)
+    def pcode(self, y):
+        return self.pm if self.pm is not None else (y[3] > 0) - (y[3] < 0)
+
+    def arm_exact(self):
+        return self.sc.friction in ("coulomb", "stiction")
+
+    def consistent(self, mode, pm, t, y, strict):
+        """The modes (arm `mode`, pendulum pm) hold at (t, y): stuck joints
+        within their levels (strictly: at t = 0 or an input jump), joints
+        at rest slipping accelerate the way they slip."""
+        sc = self.sc
+        arm_rest = self.arm_exact() and y[1] == 0.0
+        pend_rest = pm is not None and y[3] == 0.0
+
+        def within(f, lim):
+            return abs(f) < lim if strict else abs(f) <= lim
+        if arm_rest:
+            if mode == STUCK:
+                if not within(self.tau_stick(t, y, pm), sc.tau_s):
+                    return False
+            else:
+                phdd, _ = self.accel(t, y, self.friction(mode, t, y, pm), pm)
+                if mode[1] * phdd < 0:
+                    return False
+        if pend_rest:
+            if pm == 0:
+                if not within(self.pend_stick(t, y, mode), sc.p_tau_s):
+                    return False
+            else:
+                if mode[0] in ("stuck", "slide"):
+                    thdd = ((self.parts(t, y)[1] - self.pend_slip_force(y, pm))
+                            / self.b)
+                else:
+                    _, thdd = self.accel(t, y, self.friction(mode, t, y, pm), pm)
+                if pm * thdd < 0:
+                    return False
+        return True
+
+    def settle(self, mode, t, y, strict):
+        """(mode, pm) for the joints at rest: the current choice if it is
+        consistent, else the first consistent one, fewest joints slipping
+        first (and the current one when none is)."""
+        if self.consistent(mode, self.pm, t, y, strict):
+            return mode, self.pm
+        arms = ([STUCK, ("slip", 1), ("slip", -1)]
+                if self.arm_exact() and y[1] == 0.0 else [mode])
+        pends = [0, 1, -1] if self.pm is not None and y[3] == 0.0 else [self.pm]
+        cands = sorted(((a, p) for a in arms for p in pends),
+                       key=lambda c: (c[0] != STUCK and c[0][0] == "slip")
+                       + (c[1] not in (0, None)))
+        for a, p in cands:
+            if self.consistent(a, p, t, y, strict):
+                return a, p
+        return mode, self.pm
+
+    def initial(self, t, y):
+        """The modes at t = 0: the arm's rule, with the pendulum's, settled
+        over both joints."""
+        if self.pm is None:
+            return self.initial_mode(t, y)
+        self.pm = (y[3] > 0) - (y[3] < 0)
+        mode = self.initial_mode(t, y)
+        if self.pm == 0:
+            f = self.pend_stick(t, y, mode)
+            if abs(f) >= self.sc.p_tau_s:
+                self.pm = 1 if f > 0 else -1
+                if mode[0] in ("stuck", "slip") and y[1] == 0.0:
+                    mode = self.initial_mode(t, y)
+        mode, self.pm = self.settle(mode, t, y, True)
+        return mode
+
+    def redecide(self, mode, old_mode, old_pm, t, y, logs, strict, primary):
+        """After `primary` ("arm" or "pend") switched: the other joint, if
+        stuck, decided again (its constraint torque jumped); then both
+        settled. Appends (from, to, cause, mode, pm) to logs."""
+        sc = self.sc
+        if primary == "arm" and self.pm == 0 and mode != old_mode:
+            f = self.pend_stick(t, y, mode)
+            if (abs(f) >= sc.p_tau_s) if strict else (abs(f) > sc.p_tau_s):
+                self.pm = 1 if f > 0 else -1
+                logs.append((0, self.pm, "breakaway_theta", mode, self.pm))
+        elif primary == "pend" and mode[0] == "slide" and self.pm != old_pm:
+            # the edge's holding force jumped: the slide goes on while the
+            # field inside pushes out and the one outside pushes in
+            # (a tie, the field inside zero, stays on the edge)
+            sign = mode[1]
+            if sign * (self.hold_force(t, y) - self.in_force(t, y)) < 0:
+                mode = ("band", self.band_sign(t, y))
+                logs[:] = [(sign, 0, "band_enter", mode, self.pm)] + [
+                    e[:3] + (mode, self.pm) for e in logs]
+            elif sign * (self.hold_force(t, y) - self.out_force(sign, y)) > 0:
+                mode = ("out", sign)
+                logs[:] = [(sign, sign, "slide_end", mode, self.pm)] + [
+                    e[:3] + (mode, self.pm) for e in logs]
+        elif primary == "pend" and mode == STUCK and self.pm != old_pm:
+            f = self.tau_stick(t, y)
+            if (abs(f) >= sc.tau_s) if strict else (abs(f) > sc.tau_s):
+                mode = ("slip", 1 if f > 0 else -1)
+                logs[:] = [(0, mode[1], "breakaway", mode, self.pm)] + [
+                    e[:3] + (mode, self.pm) for e in logs]
+        if self.pm is None:
+            return mode
+        a, p = self.settle(mode, t, y, strict)
+        if (a, p) != (mode, self.pm):
+            if a != mode:
+                logs.append((self.code(mode, y[1]), self.code(a, y[1]),
+                             "breakaway" if mode == STUCK else
+                             ("stick" if a == STUCK else "reversal"), a, self.pm))
+            if p != self.pm:
+                logs.append((self.pm, p, "breakaway_theta" if self.pm == 0 else
+                             ("stick_theta" if p == 0 else "reversal_theta"), a, p))
+            mode, self.pm = a, p
+        # rows after an event: the final state for every line (the lines
+        # of one instant in order)
+        return mode
+
+    def restart_all(self, mode, t, y):
+        """restart() with the pendulum: a jump of tau_u may break either
+        stuck joint away. Returns (mode, logs)."""
+        old_mode, old_pm = mode, self.pm
+        frm = self.code(mode, y[1])
+        mode, cause = self.restart(mode, t, y)
+        logs = []
+        if cause is not None:
+            logs.append((frm, self.code(mode, y[1]), cause, mode, self.pm))
+        if self.pm == 0:
+            if mode != old_mode:
+                mode = self.redecide(mode, old_mode, old_pm, t, y, logs, True, "arm")
+            else:
+                f = self.pend_stick(t, y, mode)
+                if abs(f) >= self.sc.p_tau_s:
+                    self.pm = 1 if f > 0 else -1
+                    logs.append((0, self.pm, "breakaway_theta", mode, self.pm))
+                    mode = self.redecide(mode, old_mode, old_pm, t, y, logs, True, "pend")
+        return mode, logs
+
+    def switch_all(self, mode, name, t, y):
+        """switch() with the pendulum's events. Returns (mode, logs)."""
+        old_mode, old_pm = mode, self.pm
+        logs = []
+        if name in ("stop_theta", "pbreak+", "pbreak-"):
+            if name == "stop_theta":
+                y[3] = 0.0
+                f = self.pend_stick(t, y, mode)
+                if abs(f) <= self.sc.p_tau_s:
+                    self.pm, cause = 0, "stick_theta"
+                else:
+                    self.pm = 1 if f > 0 else -1
+                    cause = "reversal_theta" if self.pm != old_pm else None
+            else:
+                self.pm = 1 if name == "pbreak+" else -1
+                cause = "breakaway_theta"
+            if cause is not None:
+                logs.append((old_pm, self.pm, cause, mode, self.pm))
+            return self.redecide(mode, old_mode, old_pm, t, y, logs, False, "pend"), logs
+        frm = self.code(mode, y[1])
+        mode, cause = self.switch(mode, name, t, y)
+        if cause is not None:
+            logs.append((frm, self.code(mode, y[1]), cause, mode, self.pm))
+        if name.startswith("wrap"):
+            return mode, logs
+        return self.redecide(mode, old_mode, old_pm, t, y, logs, False, "arm"), logs
 
     def restart(self, mode, t, y):
         """At an input break: the mode that holds now (a jump of tau_u may
@@ -672,7 +926,7 @@ class Writer:
     def __init__(self, sc, model, out):
         self.sc, self.model, self.out = sc, model, out
         p = sc.precision
-        self.fmt = ",".join("%d" if c == "mode" else f"%.{p}g"
+        self.fmt = ",".join("%d" if c in ("mode", "mode_theta") else f"%.{p}g"
                             for c in sc.columns) + "\n"
         out.write(",".join(sc.columns) + "\n")
         self.rows = 0
@@ -699,6 +953,14 @@ class Writer:
                 vals.append(m.code(mode, y[1]))
             elif c == "energy":
                 vals.append(m.energy(y))
+            elif c == "tau_f_theta":
+                vals.append(m.pend_friction(mode, t, y))
+            elif c == "mode_theta":
+                vals.append(m.pcode(y))
+            elif c == "work_f":
+                vals.append(y[4])
+            elif c == "work_u":
+                vals.append(y[5])
             else:
                 vals.append(m.p_phi(y))
         return self.fmt % tuple(vals)
@@ -721,13 +983,13 @@ def simulate(sc, out, events_out, method="DOP853"):
         samples = set(float(k) * sc.period for k in range(1, n + 1))
     breaks = sorted(set(sc.breaks) | set(v for v in samples if v < sc.t_end))
     writer = Writer(sc, model, out)
-    y = list(map(float, sc.y0))
+    y = list(map(float, sc.y0)) + ([0.0, 0.0] if model.works else [])
     t = 0.0
     if sc.period > 0:
         model.sample(y)
     if sc.open_loop is None and sc.period == 0:
         model.branch = model.wrap_branch(y[2] - sc.theta0)
-    mode = model.initial_mode(t, y)
+    mode = model.initial(t, y)
     nxt = 0                  # index of the next row to write
     nb = 0                   # index of the next input break
     nfev = nevents = segments = 0
@@ -736,6 +998,14 @@ def simulate(sc, out, events_out, method="DOP853"):
         opts["max_step"] = sc.max_step
 
     burst = [0, -1.0]        # switches in a row within 1e-9 of each other
+
+    def log_all(t, logs, y):
+        nonlocal mode
+        final = mode, model.pm
+        for frm, to, cause, m, pm in logs:
+            mode, model.pm = m, pm
+            log(t, frm, to, cause, y)
+        mode, model.pm = final
 
     def log(t, frm, to, cause, y):
         nonlocal nevents
@@ -777,7 +1047,7 @@ def simulate(sc, out, events_out, method="DOP853"):
         # solve_ivp leaves t and y as empty lists when no t_eval point fell
         # inside the segment
         st = np.asarray(sol.t, dtype=float)
-        sy = np.asarray(sol.y, dtype=float).reshape(4, len(st))
+        sy = np.asarray(sol.y, dtype=float).reshape(len(y), len(st))
         which, t_ev = None, t_next
         if sol.status == 1:
             for i, te in enumerate(sol.t_events):
@@ -791,26 +1061,24 @@ def simulate(sc, out, events_out, method="DOP853"):
             model.side = t
             if mode == STUCK:
                 y[1] = 0.0
+            if model.pm == 0:
+                y[3] = 0.0
             if last:
                 writer.rows_in_mode(mode, times[nxt:], np.array([y] * (len(times) - nxt)).T)
                 nxt = len(times)
                 break
             if t in samples:
                 model.sample(y)
-            frm = model.code(mode, y[1])
-            mode, cause = model.restart(mode, t, y)
-            if cause is not None:
-                log(t, frm, model.code(mode, y[1]), cause, y)
+            mode, logs = model.restart_all(mode, t, y)
+            log_all(t, logs, y)
         else:
             keep = st < t_ev  # rows at the event instant come after the switch
             writer.rows_in_mode(mode, st[keep], sy[:, keep])
             nxt += int(np.count_nonzero(keep))
             y = [float(v) for v in sol.y_events[which][0]]
             t = t_ev
-            frm = model.code(mode, y[1])
-            mode, cause = model.switch(mode, names[which], t, y)
-            if cause is not None:
-                log(t, frm, model.code(mode, y[1]), cause, y)
+            mode, logs = model.switch_all(mode, names[which], t, y)
+            log_all(t, logs, y)
         at = nxt
         while at < len(times) and times[at] <= t:
             at += 1
