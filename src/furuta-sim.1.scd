@@ -411,7 +411,10 @@ tau_theta = -F_p.
 
 *model*
 	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
-	band model is the arm's only). Default *none*.
+	band model is the arm's only). Default *none*. *coulomb* and
+	*stiction* are refused together with *[friction]* *model* = *karnopp*:
+	the arm's band is not decided again when the pendulum joint switches,
+	so that combination would be simulated wrongly.
 
 *tau_c*
 	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.

@@ -19,8 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 base=t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy
 for f in scenarios/lund-release.ini scenarios/sine-stickslip.ini \
          scenarios/lund-balance-stiction.ini scenarios/lund-karnopp.ini \
-         tests/regression/both-joints-stickslip.ini \
-         tests/regression/karnopp-pendulum-stiction.ini; do
+         tests/regression/both-joints-stickslip.ini; do
     n=$(basename "$f" .ini)
     run "$n-base" 0 --set output.columns=$base --set output.events=true \
         --events "$tmp/$n-base.ev" "$src/$f"

@@ -32,7 +32,6 @@ test_scenarios = [
   'both-joints-stickslip',
   'both-stuck-ramp',
   'events-all-columns',
-  'karnopp-pendulum-stiction',
   'karnopp-sine-events',
   'karnopp-viscous-edges',
   'lumped-upright-fall',
