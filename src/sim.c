@@ -76,6 +76,7 @@ typedef struct driver {
     SUNContext ctx;
     void *cvode;
     N_Vector y, dky;
+    int open_loop;        /* 1: tau_u is an open-loop input (open_input) */
     int work_on;          /* 1: a column needs work_f or work_u */
     double work[2];       /* work_f, work_u at t_work */
     double t_work;
@@ -88,9 +89,11 @@ typedef struct driver {
                            * NaN was met there, else NULL */
 } driver;
 
+/* tau_u of an open-loop input; a controller's input (none, feedback,
+ * swingup) is 0 at any t and with any delay, so it is not evaluated. */
 static double open_input(const driver *d, double t)
 {
-    return fu_input_eval(&d->sc->in, d->piece, t);
+    return d->open_loop ? fu_input_eval(&d->sc->in, d->piece, t) : 0.0;
 }
 
 /* The forces at (t, y); *u (may be NULL) gets the actuator signal. */
@@ -162,9 +165,11 @@ static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
     driver *d = user;
     const double *x = N_VGetArrayPointer(y);
     const fu_forces f = actuate(d, t, x, NULL);
-    const int nf = friction_roots(d);
+    const int na = arm_nroots(d), np = fu_friction_pend_nroots(d->pend);
+    const int nf = na + np;
     fu_friction_roots(&f, d->mode, x, g);
-    fu_friction_pend_roots(&f, d->mode, x, g + arm_nroots(d));
+    if (np > 0)   /* a smooth pendulum has none */
+        fu_friction_pend_roots(&f, d->mode, x, g + na);
     fu_control_roots(&d->sc->ctl, &d->ctl, &d->sc->p, open_input(d, t), x,
                      g + nf);
     /* a NaN can make CVODE's root search loop forever (SOLVER.md) */
@@ -833,6 +838,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
         return FU_SIM_SOLVER;
     const fu_scenario *sc = &run;
     d.sc = sc;
+    d.open_loop = fu_input_is_open_loop(sc->in.type);
     schedule_init(&d.out, sc->dt, sc->t_end);
 
     double t = 0.0;
