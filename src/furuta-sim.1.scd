@@ -1,11 +1,12 @@
 furuta-sim(1) "furuta-sim @VERSION@" "furuta-sim manual"
 
-; scdoc source of the furuta-sim(1) man page; the build turns it into roff
-; (src/meson.build) and `meson install` installs it. It follows README.md,
-; the user's manual: a change there (an option, a key, a column, an event
-; cause, an exit status) belongs here too. tests/install/install.sh checks
-; that the installed page names every option of `furuta-sim --help` and of
-; the subcommands' --help, every scenario key and every column.
+; scdoc source of the furuta-sim(1) man page: the command line. The build
+; turns it into roff (src/meson.build) and `meson install` installs it; the
+; scenario format is furuta-sim-scenario(5), src/furuta-sim-scenario.5.scd.
+; A change of an option, a column, an event cause or an exit status belongs
+; here. tests/install/install.sh checks that the installed page names every
+; option of `furuta-sim --help` and of the subcommands' --help, every column,
+; event cause and exit status.
 
 # NAME
 
@@ -40,7 +41,7 @@ events located by CVODE's root-finding, never by smoothing or tiny steps.
 Inputs are open-loop torques (constant, step, ramp, sine, table) or
 controllers (state feedback, energy swing-up), optionally through a DC motor.
 
-_SCENARIO_ is an INI file (see *SCENARIO FILES*); *-* reads it from standard
+_SCENARIO_ is an INI file (see *furuta-sim-scenario*(5)); *-* reads it from standard
 input, and a *table* input's file is then relative to the working directory.
 
 Output is deterministic: the same scenario gives byte-identical CSV. Across
@@ -223,405 +224,11 @@ Their options:
 
 # SCENARIO FILES
 
-INI: *[section]* headers and *key = value* lines. *#* and *;* start
-comments, on a line of their own or after a value (there only after a
-blank, so *file = a#1.csv* names a file). Keys are case-sensitive. CRLF line
-ends, tabs and a missing final newline are accepted.
-
-Every unknown section or key, a key not used by the chosen model or input
-type, a duplicate key, a malformed or non-finite number, a value out of
-range and a missing required key is an error *FILE:LINE: message*, and
-nothing is written to standard output.
-
-Numbers are plain decimal floating point (*1e-3*, *-0.5*); *0x10*, *1.5.2*,
-*nan*, *inf*, *1e400*, values that underflow (*1e-400*, and subnormals such
-as *1e-310*) and empty values are errors. Integer keys take plain decimal
-integers. Units are SI (kg, m, s, rad, N m); angles are in radians.
-
-The sections and their keys follow. The unit is in square brackets, then
-the default (or "required") and the range.
-
-## [model]
-
-Exactly one of three parameter sets: Gäfvert's physical one (*m_p*, *l_p*,
-*m_a*, *l_a*, *M*, *J*, optionally *g*; slender rods), the rigid body
-(*J_arm*, *l_a*, *m_p*, *l_cm*, *J_px*, optionally *J_py*, *J_pz*, *g*) or
-the lumped one (*alpha*, *beta*, *gamma*, *delta*, optionally *beta_s*).
-*m_p*, *l_a* and *g* belong to the physical and the rigid-body set; every
-other key names its set. Two sets, none, or a partial set is an error.
-
-The model is the general rigid-body one (Cazzolato & Prime 2011): mass
-matrix D = [alpha + beta_s sin^2 theta, gamma cos theta; gamma cos theta,
-beta]. Gäfvert's eq. (24) is the case beta_s = beta, which the physical set
-and a lumped set without *beta_s* give.
-
-*m_p*
-	Pendulum rod mass (Table 1) [kg]; for a rigid body the pendulum's whole
-	mass, tip mass included. Required (physical and rigid-body set); >= 0
-	(> 0 for a rigid body).
-
-*l_p*
-	Pendulum rod length [m]. Required (physical set); > 0.
-
-*m_a*
-	Arm mass [kg]. Required (physical set); >= 0.
-
-*l_a*
-	Arm length: from the vertical axis to the pendulum joint [m]. Required
-	(physical and rigid-body set); > 0.
-
-*M*
-	Point mass at the pendulum's end [kg]. Required (physical set); >= 0.
-
-*J*
-	Pillar inertia [kg m^2]. Required (physical set); >= 0.
-
-*g*
-	Gravity [m/s^2]. Default 9.81 (physical and rigid-body set); > 0.
-
-*J_arm*
-	Rigid body: inertia about the vertical axis of everything that turns
-	with the arm, the pendulum excluded [kg m^2]. Required (rigid-body
-	set); >= 0.
-
-*l_cm*
-	Rigid body: the distance from the pendulum joint to the pendulum's
-	centre of mass [m]. Required (rigid-body set); > 0.
-
-*J_px*, *J_py*, *J_pz*
-	Rigid body: the pendulum's principal moments of inertia about its
-	centre of mass [kg m^2]: about the axis parallel to the joint, the
-	third axis, and the pendulum's long axis. *J_px* required, *J_py*
-	default *J_px*, *J_pz* default 0; each >= 0, and they must obey the
-	triangle inequalities J_px <= J_py + J_pz (and cyclic), else no
-	physical body has them (use the lumped set for such a model). They give
-	alpha = J_arm + m_p l_a^2 + J_pz, beta = J_px + m_p l_cm^2,
-	beta_s = J_py + m_p l_cm^2 - J_pz, gamma = m_p l_a l_cm,
-	delta = m_p g l_cm.
-
-*alpha*, *beta*, *gamma*, *delta*
-	The lumped parameters of eq. (17) [kg m^2; delta in kg m^2/s^2].
-	Required (lumped set); alpha, beta, delta > 0, gamma any, and
-	alpha\*beta - gamma^2 > 0: otherwise the mass matrix D(theta) is
-	singular at theta = 0 (the report's remark that alpha = beta = gamma =
-	delta = 1 "leads to instability" is this case).
-
-*beta_s*
-	Lumped set: the coefficient of sin^2 theta in the inertia about the
-	vertical axis, D11 = alpha + beta_s sin^2 theta [kg m^2]. Default
-	*beta* (Gäfvert's model); any sign, but alpha + beta_s > 0 (D11 > 0 at
-	every theta; with the conditions above D(theta) is then positive
-	definite for every theta).
-
-*b_theta*
-	Viscous damping of the pendulum joint [N m s/rad]:
-	tau_theta = -b_theta\*thetadot. Default 0; >= 0. The name of
-	*[pendulum_friction]* *tau_v* in scenarios without that section;
-	giving both is an error.
-
-## [friction]
-
-Friction on the arm joint. A key that the chosen model does not use is an
-error (so is *tau_s* with *coulomb*, which breaks away at *tau_c*).
-
-*model*
-	*none*, *viscous*, *coulomb*, *stiction* or *karnopp*. Default *none*.
-
-*tau_c*
-	Coulomb level [N m]. >= 0; required by *coulomb*, *stiction* and
-	*karnopp*.
-
-*tau_s*
-	Breakaway (static) level [N m]. >= *tau_c*; required by *stiction* and
-	*karnopp*.
-
-*tau_v*
-	Viscous coefficient [N m s/rad]. >= 0; required by *viscous*, optional
-	(default 0) for *coulomb*, *stiction* and *karnopp*.
-
-*phidot_eps*
-	Half-width of karnopp's zero-velocity band [rad/s]. > 0; required by
-	*karnopp*.
-
-The models:
-
-- *viscous*: tau_F = tau_v\*phidot.
-- *stiction*: the exact hybrid model with three modes: slipping forward
-  (tau_F = tau_c + tau_v\*phidot), slipping backward (-tau_c +
-  tau_v\*phidot) and stuck. While stuck, phidot = phiddot = 0 exactly (the
-  arm stays at the same phi, bit for bit) and the friction is the
-  constraint torque tau_stick = tau_u - gamma cos(theta) thetaddot + gamma
-  sin(theta) thetadot^2, not tau_u: the swinging pendulum pushes on the arm.
-  A slipping arm whose phidot reaches 0 sticks if |tau_stick| <= tau_s, and
-  otherwise slips on the way tau_stick pushes (*reversal*); a stuck arm
-  breaks away when |tau_stick| reaches tau_s. All these instants are roots
-  located by CVODE.
-- *coulomb*: eq. (42) with the same exact switching, breaking away at tau_c
-  (a stuck arm stays stuck while |tau_stick| <= tau_c).
-- *karnopp*: eq. (43): outside the band |phidot| < phidot_eps, tau_F =
-  ±tau_c + tau_v\*phidot; inside it, friction cancels the applied torque,
-  tau_F = tau_u, while |tau_u| < tau_s, and is tau_s\*sgn(tau_u)
-  otherwise. The band edges and the |tau_u| = tau_s crossings are located
-  by root-finding. The arm creeps inside the band. Where eq. (43) has no
-  classical solution (the arm inside the band is pushed out and outside is
-  pushed back in), furuta-sim follows its Filippov solution, which slides
-  along the edge phidot = ±phidot_eps (a *slide* event, ended by
-  *band_enter* or *slide_end*).
-
-## [pendulum_friction]
-
-Friction on the pendulum joint, with the arm's models and keys (a key the
-model does not use is an error). The friction torque F_p acts as
-tau_theta = -F_p.
-
-*model*
-	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
-	band model is the arm's only). Default *none*.
-
-*tau_c*
-	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.
-
-*tau_s*
-	Breakaway level [N m]. >= *tau_c*; required by *stiction*.
-
-*tau_v*
-	Viscous coefficient [N m s/rad], *[model]* *b_theta* in scenarios
-	without this section. >= 0; required by *viscous*, optional (default 0)
-	for *coulomb* and *stiction*.
-
-With *coulomb* or *stiction* the pendulum joint has the exact modes too,
-switched at located events (*stick_theta*, *breakaway_theta*,
-*reversal_theta*). While it is stuck, thetadot = thetaddot = 0 exactly,
-the arm moves alone, phiddot = (tau_u - tau_F)/(alpha + beta_s sin^2
-theta), and F_p is the constraint torque F_p = delta sin(theta) + beta_s
-cos(theta) sin(theta) phidot^2 - gamma cos(theta) phiddot (eq. 18, second
-row); it breaks away when the size of F_p reaches tau_s. Both joints stuck
-(the rig at rest): tau_F = tau_u and F_p = delta sin(theta). When one joint
-sticks or breaks away, the other's constraint torque jumps, and a stuck
-other joint is decided again at that instant (when both break away at
-once, each the way its own constraint torque pushes). The derivation is in
-*src/friction.c*.
-
-## [initial]
-
-*phi*, *phidot*, *theta*, *thetadot*
-	The initial state [rad, rad/s]. Default 0; any finite value. theta = 0
-	is upright, theta = pi hanging.
-
-## [input]
-
-The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
-
-*type*
-	*none* (the default: 0), *constant*, *step*, *ramp*, *sine*, *chirp*,
-	*multisine*, *table*, *feedback* or *swingup*. Each type takes only
-	its own keys:
-
-	- *constant*: *value*.
-	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
-	- *ramp*: *start*, *slope*: 0 before *start*, slope\*(t - start) after.
-	- *sine*: *amplitude*, *frequency*, *phase*, *offset*: offset +
-	  amplitude\*sin(2 pi frequency t + phase).
-	- *chirp*: *f0*, *f1*, *amplitude*, *duration*, *offset*: offset +
-	  amplitude\*sin(2 pi (f0 t + (f1 - f0) t^2 / (2 duration))), then
-	  frequency f1 with a continuous phase.
-	- *multisine*: *frequencies*, *amplitude*, *offset*: offset +
-	  amplitude\*sum sin(2 pi f_k t + phi_k), Schroeder's phases
-	  phi_k = -pi k (k - 1) / N.
-	- *table*: *file*, *interpolation*.
-	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
-	  *zeta2*; *about*, *period*, *limit*.
-	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
-	  *gains* or poles and *period*.
-
-*value*
-	The constant or step level [N m, or V with a motor]. Required by
-	*constant* and *step*; any finite value.
-
-*time*
-	The step time [s]. Required by *step*; any finite value.
-
-*start*
-	The ramp's start [s]. Required by *ramp*; any finite value.
-
-*slope*
-	The ramp's slope [N m/s, or V/s]. Required by *ramp*; any finite value.
-
-*amplitude*
-	The sine's, chirp's or multisine's (each component's) amplitude [N m,
-	or V]. Required by *sine*, *chirp* and *multisine*; any finite value.
-
-*frequency*
-	The sine's frequency [Hz]. Required by *sine*; > 0.
-
-*phase*
-	The sine's phase [rad]. Default 0; any finite value.
-
-*offset*
-	The sine's, chirp's or multisine's offset [N m, or V]. Default 0; any
-	finite value.
-
-*f0*, *f1*
-	The chirp's start and end frequencies [Hz]. Required by *chirp*; > 0.
-
-*duration*
-	The chirp's sweep time [s]: f0 at t = 0, f1 at t = duration, f1 after.
-	Default *[solver] t_end*; > 0.
-
-*frequencies*
-	The multisine's frequencies [Hz], a comma list of 1 to 32 increasing
-	numbers > 0. Required by *multisine*.
-
-*file*
-	A CSV of *t,tau_u* rows (header *t,tau_u* or *t,u* optional, t
-	strictly increasing), held constant outside it (u[0] before the first
-	stamp, the last value after the last); the path is relative to the
-	scenario file. Required by *table*.
-
-*interpolation*
-	How *table* is read between its stamps: *linear* (default) or *hold*,
-	each value from its stamp until the next (a DAC's zero-order hold):
-	every change of value is a discontinuity where the integrator stops and
-	restarts, and the row at a stamp shows the value after the jump.
-
-*delay*
-	The input's latency [s]: the input applied is u(t - delay), and before
-	t = delay u(0-), its value just before the run began (its value at 0
-	for an input continuous there; 0 for a *step* at *time* = 0). Default 0;
-	>= 0. For the open-loop types *constant*, *step*, *ramp*, *sine*,
-	*table*, *chirp*, *multisine*; *feedback* and *swingup* refuse it (a
-	delayed measurement or actuation has memory, which is not modelled).
-
-*about*
-	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
-	*feedback* acts about. Default *upright*. The state error is x - x0
-	with the theta error wrapped to (-pi, pi].
-
-*gains*
-	*l_phi, l_phidot, l_theta, l_thetadot*: u = -L (x - x0) (voltage gains
-	with a motor). Either *gains* or all four poles are required by
-	*feedback* and *swingup*.
-
-*omega1*, *zeta1*, *omega2*, *zeta2*
-	The closed-loop poles for eq. (40) (upright) or (41) (hanging):
-	frequencies [rad/s] > 0, damping ratios >= 0. Gains designed from poles
-	are turned into volts with the back-EMF compensated when there is a
-	motor, so the closed loop has the designed poles.
-
-*period*
-	The sampling period [s]. Default 0: continuous; > 0: the controller reads
-	the state at every k\*period and holds u until the next sample
-	(zero-order hold); >= 0.
-
-*limit*
-	The saturation of u at ±limit [N m, or V]. *feedback*: default 0 (none),
-	>= 0; *swingup*: required, > 0.
-
-*gain*
-	The swing-up gain [rad/s^2 per J]. Required by *swingup*; > 0.
-
-*catch_angle*
-	Where the swing-up hands over to the balancing law: when |theta|
-	(wrapped) falls to it (a *catch* event) [rad]. Default 0.3; in (0, pi).
-
-Continuous feedback's saturation corners and the wrap of the angle error at
-±pi are roots located by CVODE (*saturate*, *desaturate* events). The
-swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
-at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
-arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta)
-phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta_s
-sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
-saturated at *limit*. Hanging exactly at rest there is no direction to push
-in: start with a small *thetadot*. Every controller works with every
-friction model.
-
-The integrator never steps across a discontinuity of the input: at a step
-time, a ramp's start and every table breakpoint it stops exactly there and
-restarts; with a *delay* these instants move by *delay* exactly, and
-t = delay is one more where the input was already changing at t = 0. A sine is also cut at its extrema, so that within one solver step
-tau_u is monotonic.
-
-## [motor]
-
-Optional: a DC motor drives the arm. Every input and controller then
-produces a voltage u, and tau_u = k_t (u - k_m phidot) / R_m; the default
-columns gain *u*.
-
-*R_m*
-	Armature resistance [ohm]. Required; > 0.
-
-*k_t*
-	Torque constant [N m/A]. Required; > 0.
-
-*k_m*
-	Back-EMF constant [V s/rad]. Required; >= 0.
-
-*u_max*
-	Voltage limit [V], 0 for none. Default 0; >= 0. With a controller's
-	*limit* the tighter one applies; its corners are located like the
-	controller's.
-
-## [solver]
-
-*t_end*
-	End time [s]. Required; > 0.
-
-*method*
-	*adams* (fixed-point iteration) or *bdf* (Newton with a dense linear
-	solver; for stiff cases such as large viscous friction). Default
-	*adams*.
-
-*rtol*
-	CVODE's relative tolerance. Default 1e-10; in (0, 1).
-
-*atol*
-	CVODE's absolute tolerance. Default 1e-12; > 0.
-
-*max_step*
-	Bound on the solver's step [s], 0 for none. Default 0; >= 0.
-
-*max_steps*
-	Solver steps allowed between two output rows before the run fails.
-	Default 10000; integer >= 1.
-
-*max_events*
-	Mode switches allowed in the whole run; exceeding it is a solver failure
-	that says the modes chatter, not a hang. Default 10000; integer >= 1.
-
-## [output]
-
-*dt*
-	Output interval [s]: rows at k\*dt (computed as k\*dt, not by
-	accumulation) up to t_end, and a last row at t_end when it is not on
-	that grid. Default 0.001; > 0.
-
-*columns*
-	Comma list of the columns (see *COLUMNS*). Default
-	*t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy* (with a motor,
-	*u* too).
-
-*precision*
-	Significant digits. Default 17 (which round-trips every double);
-	integer 1 to 17.
-
-*events*
-	*true* adds a row at each switching instant (the state and mode after
-	the switch). Default *false*.
-
-*encoder_counts*
-	Counts per revolution: phi and theta are rounded to the nearest
-	multiple of 2 pi / encoder_counts in the output rows. Default 0 (not
-	quantised); integer >= 0.
-
-*noise_std*
-	Standard deviation [rad] of Gaussian noise added to phi and theta in
-	the output rows, before quantising. Default 0; >= 0.
-
-*seed*
-	The noise's seed: the same seed, the same noise (xoshiro256**,
-	Marsaglia's polar method). Default 1; integer >= 0.
-
-The integration is exact; only the rows are measured.
+A scenario is an INI file of *[section]* headers and *key = value* lines:
+*[model]*, *[friction]*, *[pendulum_friction]*, *[initial]*, *[input]*,
+*[motor]*, *[solver]* and *[output]*. Its format, every key with its unit,
+default and range, and the shipped scenarios are in
+*furuta-sim-scenario*(5).
 
 # COLUMNS
 
@@ -810,11 +417,542 @@ Solver statistics, with the trajectory discarded:
 furuta-sim --stats lund-release.ini > /dev/null
 ```
 
+# NOTES
+
+How the commands work, and how well: the method notes of each.
+
+## Command line
+
+With *-o FILE* (and *--events FILE*) a run that stops early — solver failure
+or signal — leaves its complete rows in *FILE.partial* (never a truncated
+*FILE* that looks complete); an existing *FILE* is untouched; an output
+failure leaves nothing.
+
+Chattering: a run stops (status 3, "chattering") once 100 mode switches in a
+row each follow the previous one within *1e-9 \* max(1, |t|)* seconds (Zeno
+behaviour, which no finite run resolves; cf. Simulink's bound on consecutive
+zero crossings), and once more than *[solver] max_events* switches happen in
+all. In practice the exact modes resolve what would chatter elsewhere: a
+torque hovering at the Coulomb level, or a karnopp band of 1e-14 rad/s
+(*tests/cli/failures.sh*), take a handful of events.
+
+*furuta-sim x.ini | head* ends quietly (the simulator is ended by *SIGPIPE*
+as the shell expects). Output is deterministic: the same scenario gives
+byte-identical CSV (across SUNDIALS versions compare with a tolerance, see
+"Regression references").
+## Analysis: equilibria, linearisation, gains
+
+```
+furuta-sim equilibria [--phidot W] [--format csv|ini] [--set ...] SCENARIO
+furuta-sim linearize  [--about upright|hanging] [--format ini|csv] [--set ...] SCENARIO
+furuta-sim gains --about upright|hanging --omega1 W1 --zeta1 Z1
+                 --omega2 W2 --zeta2 Z2 [--period H] [--set ...] SCENARIO
+```
+
+These reproduce the report's analysis (*../shared/MODEL.md*, eqs. 25-41) for a
+scenario's parameters. The scenario is loaded and validated exactly as for a
+simulation (*-* reads stdin, *--set* applies), but only *[model]* is used: the
+linear model is frictionless and undamped, as in the report (when the
+scenario has friction or *b_theta*, the INI outputs say so in a comment).
+Options are strict: numbers are plain decimals, finite (*abc*, *0x10*, *nan*,
+*1e400* and empty values are errors), an option given twice, an unknown
+option or an option of another subcommand is an error; errors exit with
+status 2, a message on stderr and nothing on stdout. *-h* prints the
+subcommand's help. Exit statuses as for the simulator (0, 1, 2, 4; 3 when
+an eigenvalue iteration does not converge).
+
+All numbers are printed with 17 significant digits. In the INI outputs a data
+line is *KEY = VALUE* or *# KEY = VALUE* (KEY of letters, digits, *\_*, *.*),
+VALUE a number or a list *a, b, ...*; other *#* lines are prose. A complex
+number is the list *re, im*.
+
+## equilibria
+
+The equilibria of eq. (26) with the arm spinning steadily at *W* rad/s
+(*--phidot*, default 0; *thetadot = 0*, no torque), in this order:
+*hanging* (*theta = pi*), *upright* (*theta = 0*) and, when
+*|W| >= sqrt(delta/beta_s)* (5.0127 rad/s for the Lund rig), the *spinning*
+pair *theta0 = pi - arccos(delta / (beta_s W^2))* (eq. (26) of the general
+model, *cos(theta0) = -delta / (beta_s W^2)*) and its mirror image
+*-theta0*: eq. (25) has *sin(theta)* and *cos(theta)* only, and cos is
+even, so the pendulum may be flung out to either side (*theta* is in
+*(-pi, pi]*). At *|W| = sqrt(delta/beta_s)* exactly the pair coincides with
+*hanging* and one *spinning* row with *theta = pi* is printed. (A lumped
+set with *beta_s < 0* has the pair above the horizontal instead,
+*theta0 = arccos(delta / (-beta_s W^2))*, for *|W| >= sqrt(delta/-beta_s)*;
+with *beta_s = 0* there is none.)
+
+- CSV (default): header *phidot,theta,kind*, one row per equilibrium.
+- INI: *[equilibria]* with *phidot*, *spin_threshold* (*sqrt(delta/|beta_s|)*),
+  *count*; then *[equilibrium1]*... with *kind*, *phidot*, *theta* and
+  *residual*, the left-hand side of eq. (25)
+  *sin(theta) (beta_s cos(theta) phidot^2 + delta)* (about 1e-17 for the rig).
+
+## linearize
+
+*dx/dt = A (x - x0) + B u* about upright (default, *x0 = 0*) or hanging
+(*x0 = (0, 0, pi, 0)*), *x = (phi, phidot, theta, thetadot)*,
+*u = (tau_phi, tau_theta)*, twice: from the closed forms (31)/(33), and from
+a numerical Jacobian of the right-hand side of eq. (24) (Ridders' method:
+central differences at halving steps extrapolated to step 0, stopped when
+the error estimate grows; the first step in *theta* is a quarter of
+*min(1, sqrt(k / (beta^2 + gamma^2)))*, the length over which eq. (24)
+varies when the mass matrix is nearly singular). The two agree to rounding,
+which shows the model is self-consistent: for the Lund rig the largest
+relative difference is 0 upright and 3e-16 hanging, and below 3e-15 for
+500 random valid parameter sets about both (the test's bound is 1e-9).
+
+- INI (default): *[linearization]* with *about*, *x0*, *k* (*alpha beta -*
+  *gamma^2*), *omega* (*sqrt(alpha delta / k)*: the eigenvalues are
+  *{0, 0, +-omega}* upright, *{0, 0, +-i omega}* hanging; 6.92447 rad/s for
+  the rig); *[closed_form]* and *[jacobian]* each with *A.row1* ...
+  *A.row4* (4 numbers), *B.row1* ... *B.row4* (2 numbers: the *tau_phi* and
+  *tau_theta* columns) and *eig1* ... *eig4* (*re, im*, the eigenvalues of
+  that *A*, sorted by real part then by imaginary part descending);
+  *[check]* with *max_abs_difference_A*, *max_rel_difference_A* (divided
+  by the largest *|A_ij|*), the same for *B*, *max_abs_difference*,
+  *max_rel_difference* (the larger of the two), *eig_max_abs_difference*
+  (closed form vs Jacobian eigenvalues, paired) and
+  *eig_analytic_max_abs_difference* (closed form vs *{0, 0, ±omega}* or
+  *{0, 0, ±i omega}*).
+- CSV: header *source,quantity,row,col,value*; *source* is *closed_form*,
+  *jacobian* or *check*; *quantity* *A* (row, col 1-4), *B* (row 1-4, col 1
+  *tau_phi*, 2 *tau_theta*), *eig* (row = index, col 1 real part, 2
+  imaginary part), or for *check* the key names above with row = col = 0.
+
+## gains
+
+The state-feedback gains *L = (l_phi, l_phidot, l_theta, l_thetadot)* of eq.
+(40) (upright) or (41) (hanging) for *tau_u = -L (x - x0)*, placing the
+closed-loop poles at the roots of
+*(s^2 + 2 Z1 W1 s + W1^2)(s^2 + 2 Z2 W2 s + W2^2)*. *--omega1*, *--omega2* must
+be *> 0* (rad/s), *--zeta1*, *--zeta2* *>= 0* (*zeta < 0* would ask for an
+unstable loop; *zeta = 0* puts a pair on the imaginary axis; *zeta >= 1*
+gives real poles); *--about* is required. A model with *gamma = 0* (the arm
+torque does not reach the pendulum) is refused.
+
+The output is an *[input]* section to paste into a scenario
+(*type = feedback*, *about*, *gains = l_phi, l_phidot, l_theta, l_thetadot*,
+*period*; add *limit* to saturate), followed by checks as *# KEY = VALUE*
+comments:
+
+- *continuous.gains* (eqs. 40/41), *continuous.placed_gains* (the same by
+  numerical pole placement, Ackermann's formula on *(A, B[:, tau_phi])*: an
+  independent check of the symbolic formulas) and
+  *continuous.placed_max_rel_difference*;
+- *continuous.pole1..4* (requested, *re, im*) and *continuous.eig1..4*
+  (the eigenvalues of *A - B L*, paired with them),
+  *continuous.eig_max_rel_error* (*max |eig - pole| / |pole|*) and
+  *continuous.charpoly_max_error*: the closed loop's characteristic
+  polynomial against the wanted one in the variable *s / rho* (*rho* the
+  largest *|pole|*). Repeated poles (*zeta = 1*, or two equal pairs) are
+  ill-conditioned eigenvalues of the closed loop (a double root moves by
+  about *sqrt(eps)*): their *eig* errors are 1e-7 to 1e-5, while the
+  polynomial check stays ~1e-14 (1e-10 for extreme parameter sets).
+
+With *--period H* (> 0, seconds) the *[input]* section holds the
+discrete-time design and *period = H*, and the comments add
+*discrete.gains*, *discrete.rel_difference* (each gain's
+*(discrete - continuous) / |continuous|*), *discrete.max_rel_difference*,
+*discrete.below_1_percent* (*yes*/*no*), *discrete.pole1..4* (*z = e^{s H}*),
+*discrete.eig1..4* (the eigenvalues of *Phi - Gamma L*),
+*discrete.eig_max_rel_error* and *discrete.charpoly_max_error* (of
+*(Phi - Gamma L - I)/H* against the roots *(z - 1)/H*). The design:
+zero-order hold *Phi = e^{A H}*, *Gamma = int_0^H e^{A s} ds B[:, tau_phi]*
+(both from the exponential of *[[A, B], [0, 0]] H*), poles *z = e^{s H}*,
+pole placement so that *eig(Phi - Gamma L) = z*. The placement is done in
+the delta form *Phi - Gamma L = I + H (Psi - (Gamma/H) L)*,
+*Psi = (Phi - I)/H*, which gives the same *L* but keeps the controllability
+matrix as well conditioned as that of *(A, B)*: Ackermann's formula on
+*(Phi, Gamma)* directly loses accuracy like *1/H^3* (for the Lund rig its
+gains are off by 3e-8 at 1 ms and 8e-4 at 0.1 ms, for other parameter sets
+by up to 3e-5 and 16 %; the delta form agrees with 50-digit arithmetic to
+1e-14 at 1 ms and 2e-13 at 10 us). A period at which the sampled system is not
+controllable (about hanging, *H* a multiple of *pi/omega*) is refused.
+
+*The report's claim* that at *H = 1 ms* the discrete gains differ from the
+continuous ones by less than 1 % holds only for slow enough designs. The
+largest difference is always in *l_phi* and follows
+*H (zeta1 omega1 + zeta2 omega2)* to within 2 % of itself (to first order
+*l_phi* scales with the product of the poles, and
+*prod (z_i - 1)/(H s_i) = 1 + (H/2) sum s_i*): for the Lund rig upright,
+0.30 % at *omega = 2, 4*, *zeta = 0.5*; 0.56 % at 3, 5 / 0.7; 0.84 % at
+5, 7 / 0.7; 0.98 % at 7, 7 / 0.7; but 1.04 % at 5, 10 / 0.7, 1.39 % at
+8, 12 / 0.7 and at 7, 7 / 1, 1.78 % at 8, 12 / 0.9 and 3.4 % at 20, 30 / 0.7.
+So at 1 ms the claim holds when *zeta1 omega1 + zeta2 omega2 < 10 rad/s*
+(the closed-loop poles' real parts sum to more than -20 rad/s); designs
+clearly faster than the pendulum's own 6.92 rad/s exceed 1 %.
+
+Example:
+
+```
+furuta-sim gains scenarios/lund-release.ini --about upright \\
+    --omega1 8 --zeta1 0.7 --omega2 12 --zeta2 0.7 --period 0.001
+```
+
+## Numerics (src/linalg.c, libm only)
+
+Small dense matrices (up to 8 x 8, row-major): LU with partial pivoting;
+the matrix exponential by scaling and squaring with Higham's (2005)
+variable-degree diagonal Padé approximants *[m/m]*, *m* in
+{3, 5, 7, 9, 13}, the smallest whose backward error bound at the matrix's
+1-norm is below 2^-53, squaring only beyond norm 5.37 (degree 13 needs the
+fewest squarings, the step that amplifies rounding), after an exact
+power-of-2 balancing when that lowers the norm (the stiff *A H* of a pendulum
+would otherwise be squared needlessly); eigenvalues by balancing,
+Householder reduction to Hessenberg form and the Francis double-shift QR
+iteration (EISPACK *hqr*, with LAPACK's iteration budget); the
+characteristic polynomial from the Hessenberg form; single-input pole
+placement by Ackermann's formula, refusing pairs whose controllability
+matrix (columns scaled by *|b| rho^j*) has a reciprocal condition number
+below *n eps*.
+
+## Analysis tests
+
+*tests/analysis/* (suites *unit* and *cli*): exp against rotations,
+nilpotent and diagonalisable matrices and a long double Taylor series
+(relative error 4e-16 up to norm 2, 2e-14 at norm 60); ZOH against the
+closed forms of the pendulum's *Phi*, *Gamma* (entrywise 2e-12);
+eigenvalues of companion matrices with known roots (distinct real and
+complex: 1e-15; roots 1..8: 3e-12; double roots 1e-8; a quadruple root
+2e-4, as *eps^(1/4)* predicts); Ackermann on random controllable pairs;
+closed form vs Jacobian (above); the spinning equilibrium solves eq. (25)
+to 2e-16 relative; gains (40)/(41) vs Ackermann (1e-15 for the rig) and vs
+*[input] type = feedback*'s own design; closed-loop eigenvalues at the
+requested poles to 3e-14 relative for the rig (1e-11 over random sets;
+discrete, in *z*: 8e-12);
+gains against 50-digit references (*tests/analysis/mp_reference.py*,
+mpmath; regenerate by running it and pasting its table); the 1 ms claim
+for the designs above; and the command line (formats parse, the pasted
+*[input]* loads with the same gains, misuse exits 2 with nothing on stdout).
+
+## Identification: identify (eqs. 44-46)
+
+```
+furuta-sim identify [--cutoff HZ] [--eq-cutoff HZ] [--trim-start S]
+                    [--trim-end S] [--weight-theta W] [--min-speed RAD_S] DATA
+```
+
+Record a run, get a scenario that reproduces it. With Coulomb + viscous
+friction on the arm (eq. 42) and none on the pendulum, the equations of
+motion are linear in *p = (alpha, beta, gamma, delta, tau_c, tau_v)*
+(*../shared/MODEL.md*, "Parameter identification"):
+
+```
+row 1 (arm):      phiddot alpha + (s^2 phiddot + 2 c s phidot thetadot) beta
+                  + (c thetaddot - s thetadot^2) gamma + sgn(phidot) tau_c
+                  + phidot tau_v = tau_u
+row 2 (pendulum): (thetaddot - c s phidot^2) beta + c phiddot gamma - s delta = 0
+```
+
+*identify* estimates the velocities and accelerations from the measured
+angles, stacks both rows over the samples and solves for *p* by least
+squares. *DATA* is a CSV file (*-*: standard input) whose first line names
+the columns; *t*, *phi*, *theta* and *tau_u* are required, in any order,
+other columns are ignored (furuta-sim's own output is fine as it is). Time
+stamps must increase strictly but need not be uniform. Numbers follow the
+scenario syntax (*nan*, *inf*, *0x10*, empty fields are errors), every row
+has as many fields as the header, at least 20 rows; *#* lines and blank
+lines are skipped. Angles logged modulo 2 pi are unwrapped (a jump of more
+than pi between two rows is taken as a wrap; the output says how many).
+
+*--cutoff HZ*
+	cutoff of the differentiation; the motion's content should lie below *HZ/4*; default: 15
+
+*--eq-cutoff HZ*
+	cutoff of the low-pass applied alike to every regressor column and to *y*; *<= --cutoff*; default: *cutoff/5*
+
+*--trim-start S*, *--trim-end S*
+	drop the first / last *S* seconds; default: 0
+
+*--weight-theta W*
+	weight (*> 0*) of row 2 against row 1 (both are torques, N m); default: 1
+
+*--min-speed RAD_S*
+	below this *|phidot|* the arm counts as at rest (see "Exclusion"); default: 0.05
+
+
+Options are strict as for the analysis commands (plain decimal numbers, each
+option once, unknown options are errors).
+
+## The method
+
+1. *Differentiation.* *phi*, *theta* and *tau_u* are smoothed at every
+sample by a local polynomial fit (degree 6, biweight weights
+*(1 - u^2)^2* on *|t_j - t_i| < W*), which gives the value and its first
+two derivatives at *t_i*: a Savitzky-Golay filter that works on the
+actual time stamps, so irregular sampling needs no resampling, and that
+has no phase lag (the window is symmetric). *W = 1.3735 / cutoff* puts
+the value filter's -3 dB point at the cutoff; the first and second
+derivatives are exact to 2e-4 below *cutoff/5* and to 0.2 % below
+*0.3 cutoff*. Why degree 6: for the same cutoff its second derivative is
+16 times more accurate at *cutoff/5* than degree 4 for 11 % more noise
+variance, so the cutoff can sit lower, and the noise falls like
+*cutoff^5*. A pendulum swinging 130 degrees is far from sinusoidal: with
+degree 4 the Lund rig recording needed a 25 Hz cutoff, with degree 6
+15 Hz. Samples within *W* of either end of the data have no estimate.
+*tau_u* passes the same filter, so that *y* is filtered like the columns.
+2. *Exclusion.* A sample is _slow_ when *|phidot| < min_speed* or *phidot*
+changes sign between it and the next. Row 1 is used only where no slow
+sample lies within *W*: *sgn(phidot)* is undefined at rest, a stuck
+arm's friction is the constraint torque, not *tau_c sgn(phidot)*
+(MODEL.md, "Exact stick-slip"), and at every stop, breakaway and
+reversal *phiddot* jumps (the friction jumps by up to *2 tau_c*), which
+no smooth fit follows: every fit whose window holds the jump is biased.
+Row 2 does not involve the friction and holds on a stuck arm too, so it
+is dropped only within *W* of the edges of slow stretches, where the
+jumps are. (*--min-speed* well above the noise of the velocity estimate,
+about 0.01 rad/s for 2048-count encoders at 1 kHz.)
+3. *Filtering and decimating the equations.* Noise in the regressor
+biases least squares towards zero ("errors in variables"), and the noise
+of a differentiated angle grows with frequency (like *f^2* in
+*phiddot*). So each of the 12 regressor entries and *y* of a row are
+averaged over that row's usable samples with biweight weights (half-width
+*0.344 / eq_cutoff*, -3 dB at *eq_cutoff*), and one equation is taken
+every *1 / (2 eq_cutoff)* seconds ("parallel filtering and decimation",
+as in robot identification). A weighted sum of valid equations is a
+valid equation: this filter, unlike step 1's, biases nothing however
+narrow it is, and at *cutoff/5* it cuts the standard deviation of the
+differentiated noise 20 times (with 2048-count encoders and 0.001 rad of
+noise the Lund rig's estimates shrank by 2-3 % with *--eq-cutoff 15*, by
+0.25-0.45 % with the default 3 Hz). Taking equations at twice its cutoff
+leaves the residuals nearly uncorrelated, as the standard errors assume.
+4. *Least squares.* Row 2 is multiplied by *--weight-theta*, the columns
+are scaled to unit norm, and the problem is solved by Householder QR
+(*src/lsq.c*; never the normal equations, which square the condition
+number). Standard errors: *sqrt(s^2 diag((R^T R)^-1))* with the residual
+variance *s^2 = |r|^2 / (m - 6)*, scaled back. The condition number is
+that of the scaled regressor (so it does not depend on units), from the
+singular values of *R* by one-sided Jacobi rotations.
+*Noise bias.* Noise in the columns biases the estimate by
+*-(A^T A)^-1 N p* to first order, *N* the noise's sum of squares. *N* is
+measured, not modelled: steps 1-3 are repeated with fits to the
+even-indexed and to the odd-indexed samples alone, whose noises are
+independent and twice the full fit's in variance, so their difference
+*d* has *E[d d^T] = 4 N*. (The prediction tracks the real error: for a
+weakly driven recording it predicted -3.5 %, -5.1 %, -4.4 %, -5.5 % for
+alpha..delta where the errors were -4.1 %, -4.1 %, -4.6 %, -4.2 %.)
+
+## Output
+
+A scenario fragment that furuta-sim accepts as it stands: *[model]* with
+the lumped *alpha beta gamma delta* and *[friction]* with *model = coulomb*,
+*tau_c*, *tau_v* (17 significant digits). Paste it into a scenario with the
+other sections. Diagnostics are *# KEY = VALUE* comment lines:
+
+- the settings: *cutoff*, *eq_cutoff*, *window* (*W*), *average_window*,
+  *spacing*, *min_speed*, *weight_theta*, *t_first*, *t_last*;
+- the data: *rows*, *rows_estimated*, *rows_slow*, *rows_used.arm*,
+  *rows_used.pendulum* (the samples used by each row), *equations.arm*,
+  *equations.pendulum*, *unwrapped*;
+- the fit: *condition_number*, *singular_values*, *residual_rms* (of the
+  weighted equations), *residual_rms.arm*, *residual_rms.pendulum* [N m];
+- per parameter P, after its key: *stderr.P*, *rel_stderr.P*, *noise_bias.P*
+  (the expected error from the noise), *rel_noise_bias.P*, and
+  *estimate.P* when a negative *tau_c* or *tau_v* was written as 0;
+- *# warning: ...* lines, which are also printed on stderr.
+
+Warnings (status 0): a relative standard error above 10 % ("poorly
+determined"), a noise bias above 1 % ("biased by the noise"), a condition
+number above 1e5, a negative *tau_c* or *tau_v* within 3 standard errors of
+0 (written as 0).
+
+Status 3, nothing on stdout, the reason on stderr, when the data do not
+determine the parameters: no usable sample of row 1 (the arm never moves
+faster than *--min-speed* for longer than the window: then *alpha*, *tau_c*
+and *tau_v* cannot be identified, and row 2 alone fixes only *delta/beta*);
+*tau_u* zero in every sample used (homogeneous equations: the parameters
+only up to a common factor); a scaled singular value below 1e-8 of the
+largest (the message names the parameters in that direction); a noise bias
+above 10 % of any estimate; estimates that are not a pendulum
+(*alpha\*beta - gamma^2 <= 0*, ...) or a friction coefficient negative by
+more than 3 standard errors; fewer than 12 equations; data no longer than
+the window. Status 2 for a bad command line or DATA file (*FILE:LINE:*
+*message*: a missing column, time not increasing, a bad number, a ragged
+row, fewer than 20 rows) and for options that do not fit the data (a trim
+that leaves fewer than 20 rows, a cutoff above what the sampling resolves:
+the window must hold 10 samples). Statuses 1 and 4 as elsewhere.
+
+## Accuracy (tests/ident/cli.sh, suites cli and unit)
+
+*scenarios/identification.ini*: the Lund rig (Table 1), Coulomb + viscous
+friction *tau_c = 0.01 N m*, *tau_v = 0.001 N m s/rad*, hanging, a chirp
+0.1 -> 1.2 Hz of 0.06 N m for 60 s, sampled at 1 kHz. Relative errors of
+the identified parameters, default options:
+
+exact angles
+	alpha: +0.035 %; beta: -0.076 %; gamma: -0.001 %; delta: -0.080 %; tau_c: +0.018 %; tau_v: +0.256 %; condition number: 6.02
+
+irregular time stamps (a third of the rows dropped)
+	alpha: +0.033 %; beta: -0.076 %; gamma: -0.001 %; delta: -0.080 %; tau_c: +0.019 %; tau_v: +0.249 %
+
+a multisine instead (6 tones, 0.1-1.07 Hz)
+	alpha: +0.020 %; beta: -0.025 %; gamma: +0.013 %; delta: -0.030 %; tau_c: -0.029 %; tau_v: +0.229 %
+
+2048 counts/rev, no noise
+	alpha: -0.12 %; beta: -0.12 %; gamma: -0.12 %; delta: -0.17 %; tau_c: -0.06 %; tau_v: +0.65 %; condition number: 6.05
+
+2048 counts/rev + 0.001 rad noise (the shipped file, seed 1)
+	alpha: -0.25 %; beta: -0.42 %; gamma: -0.27 %; delta: -0.45 %; tau_c: -0.60 %; tau_v: +0.82 %; condition number: 6.05
+
+the same, seeds 1-8: largest error
+	alpha: 0.33 %; beta: 0.42 %; gamma: 0.33 %; delta: 0.45 %; tau_c: 1.72 %; tau_v: 3.30 %; condition number: 6.01-6.07
+
+
+The tests require 1 % for exact angles and 5 % with the encoders and
+noise. The standard errors match the scatter (over seeds 1-8 *tau_v*'s
+relative standard error was 1.5-1.9 %, its errors' RMS 1.7 %). *tau_v* is
+the hardest: the viscous torque is a tenth of the others. With
+*tau_v = 5e-4* the same recording gives relative standard errors of 4 %,
+too close to 5 % to promise; record longer or drive the arm faster.
+
+## Walk-through: record, identify, re-simulate, compare
+
+```
+# 1. record (here: simulate the rig with encoders and noise)
+furuta-sim scenarios/identification.ini > run.csv
+
+# 2. identify
+furuta-sim identify run.csv > identified.ini
+grep -v '^#' identified.ini
+#   [model]
+#   alpha = 0.0033388662759172142
+#   beta = 0.0038690478771606115
+#   gamma = 0.002481244151501407
+#   delta = 0.097184189725603345
+#
+#   [friction]
+#   model = coulomb
+#   tau_c = 0.0099404366461460104
+#   tau_v = 0.0010081727434932799
+
+# 3. re-simulate: the identified model with the recording's initial
+#    state, input and solver settings
+{ cat identified.ini; sed -n '/^\\[initial\\]/,$p' scenarios/identification.ini; } > resim.ini
+exact="--set output.encoder_counts=0 --set output.noise_std=0 --set output.precision=17
+       --set output.columns=t,phi,phidot,theta,thetadot --set solver.t_end=3"
+furuta-sim $exact scenarios/identification.ini > truth.csv
+furuta-sim $exact resim.ini > resim.csv
+
+# 4. compare
+build/tools/csvcmp --verbose --rtol 0.02 --atol 0.05 truth.csv resim.csv
+#   3001 data rows compared, 0 cells out of tolerance
+#   column    rtol  atol  max|diff|  ...
+#   phi       0.02  0.05  0.0265
+#   phidot    0.02  0.05  0.123      (of up to 9.6 rad/s)
+#   theta     0.02  0.05  0.0174
+#   thetadot  0.02  0.05  0.0636
+```
+
+For a real rig, step 1 is your logger's CSV (*t, phi, theta, tau_u* in SI
+units, *theta* from the upward vertical) and steps 3-4 compare against the
+recording itself. Compare over short horizons: over longer ones any two
+models, however close, drift apart, because the stick-slip instants shift
+and the swinging pendulum amplifies differences (with these estimates the
+arm angle differs by 0.05 rad after 4 s and 0.1 rad after 10 s). The
+residual RMS against the noise level, the standard errors and the noise
+bias are the identification's own checks.
+
+To design your own experiment: drive the arm well above *tau_c* (it must
+move in most samples; see *rows_used.arm*), sweep through the pendulum's
+resonance (*furuta-sim linearize* prints *omega*), keep the motion's
+content below *cutoff/4* (large swings have harmonics up to about five
+times the swing frequency), and record at least a minute. The unexcited
+cases show what goes wrong: an arm held still (*tau_c = 1*) gives status 3
+("alpha, tau_c and tau_v cannot be identified"), no torque gives status 3
+("homogeneous"), a 0.013 N m chirp (barely above *tau_c*) with noise gives
+status 3 (noise bias up to 150 %), and a 0.02 N m one gives estimates with
+warnings that alpha..delta are biased by 3.5-5.5 % (the same recording
+without noise is identified to 0.02 %).
+
+## Replay: the model against recordings of the rig
+
+*furuta-sim replay SCENARIO DATA...* asks how well a scenario's model
+predicts real measurements. Each recording (read as *identify* reads it:
+*t*, *phi*, *theta* and the input, *tau_u*, or the voltage *u* when the
+scenario has a *[motor]*) is simulated from its measured state with its
+measured input applied as the rig's DAC applied it: each value held from
+its time stamp to the next (*--delay S* for an actuator that acts late).
+The measured state comes from the same local polynomial fit *identify*
+differentiates with. Two measures, on *phi* and *theta*, in rad:
+
+- *open*: one run over the whole recording, compared at every sample;
+- *--horizon H*: runs of *H* seconds restarted from the measured state
+  every *H* seconds, each compared at its end (the k-step-ahead error:
+  what a model-based controller or observer sees).
+
+```
+furuta-sim replay --horizon 0.1,0.5 --trim-start 11 -o out \\
+    fitted.ini rec1.csv rec2.csv > replay.csv
+tools/plot out/rec1.replay.csv --overlay rec1.csv   # measured over simulated
+```
+
+*replay.csv* has the columns
+*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: a line per
+recording and horizon, then the same pooled (*all*). The scenario gives
+the model, friction (both joints), motor and solver; its *[initial]*,
+*[input]* and *[output]* are not used. *tests/replay/run.sh* checks it on a
+recording with a closed-form answer (the arm alone under a held PRBS:
+reproduced to 1e-12 rad at every sample; with the input interpolated
+instead of held, 2e-5) and every error path.
+
+## Building and linking
+
+*libsundials-dev* 6.4, which ships no pkg-config file: *meson.build* looks for
+the libraries and *cvode/cvode.h* directly and stops at configure time with
+the package to install when they are missing) and libm. The code also builds
+against SUNDIALS 7 (*SUNContext_Create* and the error handler differ; see
+*src/sim.c*).
+
+SUNDIALS is linked from the package's static archives (*libsundials_cvode.a*,
+position-independent in Debian's package) when they are there, so the
+built *furuta-sim* needs only libc and libm at run time and saves the
+dynamic loading of SUNDIALS, about 0.6 ms of CPU per run (a third of the
+start-up; it counts for batches of short runs): *-Dsundials_link=shared*
+links the shared libraries instead, *-Dsundials_link=static* insists on the
+archives. *-Dstatic_executable=true* links libc and libm in as well: a
+binary that runs on any x86-64 Linux without installing anything, and
+starts about 0.7 ms faster again; *tools/bench* measures that build (with
+*-Dbuildtype=release*) and CI runs the whole test suite on it. It cannot be
+combined with the sanitizers, and valgrind cannot follow a static
+program's heap, so the test builds stay dynamic.
+
+Debian bookworm's SUNDIALS is compiled without optimisation (its
+code keeps every variable on the stack); the vector arithmetic CVODE does
+on this model's 4-element vectors, two thirds of its work, is therefore
+done by *src/nvec.c*, compiled with the project, which reproduces SUNDIALS'
+serial operations bit for bit (*tests/unit/test_nvec.c* checks each one
+against the library's).
+*/usr/local*, */usr* and *$XDG_DATA_DIRS*); without the bash-completion
+package, source it from *~/.bashrc*:
+
+```
+. /usr/local/share/bash-completion/completions/furuta-sim
+```
+
+The man pages are written in scdoc (*src/furuta-sim.1.scd*,
+*src/furuta-sim-scenario.5.scd*) and turned into roff at build time, so the
+build needs *scdoc* (Debian *scdoc*, in *FU_REQUIREMENTS*, installed by
+*tools/run* and *tools/test* like the compiler; *meson setup* stops with
+*apt-get install scdoc* when it is missing). Read them from the build tree
+with *man -l build/src/furuta-sim.1* and *man -l
+build/src/furuta-sim-scenario.5*. The *install* test checks that this page
+names every option of every command's *--help*, every column, event cause
+and exit status the program knows and every shipped scenario, and that
+furuta-sim-scenario(5) has an entry for every scenario key the program and
+the bash completion know, and no other.
+
 # SEE ALSO
 
-The project's README.md (the user's manual, with the model's equations,
-the report's errata, the tests and the tools *tools/plot* and
-*tools/sweep*).
+*furuta-sim-scenario*(5): the scenario files, every key with its unit,
+default and range.
+
+The project's README.md (what it is, installing, examples), tests/README.md
+(the test suites, comparing trajectories, the regression references),
+tools/bench.d/README.md (the benchmark and its figures),
+tools/plot.d/README.md (*tools/plot*) and tools/sweep.d/README.md
+(*tools/sweep*). ../shared/MODEL.md: the model's derivation, whose
+equation numbers the code and these pages cite.
 
 K. Gäfvert, _Modelling the Furuta Pendulum_, Department of Automatic
 Control, Lund Institute of Technology, TFRT-7574, 1998.

@@ -42,25 +42,31 @@ furuta_dep = declare_dependency(link_with : furuta_lib,
 
 subdir('cli')
 
-# The man page furuta-sim(1): scdoc source, the version and the data
-# directory filled in, turned into roff at build time and installed. scdoc
-# is a build requirement (tools/lib/setup.sh installs it like the compiler).
+# The man pages furuta-sim(1) (the command line) and furuta-sim-scenario(5)
+# (the scenario format): scdoc sources, the version and the data directory
+# filled in, turned into roff at build time and installed. scdoc is a build
+# requirement (tools/lib/setup.sh installs it like the compiler).
 scdoc = find_program('scdoc', required : false)
 if not scdoc.found()
-  error('scdoc not found: it turns the man page src/furuta-sim.1.scd ' +
-        'into roff. Install it with: apt-get install scdoc')
+  error('scdoc not found: it turns the man pages src/furuta-sim.1.scd and ' +
+        'src/furuta-sim-scenario.5.scd into roff. Install it with: ' +
+        'apt-get install scdoc')
 endif
-man_scd = configure_file(input : 'furuta-sim.1.scd',
-  output : 'furuta-sim.1.scd',
-  configuration : {
-    'VERSION' : meson.project_version(),
-    'DATADIR' : get_option('prefix') / get_option('datadir'),
-  })
-furuta_man = custom_target('furuta-sim.1',
-  input : man_scd,
-  output : 'furuta-sim.1',
-  command : [scdoc],
-  feed : true,
-  capture : true,
-  install : true,
-  install_dir : get_option('mandir') / 'man1')
+furuta_man = []
+foreach page : [['furuta-sim', '1'], ['furuta-sim-scenario', '5']]
+  name = page[0] + '.' + page[1]
+  man_scd = configure_file(input : name + '.scd',
+    output : name + '.scd',
+    configuration : {
+      'VERSION' : meson.project_version(),
+      'DATADIR' : get_option('prefix') / get_option('datadir'),
+    })
+  furuta_man += custom_target(name,
+    input : man_scd,
+    output : name,
+    command : [scdoc],
+    feed : true,
+    capture : true,
+    install : true,
+    install_dir : get_option('mandir') / ('man' + page[1]))
+endforeach

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Test 'install' (suite install): `meson install` into a DESTDIR, then
 #  - every installed file is where the layout says (bin/furuta-sim,
-#    man1/furuta-sim.1, share/furuta-sim/scenarios/ with data/, the bash
-#    completion);
+#    man1/furuta-sim.1, man5/furuta-sim-scenario.5,
+#    share/furuta-sim/scenarios/ with data/, the bash completion);
 #  - the installed binary runs the installed scenarios (one with a table
 #    file, found through data/) and writes the same bytes as the built one;
-#  - `man -l` formats the installed page without a warning, and the page
-#    names every option of every command's --help, every scenario key the
-#    binary prints (`describe` of every shipped scenario) or the completion
-#    knows, every column the binary knows, every event cause (the sources),
-#    exit status (README.md) and shipped scenario;
+#  - `man -l` formats both installed pages without a warning; furuta-sim(1)
+#    names every option of every command's --help, every column the binary
+#    knows, every event cause (the sources), exit status
+#    (include/furuta/error.h) and shipped scenario, and points to
+#    furuta-sim-scenario(5); furuta-sim-scenario(5) has an entry for every
+#    scenario key the binary prints (`describe` of every shipped scenario) or
+#    the completion knows, no other key, and names every shipped scenario;
 #  - the installed completion is sourceable and completes options, commands,
 #    --set keys and values and scenario files.
 # man-db is installed when missing (tools/lib/setup.sh); only when it cannot
@@ -49,10 +51,11 @@ for name in ("bindir", "mandir", "datadir"):
 
 bin=$dest$bindir/furuta-sim
 page=$dest$mandir/man1/furuta-sim.1
+page5=$dest$mandir/man5/furuta-sim-scenario.5
 share=$dest$datadir/furuta-sim/scenarios
 completion=$dest$datadir/bash-completion/completions/furuta-sim
 
-for f in "$bin" "$page" "$share/lund-release.ini" "$share/data/torque.csv" \
+for f in "$bin" "$page" "$page5" "$share/lund-release.ini" "$share/data/torque.csv" \
          "$completion"; do
     [ -f "$f" ] || bad "not installed: ${f#"$dest"}"
 done
@@ -120,8 +123,9 @@ if [ -z "$man_skip" ]; then
         bad "man -l: no NAME line"
     [ "$(wc -l <"$tmp/man.txt")" -gt 300 ] || bad "man -l: the page is short"
 
-    # Definition-list terms (7 spaces in, the text below 11 spaces in),
+    # terms TEXT: the definition-list terms (7 spaces in, the text below 11 spaces in),
     # each tagged with the section and subsection it is in: "SECTION|sub|term".
+    terms() {
     awk '
         /^[A-Z][A-Z ]*$/ { sec = $0; sub_ = ""; next }
         /^   [^ ]/ { sub_ = substr($0, 4); next }
@@ -133,9 +137,13 @@ if [ -z "$man_skip" ]; then
             next
         }
         { term = "" }
-    ' "$tmp/man.txt" >"$tmp/terms"
+    ' "$1"
+    }
+    terms "$tmp/man.txt" >"$tmp/terms"
     # has_term SECTION SUB WORD: WORD is one of the comma-separated names of
-    # a term there (a name is its first blank-separated word).
+    # a term there (a name is its first blank-separated word), in the terms
+    # of $terms (furuta-sim(1)'s unless set).
+    terms=$tmp/terms
     has_term() {
         awk -F'|' -v sec="$1" -v sub_="$2" -v w="$3" '
             $1 == sec && (sub_ == "*" || $2 == sub_) {
@@ -145,7 +153,7 @@ if [ -z "$man_skip" ]; then
                     if (first[1] == w) found = 1
                 }
             }
-            END { exit !found }' "$tmp/terms"
+            END { exit !found }' "$terms"
     }
 
     # Options: the simulator's in OPTIONS, the subcommands' in COMMANDS.
@@ -163,7 +171,25 @@ if [ -z "$man_skip" ]; then
         done
     done
 
-    # Scenario keys: those `describe` prints for the shipped scenarios
+    # furuta-sim-scenario(5): formats without a warning, and holds the keys.
+    grep -qF 'furuta-sim-scenario(5)' "$tmp/man.txt" ||
+        bad "furuta-sim(1) does not point to furuta-sim-scenario(5)"
+    LC_ALL=C.UTF-8 MANWIDTH=80 man --nh --nj --warnings -l "$page5" \
+        >"$tmp/man5.txt" \
+        2>"$tmp/man5.err" || bad "man -l $page5 failed: $(cat "$tmp/man5.err")"
+    [ -s "$tmp/man5.err" ] && bad "man -l warns: $(cat "$tmp/man5.err")"
+    grep -q 'furuta-sim-scenario - the scenario files' "$tmp/man5.txt" ||
+        bad "man -l $page5: no NAME line"
+    [ "$(wc -l <"$tmp/man5.txt")" -gt 300 ] || bad "man -l: furuta-sim-scenario(5) is short"
+    terms "$tmp/man5.txt" >"$tmp/terms5"
+    LC_ALL=C.UTF-8 MANWIDTH=1000 man --nh --nj -l "$page5" >"$tmp/man5-wide.txt" 2>/dev/null
+    for f in "$src"/scenarios/*.ini; do
+        grep -qF "${f##*/}" "$tmp/man5-wide.txt" ||
+            bad "furuta-sim-scenario(5): the shipped scenario ${f##*/} is not named"
+    done
+
+    # Scenario keys, in furuta-sim-scenario(5)'s SECTIONS: those `describe`
+    # prints for the shipped scenarios
     # (the binary's own list) and those the completion offers.
     for f in "$src"/scenarios/*.ini; do
         "$exe" describe "$f" | awk '
@@ -175,18 +201,22 @@ if [ -z "$man_skip" ]; then
         sed 's/^\([a-z_]*\)\./[\1]./' >>"$tmp/keys"
     sort -u "$tmp/keys" -o "$tmp/keys"
     [ "$(wc -l <"$tmp/keys")" -ge 50 ] || bad "only $(wc -l <"$tmp/keys") keys found"
+    terms=$tmp/terms5
     while IFS= read -r k; do
-        has_term 'SCENARIO FILES' "${k%%.*}" "${k#*.}" ||
-            bad "man page: no entry for key ${k#*.} in ${k%%.*}"
+        has_term SECTIONS "${k%%.*}" "${k#*.}" ||
+            bad "furuta-sim-scenario(5): no entry for key ${k#*.} in ${k%%.*}"
     done <"$tmp/keys"
     # ... and the other way round: every key the page describes completes.
-    awk -F'|' '$1 == "SCENARIO FILES" && $2 ~ /^\[/ {
+    awk -F'|' '$1 == "SECTIONS" && $2 ~ /^\[/ {
             n = split($3, names, /, /)
-            for (i = 1; i <= n; i++) print $2 "." names[i] }' "$tmp/terms" |
+            for (i = 1; i <= n; i++) print $2 "." names[i] }' "$tmp/terms5" |
         sort -u >"$tmp/page-keys"
+    [ "$(wc -l <"$tmp/page-keys")" -ge 50 ] ||
+        bad "only $(wc -l <"$tmp/page-keys") keys in furuta-sim-scenario(5)"
     comm -23 "$tmp/page-keys" "$tmp/keys" >"$tmp/extra"
     [ -s "$tmp/extra" ] &&
-        bad "keys in the man page but not in the completion: $(tr '\n' ' ' <"$tmp/extra")"
+        bad "keys in furuta-sim-scenario(5) but not in the completion: $(tr '\n' ' ' <"$tmp/extra")"
+    terms=$tmp/terms
 
     # Columns: the list the binary gives for an unknown one.
     "$exe" --set output.columns=nope "$src/scenarios/lund-release.ini" \
@@ -211,10 +241,10 @@ if [ -z "$man_skip" ]; then
     for c in $causes; do
         has_term EVENTS '' "$c" || bad "man page: no entry for event cause $c"
     done
-    # Exit statuses, as README.md lists them.
-    statuses=$(sed -n '/^### Exit status/,/^#/p' "$src/README.md" |
-        sed -n 's/^| \([0-9]\) |.*/\1/p')
-    [ "$(wc -w <<<"$statuses")" -ge 6 ] || bad "few exit statuses in README.md"
+    # Exit statuses, as include/furuta/error.h defines them.
+    statuses=$(sed -n 's/^ *FU_EXIT_[A-Z_]* = \([0-9]*\).*/\1/p' \
+        "$src/include/furuta/error.h")
+    [ "$(wc -w <<<"$statuses")" -ge 6 ] || bad "few exit statuses in include/furuta/error.h"
     for s in $statuses; do
         has_term 'EXIT STATUS' '' "$s" || bad "man page: no entry for exit status $s"
     done
