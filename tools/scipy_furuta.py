@@ -2,8 +2,8 @@
 """scipy_furuta.py: the Furuta pendulum with exact stick-slip friction,
 solved with SciPy's solve_ivp (DOP853, or --method) and its event location.
 
-An independent implementation, written from ../shared/MODEL.md, the
-README's description of the scenario and CSV formats and the man page (not
+An independent implementation, written from ../shared/MODEL.md,
+furuta-sim-scenario(5) and furuta-sim(1) (the scenario and CSV formats; not
 from furuta-sim's C code). tools/bench runs it side by side with
 furuta-sim (speed, and a cross-check of the events and the trajectory); the
 suite `independent` (tests/independent/) checks every regression reference
@@ -33,7 +33,7 @@ thetaddot = (delta sin(theta) + tau_theta) / beta, and the friction torque is
 the constraint torque tau_stick = tau_u - gamma cos(theta) thetaddot
 + gamma sin(theta) thetadot^2.
 
-Karnopp (eq. 43, README "[friction]"): outside the band |phidot| < eps the
+Karnopp (eq. 43, furuta-sim-scenario(5) [friction]): outside the band |phidot| < eps the
 friction is +-tau_c + tau_v phidot (codes +-1); inside it (code 0) it is
 tau_u clipped to +-tau_s (crossings of |tau_u| = tau_s: band_push,
 band_hold). At an edge phidot = +-eps where the field inside pushes out and
@@ -43,7 +43,7 @@ ends when F reaches the outside friction (`slide_end`, out of the band) or
 the inside one (`band_enter`).
 
 Model: the physical, rigid-body or lumped set (with beta_s: the general
-model's D11 = alpha + beta_s sin^2 theta, README [model]; its equations
+model's D11 = alpha + beta_s sin^2 theta, furuta-sim-scenario(5) [model]; its equations
 derived here from that D by Lagrange's equations).
 Inputs: none, constant, step, ramp, sine, chirp, table, and `feedback`
 (gains, or poles by eq. 40/41; continuous without `limit`, or sampled with
@@ -104,7 +104,7 @@ class Unsupported(Exception):
 
 
 def strip_comment(value):
-    """`#` or `;` after a blank starts a comment (README, Scenario files)."""
+    """`#` or `;` after a blank starts a comment (furuta-sim-scenario(5), DESCRIPTION)."""
     for i, ch in enumerate(value):
         if ch in "#;" and (i == 0 or value[i - 1] in " \t"):
             return value[:i]
@@ -231,7 +231,7 @@ class Scenario:
             self.beta_s = (self.num("model", "beta_s") if ("model", "beta_s") in k
                            else self.beta)
         elif ("model", "J_arm") in k or ("model", "l_cm") in k:
-            # the rigid body (README, [model])
+            # the rigid body (furuta-sim-scenario(5), [model])
             J_arm, l_a, m_p, l_cm, g = (
                 self.num("model", n) for n in ("J_arm", "l_a", "m_p", "l_cm", "g"))
             J_px = self.num("model", "J_px")
@@ -402,7 +402,7 @@ class Model:
     def __init__(self, sc):
         self.sc = sc
         self.a, self.b, self.g, self.d = sc.alpha, sc.beta, sc.gamma, sc.delta
-        self.bs = sc.beta_s     # D11 = alpha + beta_s sin^2 (README, [model])
+        self.bs = sc.beta_s     # D11 = alpha + beta_s sin^2 (furuta-sim-scenario(5), [model])
         self.held = 0.0        # sampled feedback: the value held
         # which piece of a piecewise input applies: a time inside the
         # segment being integrated (its middle), or the instant of a row or
