@@ -74,7 +74,8 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	*.npy* (in any case: *.NPY* too), else *csv*. *npy* writes a NumPy .npy file (format version 1.0):
 	a structured array with one float64 field per column, named like the
 	CSV columns (the mode as a float), which *numpy.load* reads with no
-	parsing (*a = numpy.load("out.npy"); a["theta"]*). Its header holds the
+	parsing (*a = numpy.load("out.npy"); a["theta"]*, or
+	*a.view("<f8").reshape(len(a), -1)* for a plain 2-D array; little-endian). Its header holds the
 	row count, rewritten at the end, so npy output needs a file of its own
 	to seek in: give *-o* _FILE_*.npy*, or redirect standard output to a
 	file with *>*. A pipe, a file opened for appending (*>>*) and a file that
