@@ -12,6 +12,14 @@ test('failures', find_program('sh'),
   suite : 'reliability',
   timeout : 120)
 
+test('stats', find_program('sh'),
+  args : [files('stats.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
+
+test('ident-oom', find_program('sh'),
+  args : [files('ident_oom.sh'), furuta_exe],
+  suite : 'cli')
+
 test('toolkit', find_program('sh'),
   args : [files('toolkit.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
@@ -28,6 +36,10 @@ test('cli-output', cli_output_test, args : [meson.current_build_dir()],
 
 test('held', find_program('sh'),
   args : [files('held.sh'), furuta_exe, meson.current_source_dir()],
+  suite : 'cli')
+
+test('multisine-limit', find_program('sh'),
+  args : [files('multisine_limit.sh'), furuta_exe, meson.current_source_dir()],
   suite : 'cli')
 
 test('work-columns', find_program('sh'),
