@@ -26,7 +26,7 @@ stick-slip friction
 *furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
 *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
 
-*furuta-sim identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+*furuta-sim identify* [_OPTIONS_] _DATA_...
 
 *furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 
@@ -150,25 +150,58 @@ name one of these commands; each has its own *--help*.
 	placement, the closed-loop eigenvalues next to the requested poles, and
 	each discrete gain's relative difference.
 
-*identify* [*--cutoff* _HZ_] [*--eq-cutoff* _HZ_] [*--trim-start* _S_] [*--trim-end* _S_] [*--weight-theta* _W_] [*--min-speed* _RAD_S_] _DATA_
+*identify* [_OPTIONS_] _DATA_...
 	Fit alpha, beta, gamma, delta (eq. 17), tau_c and tau_v (Coulomb +
-	viscous friction on the arm, eq. 42) to a recording by least squares
-	on the regressor form of eqs. (44)-(46), and print them as the
-	*[model]* and *[friction]* sections of a scenario, with standard
-	errors, the expected bias from the noise, the condition number and the
-	residual RMS as *# name = value* comments. _DATA_ is a CSV (- reads
-	standard input) whose header names at least *t*, *phi*, *theta* and
-	*tau_u*; time stamps need not be uniform. Velocities and
-	accelerations come from local degree-6 polynomial fits over
-	±1.3735/_HZ_ s (*--cutoff*, default 15); every regressor column and
-	tau_u are then low-passed alike at *--eq-cutoff* (default _HZ_/5).
-	The arm's equation is not used within one window of a sample where
-	the arm speed |phidot| < *--min-speed* (default 0.05 rad/s) or phidot changes
-	sign. *--weight-theta* weights the pendulum's equation (default 1);
-	*--trim-start*, *--trim-end* drop seconds at either end. Exit status
-	3 when the data do not determine the parameters (the arm never moves,
-	no torque, the noise dominates); warnings go to standard error and
-	into the output.
+	viscous friction on the arm, eq. 42), and when asked beta_s (the
+	general rigid body), the pendulum joint's Coulomb and viscous
+	friction tau_c_theta, b_theta and the logs' theta offset, to one or
+	more recordings by least squares, and print them as the *[model]*
+	and *[friction]* sections of a scenario, with standard errors, the
+	expected bias from the noise, the condition number and the residual
+	RMS against what the noise explains as *# name = value* comments,
+	overall and per recording (*recording.N.*). Each _DATA_ is a CSV (-
+	reads standard input) whose header names *t*, *phi*, *theta* and
+	*tau_u* (or *u* with a motor; other columns, logged velocities too,
+	are ignored); time stamps need not be uniform. Several files are
+	each differentiated on their own, at their own rate, and their
+	equations stacked, each recording's rows weighted by their residual;
+	with several files one may lack *phi* and the input (a free swing
+	with the arm locked: the pendulum's equation only). A step of an
+	angle far off its neighbours' (a lost sample, a glitch) is reported
+	as *FILE:LINE* and the recording split there.
+
+	Every column is the second derivative (a local degree-6 polynomial
+	fit over ±1.3735/_HZ_ s, *--cutoff*, default 15) of the angles or of
+	exact integrals of them and of the input, so inputs that switch
+	every few samples are fitted without bias; the equations are then
+	low-passed alike at *--eq-cutoff* (default _HZ_/5). The arm's
+	equation is not used within one window of a sample where |phidot| <
+	*--min-speed* (default 0.05 rad/s; about 1 for a switching input) or
+	phidot changes sign; the pendulum's, with its friction in the model,
+	not within a window of the pendulum at rest.
+
+	*--fix* _KEY_=_VALUE_ (repeatable) fixes a known parameter; *--fit*
+	_LIST_ adds beta_s, tau_c_theta, b_theta, theta_offset (by default
+	beta_s = beta, no pendulum friction). *--pendulum-only* uses the
+	pendulum's equation alone (phi may be missing: the arm locked); it
+	is homogeneous, so fix beta. *--motor* R_m=_OHM_,k_t=_NM_A_,k_m=_VS_RAD_
+	or *--scenario* _FILE_ (its *[motor]*) reads the voltage *u*:
+	tau_u = k_t (u - k_m phidot) / R_m. *--input* hold|linear: the
+	logged input between rows (default: held for u, linear for tau_u).
+	*--delay* _S_|auto: the input acts _S_ seconds late, or the delay
+	(0 to 4 samples) that minimises the arm's residual. *--rate* _HZ_:
+	the files have no *t*, row k is at k/_HZ_ (jitter of the real
+	instants shows as noise). *--degrees*: angles in degrees;
+	*--theta-zero* hanging: theta is 0 hanging (pi is added).
+	*--weight-theta* weights the pendulum's equation (default 1);
+	*--trim-start*, *--trim-end* drop seconds at either end of each file.
+	Exit status 2 for a bad command line or _DATA_ (a *u* column without
+	a motor, mixed *t* and *--rate*), 3 when the data do not determine the
+	parameters (the arm never moves, homogeneous equations, the noise
+	dominates, a negative delta: the hint names *--theta-zero*); warnings
+	(poorly determined parameters, a residual far above the noise, motion
+	the cutoff does not resolve, angles that look like degrees, jumps) go
+	to standard error and into the output.
 
 *replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
@@ -632,51 +665,105 @@ for the designs above; and the command line (formats parse, the pasted
 ## Identification: identify (eqs. 44-46)
 
 ```
-furuta-sim identify [--cutoff HZ] [--eq-cutoff HZ] [--trim-start S]
-                    [--trim-end S] [--weight-theta W] [--min-speed RAD_S] DATA
+furuta-sim identify [OPTIONS] DATA...
 ```
 
-Record a run, get a scenario that reproduces it. With Coulomb + viscous
-friction on the arm (eq. 42) and none on the pendulum, the equations of
-motion are linear in *p = (alpha, beta, gamma, delta, tau_c, tau_v)*
-(*../shared/MODEL.md*, "Parameter identification"):
+Record runs, get a scenario that reproduces them. With the general rigid
+body (*D11 = alpha + beta_s sin^2 theta*, issue 13) and Coulomb + viscous
+friction (eq. 42) on both joints, Lagrange's equations are linear in
+*p = (alpha, beta, beta_s, gamma, delta, tau_c, tau_v, tau_c_theta, b_theta)*
+(*../shared/MODEL.md*, "Parameter identification"; derivation in
+*include/furuta/ident.h*):
 
 ```
-row 1 (arm):      phiddot alpha + (s^2 phiddot + 2 c s phidot thetadot) beta
+row 1 (arm):      phiddot alpha + (s^2 phiddot + 2 c s phidot thetadot) beta_s
                   + (c thetaddot - s thetadot^2) gamma + sgn(phidot) tau_c
                   + phidot tau_v = tau_u
-row 2 (pendulum): (thetaddot - c s phidot^2) beta + c phiddot gamma - s delta = 0
+row 2 (pendulum): thetaddot beta - c s phidot^2 beta_s + c phiddot gamma - s delta
+                  + sgn(thetadot) tau_c_theta + thetadot b_theta = 0
 ```
 
-*identify* estimates the velocities and accelerations from the measured
-angles, stacks both rows over the samples and solves for *p* by least
-squares. *DATA* is a CSV file (*-*: standard input) whose first line names
-the columns; *t*, *phi*, *theta* and *tau_u* are required, in any order,
-other columns are ignored (furuta-sim's own output is fine as it is). Time
-stamps must increase strictly but need not be uniform. Numbers follow the
+By default *beta_s = beta* (Gäfvert's model: the two columns are added) and
+the pendulum joint has no friction, which gives the six parameters of eq.
+(44). *identify* estimates the derivatives from the measured angles, stacks
+both rows over the samples of every recording and solves for the free
+parameters by least squares. Each *DATA* is a CSV file (*-*: standard
+input) whose first line names the columns; *t*, *phi*, *theta* and *tau_u*
+are required, in any order, other columns are ignored (furuta-sim's own
+output is fine as it is; logged velocities, whether forward or backward
+differences, are not used: the angles are differentiated). Time stamps
+must increase strictly but need not be uniform. Numbers follow the
 scenario syntax (*nan*, *inf*, *0x10*, empty fields are errors), every row
 has as many fields as the header, at least 20 rows; *#* lines and blank
 lines are skipped. Angles logged modulo 2 pi are unwrapped (a jump of more
 than pi between two rows is taken as a wrap; the output says how many).
 
+Several files (up to 32) are each differentiated on their own, at their own
+sampling rate (the cutoffs are in Hz, so the filters are the same in time:
+mixing 250 Hz and 500 Hz logs is fine), and their equations stacked. With
+several files, one may lack *phi* and the input: a free swing with the arm
+locked contributes the pendulum's equation only (its quiet equations
+determine delta/beta and the pendulum's friction far better than a driven
+run's).
+
 *--cutoff HZ*
-	cutoff of the differentiation; the motion's content should lie below *HZ/4*; default: 15
+	cutoff of the differentiation; the motion's velocities should lie below *HZ/4*; default: 15
 
 *--eq-cutoff HZ*
-	cutoff of the low-pass applied alike to every regressor column and to *y*; *<= --cutoff*; default: *cutoff/5*
+	cutoff of the low-pass applied alike to every equation's columns and *y*; *<= --cutoff*; default: *cutoff/5*
 
 *--trim-start S*, *--trim-end S*
-	drop the first / last *S* seconds; default: 0
+	drop the first / last *S* seconds of each file; default: 0
 
 *--weight-theta W*
-	weight (*> 0*) of row 2 against row 1 (both are torques, N m); default: 1
+	weight (*> 0*) of row 2 against row 1, on top of the per-recording weights; default: 1
 
 *--min-speed RAD_S*
-	below this *|phidot|* the arm counts as at rest (see "Exclusion"); default: 0.05
+	below this *|phidot|* the arm counts as at rest (see "Exclusion"); about 1 for an input that switches every few samples; default: 0.05
+
+*--fix KEY=VALUE*
+	a known parameter (repeatable), e.g. a published *beta*; *beta_s*, *gamma* and *theta_offset* may be negative, the others *>= 0*
+
+*--fit LIST*
+	also fit these of *beta_s*, *tau_c_theta*, *b_theta*, *theta_offset*
+
+*--pendulum-only*
+	row 2 alone (the arm locked, or no input logged); *phi* may be missing (read as 0); row 1's parameters are not reported, nor *gamma* without *phi*; row 2 is homogeneous: fix *beta*
+
+*--motor R_m=OHM,k_t=NM_A,k_m=VS_RAD*
+	the DC motor: read the voltage *u*; *tau_u = k_t (u - k_m phidot) / R_m*
+
+*--scenario FILE*
+	the motor from *FILE*'s *[motor]* (an error if it has none)
+
+*--input hold|linear*
+	the logged input between rows: held (a DAC's zero-order hold) or linear; default: hold for *u*, linear for *tau_u*
+
+*--delay S|auto*
+	the input acts *S* seconds late; *auto*: the delay from 0 to 4 samples (a grid of half samples, refined by a parabola) that minimises row 1's residual; default: 0
+
+*--rate HZ*
+	the files have no *t*: row *k* is at *k / HZ* (sampling jitter then shows as noise, see below)
+
+*--degrees*
+	*phi* and *theta* are in degrees; default: radians
+
+*--theta-zero up|hanging*
+	where *theta = 0* is in the logs; *hanging* adds pi (Quanser's convention); default: up
 
 
-Options are strict as for the analysis commands (plain decimal numbers, each
-option once, unknown options are errors).
+The output's *theta_offset* (fitted with *--fit theta_offset*) is the logs'
+error, not a model parameter: the true *theta* is the logged one plus it (an
+encoder zeroed a count or two off the hanging rest; fixed, it shifts *theta*
+exactly; fitted, row 2 gains its first-order term *-delta theta_offset*
+*cos(theta)*). Options are strict as for the analysis commands (plain
+decimal numbers, each option once, unknown options are errors).
+
+Conventions of real logs: a *u* column and no *tau_u* without a motor is an
+error that names *--motor*/*--scenario*; a negative *delta* with *theta* near
+0 most of the time is refused with the hint *--theta-zero hanging*; angles
+whose steps are multiples of *360/2^k* are warned about as degrees
+(*--degrees*).
 
 ## The method
 
@@ -694,7 +781,27 @@ variance, so the cutoff can sit lower, and the noise falls like
 *cutoff^5*. A pendulum swinging 130 degrees is far from sinusoidal: with
 degree 4 the Lund rig recording needed a 25 Hz cutoff, with degree 6
 15 Hz. Samples within *W* of either end of the data have no estimate.
-*tau_u* passes the same filter, so that *y* is filtered like the columns.
+Before that, a step of *phi* or *theta* far off what its neighbours
+predict (more than 8 counts, or 0.02 rad unquantised, and 20 times the
+typical deviation) is reported as *FILE:LINE* (a lost sample, an
+encoder glitch), and the recording is split there: no fit crosses it.
+1b. *Every term a second derivative.* Row 1 is *d/dt* of the arm's
+momentum, and *c phiddot = d/dt(c phidot) + s thetadot phidot*, so every
+term of both rows is the second derivative of something the angles give
+directly or through exact integrals: *phi*, *int s^2 dphi*, *s*,
+*int phi dt*, *iint u dt* for row 1; *theta*, *int c dphi + iint s*
+*thetadot phidot dt*, *iint c s phidot^2 dt*, *iint s dt*,
+*iint sgn(thetadot) dt*, *int theta dt*, *iint c dt* for row 2 (trapezoids,
+Stieltjes sums at the midpoint's angle, the sign integrated between
+interpolated zero crossings, the input's double integral exact for a
+held or a linear input, delayed by *--delay*). Each column is the local
+fit's second derivative of its series: one linear filter on every term
+and on the input, whatever the motion's content. (With the columns made
+from the fitted derivatives and *u* merely smoothed, an input that
+switches every few samples, whose *phiddot* jumps every few samples, gave
+alpha..delta 1-2 % off and *tau_c* 40 %: the second-derivative filter
+and the value filter differ above *cutoff/4*.) The arm's sign column is
+*sgn(phidot)* itself (row 1's samples have no reversal within a window).
 2. *Exclusion.* A sample is _slow_ when *|phidot| < min_speed* or *phidot*
 changes sign between it and the next. Row 1 is used only where no slow
 sample lies within *W*: *sgn(phidot)* is undefined at rest, a stuck
@@ -702,9 +809,12 @@ arm's friction is the constraint torque, not *tau_c sgn(phidot)*
 (MODEL.md, "Exact stick-slip"), and at every stop, breakaway and
 reversal *phiddot* jumps (the friction jumps by up to *2 tau_c*), which
 no smooth fit follows: every fit whose window holds the jump is biased.
-Row 2 does not involve the friction and holds on a stuck arm too, so it
-is dropped only within *W* of the edges of slow stretches, where the
-jumps are. (*--min-speed* well above the noise of the velocity estimate,
+Row 2 holds on a stuck arm too, so it is dropped only within *W* of the
+edges of the arm's slow stretches, where the jumps are; with pendulum
+friction in the model also within *W* of the pendulum at rest (*|thetadot|*
+*< min_speed* for at least *W*), but not at its reversals: excluding every
+reversal of a swinging pendulum leaves almost nothing, and its sign
+column follows the reversal through step 1b. (*--min-speed* well above the noise of the velocity estimate,
 about 0.01 rad/s for 2048-count encoders at 1 kHz.)
 3. *Filtering and decimating the equations.* Noise in the regressor
 biases least squares towards zero ("errors in variables"), and the noise
@@ -720,61 +830,96 @@ differentiated noise 20 times (with 2048-count encoders and 0.001 rad of
 noise the Lund rig's estimates shrank by 2-3 % with *--eq-cutoff 15*, by
 0.25-0.45 % with the default 3 Hz). Taking equations at twice its cutoff
 leaves the residuals nearly uncorrelated, as the standard errors assume.
-4. *Least squares.* Row 2 is multiplied by *--weight-theta*, the columns
+4. *Least squares.* The columns of fixed parameters (and the motor's
+back-EMF, coefficient *k_t k_m / R_m*) times their values move to *y*.
+Each recording's rows are weighted by the inverse of their residual RMS
+in a first, unweighted fit (a free swing's quiet pendulum equations beside
+a driven run's noisy ones), row 2 also by *--weight-theta*; the columns
 are scaled to unit norm, and the problem is solved by Householder QR
 (*src/lsq.c*; never the normal equations, which square the condition
 number). Standard errors: *sqrt(s^2 diag((R^T R)^-1))* with the residual
-variance *s^2 = |r|^2 / (m - 6)*, scaled back. The condition number is
+variance *s^2 = |r|^2 / (m - free)*, scaled back. The condition number is
 that of the scaled regressor (so it does not depend on units), from the
 singular values of *R* by one-sided Jacobi rotations.
 *Noise bias.* Noise in the columns biases the estimate by
-*-(A^T A)^-1 N p* to first order, *N* the noise's sum of squares. *N* is
-measured, not modelled: steps 1-3 are repeated with fits to the
-even-indexed and to the odd-indexed samples alone, whose noises are
+*-(A^T A)^-1 N P* to first order, *N* the noise's cross sums of squares
+of the free columns with all columns (*y* included, *P* its coefficient -1). *N* is measured, not modelled: steps 1-3 are repeated with fits to
+the even-indexed and to the odd-indexed samples alone, whose noises are
 independent and twice the full fit's in variance, so their difference
-*d* has *E[d d^T] = 4 N*. (The prediction tracks the real error: for a
-weakly driven recording it predicted -3.5 %, -5.1 %, -4.4 %, -5.5 % for
-alpha..delta where the errors were -4.1 %, -4.1 %, -4.6 %, -4.2 %.)
+*d* has *E[d d^T] = 4 N*; for quantised angles also with a uniform dither
+of one count added (the even/odd split misses quantisation where the
+angle creeps less than a count per sample: both halves see the same
+staircase), and the larger is used. (The prediction tracks the real
+error: for a weakly driven recording it predicted -3.5 %, -5.1 %, -4.4 %, -5.5 % for alpha..delta where the errors were -4.1 %, -4.1 %, -4.6 %, -4.2 %.) A bias is flagged when it exceeds both 1 % of the estimate and
+one standard error, refused when it exceeds both 10 % and 3 standard
+errors: an absolute test, so that a parameter that is truly 0 is tested
+too. The same *d* (or dither) gives the residual that the noise explains,
+per recording and row (*noise_rms*).
 
 ## Output
 
-A scenario fragment that furuta-sim accepts as it stands: *[model]* with
-the lumped *alpha beta gamma delta* and *[friction]* with *model = coulomb*,
-*tau_c*, *tau_v* (17 significant digits). Paste it into a scenario with the
-other sections. Diagnostics are *# KEY = VALUE* comment lines:
+A scenario fragment: *[model]* with *alpha beta gamma delta* (and *beta_s*
+unless tied, *b_theta* when in the model) and *[friction]* with
+*model = coulomb*, *tau_c*, *tau_v* (17 significant digits), both only for
+the parameters in the equations used (*--pendulum-only*: no *alpha*,
+*tau_c*, *tau_v*). With *tau_c_theta* in the model the pendulum's friction is written as the
+section *[pendulum_friction]* with *model = coulomb*, *tau_c* (identify's
+*tau_c_theta*) and *tau_v* (*b_theta*, then not in *[model]*); its comment
+keys keep identify's names (*stderr.tau_c_theta*). *theta_offset* follows
+as comment lines: it belongs to the logs.
+Diagnostics are *# KEY = VALUE* comment lines:
 
 - the settings: *cutoff*, *eq_cutoff*, *window* (*W*), *average_window*,
-  *spacing*, *min_speed*, *weight_theta*, *t_first*, *t_last*;
-- the data: *rows*, *rows_estimated*, *rows_slow*, *rows_used.arm*,
-  *rows_used.pendulum* (the samples used by each row), *equations.arm*,
+  *spacing*, *min_speed*, *weight_theta*, *delay*, *motor.R_m*, *motor.k_t*,
+  *motor.k_m*, *t_first*, *t_last*;
+- the data, summed: *recordings*, *rows*, *rows_estimated*, *rows_slow*,
+  *rows_used.arm*, *rows_used.pendulum*, *equations.arm*,
   *equations.pendulum*, *unwrapped*;
 - the fit: *condition_number*, *singular_values*, *residual_rms* (of the
-  weighted equations), *residual_rms.arm*, *residual_rms.pendulum* [N m];
+  weighted equations), *residual_rms.arm*, *residual_rms.pendulum*,
+  *noise_rms.arm*, *noise_rms.pendulum* [N m];
+- per recording *N* (1, 2, ...): *recording.N* (its name),
+  *recording.N.sample_spacing* (median), *.t_first*, *.t_last*, *.rows*,
+  *.jumps*, *.segments*, *.rows_used.arm*, *.rows_used.pendulum*,
+  *.equations.arm*, *.equations.pendulum*, *.residual_rms.arm*,
+  *.residual_rms.pendulum*, *.noise_rms.arm*, *.noise_rms.pendulum*,
+  *.unresolved* (the velocities' relative RMS change from fits at twice the
+  cutoff, noise removed; -1 when not measured);
 - per parameter P, after its key: *stderr.P*, *rel_stderr.P*, *noise_bias.P*
-  (the expected error from the noise), *rel_noise_bias.P*, and
-  *estimate.P* when a negative *tau_c* or *tau_v* was written as 0;
+  (the expected error from the noise), *rel_noise_bias.P*, *estimate.P*
+  when a negative friction coefficient was written as 0; *fixed.P* for a
+  given value, *tied.beta_s = beta*;
 - *# warning: ...* lines, which are also printed on stderr.
 
 Warnings (status 0): a relative standard error above 10 % ("poorly
-determined"), a noise bias above 1 % ("biased by the noise"), a condition
-number above 1e5, a negative *tau_c* or *tau_v* within 3 standard errors of
-0 (written as 0).
+determined"), a noise bias above 1 % and one standard error, a condition
+number above 1e5, a negative friction coefficient within 3 standard errors
+of 0 (written as 0), a step cut out as a jump (*FILE:LINE*), a row's
+residual above 5 times what the noise explains and above 1 % of its largest
+term ("a term is missing from the model": a delay, pendulum friction,
+*beta_s*, an offset), *unresolved* above 5 % ("raise --cutoff"; it
+measures only what the fits at twice the cutoff resolve), angles that look
+like degrees, a delay estimate at the end of its search.
 
 Status 3, nothing on stdout, the reason on stderr, when the data do not
 determine the parameters: no usable sample of row 1 (the arm never moves
 faster than *--min-speed* for longer than the window: then *alpha*, *tau_c*
-and *tau_v* cannot be identified, and row 2 alone fixes only *delta/beta*);
-*tau_u* zero in every sample used (homogeneous equations: the parameters
-only up to a common factor); a scaled singular value below 1e-8 of the
-largest (the message names the parameters in that direction); a noise bias
-above 10 % of any estimate; estimates that are not a pendulum
-(*alpha\*beta - gamma^2 <= 0*, ...) or a friction coefficient negative by
-more than 3 standard errors; fewer than 12 equations; data no longer than
-the window. Status 2 for a bad command line or DATA file (*FILE:LINE:*
-*message*: a missing column, time not increasing, a bad number, a ragged
-row, fewer than 20 rows) and for options that do not fit the data (a trim
-that leaves fewer than 20 rows, a cutoff above what the sampling resolves:
-the window must hold 10 samples). Statuses 1 and 4 as elsewhere.
+and *tau_v* cannot be identified, and row 2 alone fixes only ratios: the
+message names *--pendulum-only* and *--fix beta*); homogeneous equations
+(*tau_u* 0 in every sample used and nothing fixed); a scaled singular value
+below 1e-8 of the largest (the message names the parameters in that
+direction and *--fix*); a noise bias above 10 % and 3 standard errors;
+estimates that are not a pendulum (*alpha\*beta - gamma^2 <= 0*,
+*alpha + beta_s <= 0*, *delta <= 0* with the *--theta-zero hanging* hint
+...) or a friction coefficient negative by more than 3 standard errors;
+fewer equations than twice the free parameters; data no longer than the
+window. Status 2 for a bad command line or DATA file (*FILE:LINE:*
+*message*: a missing column, a *u* column without a motor, *t* with
+*--rate*, time not increasing, a bad number, a ragged row, fewer than 20
+rows), for a *--scenario* without *[motor]*, and for options that do not
+fit a recording (a trim that leaves fewer than 20 rows, a cutoff above what
+its sampling resolves: the window must hold 10 samples; with several files
+the message names the file). Statuses 1 and 4 as elsewhere.
 
 ## Accuracy (tests/ident/cli.sh, suites cli and unit)
 
@@ -784,30 +929,77 @@ friction *tau_c = 0.01 N m*, *tau_v = 0.001 N m s/rad*, hanging, a chirp
 the identified parameters, default options:
 
 exact angles
-	alpha: +0.035 %; beta: -0.076 %; gamma: -0.001 %; delta: -0.080 %; tau_c: +0.018 %; tau_v: +0.256 %; condition number: 6.02
+	alpha: +0.003 %; beta: -0.010 %; gamma: +0.005 %; delta: -0.005 %; tau_c: -0.003 %; tau_v: +0.007 %; condition number: 3.59
 
 irregular time stamps (a third of the rows dropped)
-	alpha: +0.033 %; beta: -0.076 %; gamma: -0.001 %; delta: -0.080 %; tau_c: +0.019 %; tau_v: +0.249 %
+	alpha: +0.004 %; beta: -0.011 %; gamma: +0.005 %; delta: -0.005 %; tau_c: -0.004 %; tau_v: +0.009 %; condition number: 3.62
 
 a multisine instead (6 tones, 0.1-1.07 Hz)
-	alpha: +0.020 %; beta: -0.025 %; gamma: +0.013 %; delta: -0.030 %; tau_c: -0.029 %; tau_v: +0.229 %
+	alpha: +0.002 %; beta: -0.004 %; gamma: +0.003 %; delta: -0.001 %; tau_c: +0.005 %; tau_v: -0.010 %; condition number: 5.22
 
 2048 counts/rev, no noise
-	alpha: -0.12 %; beta: -0.12 %; gamma: -0.12 %; delta: -0.17 %; tau_c: -0.06 %; tau_v: +0.65 %; condition number: 6.05
+	alpha: -0.14 %; beta: -0.09 %; gamma: -0.10 %; delta: -0.13 %; tau_c: -0.09 %; tau_v: +0.48 %; condition number: 5.71
 
 2048 counts/rev + 0.001 rad noise (the shipped file, seed 1)
-	alpha: -0.25 %; beta: -0.42 %; gamma: -0.27 %; delta: -0.45 %; tau_c: -0.60 %; tau_v: +0.82 %; condition number: 6.05
-
-the same, seeds 1-8: largest error
-	alpha: 0.33 %; beta: 0.42 %; gamma: 0.33 %; delta: 0.45 %; tau_c: 1.72 %; tau_v: 3.30 %; condition number: 6.01-6.07
+	alpha: -0.28 %; beta: -0.37 %; gamma: -0.24 %; delta: -0.40 %; tau_c: -0.61 %; tau_v: +0.49 %; condition number: 5.70
 
 
 The tests require 1 % for exact angles and 5 % with the encoders and
-noise. The standard errors match the scatter (over seeds 1-8 *tau_v*'s
-relative standard error was 1.5-1.9 %, its errors' RMS 1.7 %). *tau_v* is
-the hardest: the viscous torque is a tenth of the others. With
-*tau_v = 5e-4* the same recording gives relative standard errors of 4 %,
-too close to 5 % to promise; record longer or drive the arm faster.
+noise. *tau_v* is the hardest: the viscous torque is a tenth of the others.
+
+## Accuracy on real-rig recordings (tests/ident/real.sh, suite cli)
+
+*tests/ident/gen_recording.py* makes recordings independently of
+furuta-sim's integrator (scipy's DOP853, piecewise between the input's
+switches and the joints' reversals): the general rigid body with QUBE-like
+values (*alpha = 4.0679e-4*, *beta = 1.3313e-4*, *beta_s = 1.05e-4*,
+*gamma = 1.3158e-4*, *delta = 0.015186*), *tau_c = 1.5e-3*,
+*tau_v = 4e-4*, pendulum *tau_c_theta = 5e-5*, *b_theta = 2e-5*, the QUBE's
+motor driven by a +-7 V PRBS held 1-4 samples, 2048-count encoders. Errors
+(and in reported standard errors), *--min-speed 1*:
+
+30 s at 250 Hz + 30 s at 500 Hz + two free swings (15 s, 12 s, arm locked), *--fit beta_s,tau_c_theta,b_theta*
+	alpha: -0.51 % (-4.6); beta: -0.82 % (-4.0); beta_s: +0.17 % (+0.5); gamma: -0.69 % (-4.2); delta: -0.82 % (-4.1); tau_c: -4.1 % (-2.1); tau_v: +2.7 % (+2.1); tau_c_theta: +6.1 % (+1.0); b_theta: -5.8 % (-1.7)
+
+30 s, input one sample late, *--delay auto* (found: 4.06 ms of 4)
+	alpha: -0.34 % (-1.8); beta: +0.31 % (+0.5); beta_s: +2.1 % (+2.3); gamma: -0.53 % (-1.6); delta: +0.53 % (+0.9); tau_c: +1.4 % (+0.4); tau_v: -0.87 % (-0.4)
+
+the same, *--delay 0*
+	alpha: -2.3 %; beta: -5.3 %; beta_s: -2.8 %; gamma: -6.1 %; delta: -4.9 %; tau_c: +65 %; tau_v: -43 %
+
+30 s, no time stamps, jitter 0.2 ms (5 % of a step), *--rate 250*
+	alpha: -0.40 % (-1.5); beta: -0.35 % (-0.5); beta_s: -0.51 % (-0.5); gamma: -0.27 % (-0.7); delta: -0.56 % (-0.7); tau_c: +4.3 % (+1.1); tau_v: -1.3 % (-0.5)
+
+
+furuta-sim's own recording of the rigid-body QUBE-Servo 2 preset
+(*scenarios/qube-servo2.ini* with *J_pz = 1e-5*, *b_theta = 2e-5*,
+*tau_c = 1.5e-3*, *tau_v = 4e-4*; its motor through a held table of a +-7 V
+PRBS, 40 s at 250 Hz, 2048 counts; *--scenario* for the motor,
+*--fit beta_s,b_theta*): alpha -0.20 %, beta -1.30 %, beta_s -0.89 %,
+gamma -0.68 %, delta -1.40 % (3.7 standard errors), b_theta -0.34 %,
+tau_c +6.2 %, tau_v -3.0 %.
+
+So the 2 % target holds for the inertias and gravity but the standard
+errors understate the stacked fit's errors (4 of them), and the friction
+coefficients come within 2-6 %, not 2 %: on exact (unquantised) angles the
+same stack still gives beta and delta -0.5 %, a bias of the method with
+this input that is not found yet (the products of fitted velocities inside
+the integrals of step 1b are the suspects). *--delay 0* on the late
+recording warns that the arm's residual is 6 times what the noise explains
+("an input delay?").
+
+The real QUBE-Servo 3 free oscillation (*tests/data/qube3*, MIT; 250 Hz,
+2048 counts, the arm locked; its README) with *--pendulum-only --fix*
+*beta=1.324e-4 --trim-start 11.1 --trim-end 6.7 --fit*
+*tau_c_theta,theta_offset*: *delta/beta = 120.07 +- 0.44 s^-2* against
+*120.7* from the period, *tau_c_theta = 5.4e-6 +- 2.3e-6 N m* against
+*6.6e-6* from the linear envelope (the README's 6.2e-6 scaled to this
+delta), *theta_offset = 0.0030 rad*, one count, as the README's "true rest
+about -1 count". Without the offset the pendulum's residual is 5.5 times
+what the noise explains (warned) and *delta/beta* 1 % lower. Coulomb and
+viscous friction together are not separable in this record (the envelope
+is nearly linear): *b_theta* comes out with a standard error as large as
+itself.
 
 ## Walk-through: record, identify, re-simulate, compare
 
@@ -819,15 +1011,15 @@ furuta-sim scenarios/identification.ini > run.csv
 furuta-sim identify run.csv > identified.ini
 grep -v '^#' identified.ini
 #   [model]
-#   alpha = 0.0033388662759172142
-#   beta = 0.0038690478771606115
-#   gamma = 0.002481244151501407
-#   delta = 0.097184189725603345
+#   alpha = 0.0033379940696430127
+#   beta = 0.0038708918646516727
+#   gamma = 0.0024818696190603879
+#   delta = 0.097230546966958251
 #
 #   [friction]
 #   model = coulomb
-#   tau_c = 0.0099404366461460104
-#   tau_v = 0.0010081727434932799
+#   tau_c = 0.0099393760465347723
+#   tau_v = 0.0010049294866798203
 
 # 3. re-simulate: the identified model with the recording's initial
 #    state, input and solver settings
@@ -841,10 +1033,10 @@ furuta-sim $exact resim.ini > resim.csv
 build/tools/csvcmp --verbose --rtol 0.02 --atol 0.05 truth.csv resim.csv
 #   3001 data rows compared, 0 cells out of tolerance
 #   column    rtol  atol  max|diff|  ...
-#   phi       0.02  0.05  0.0265
-#   phidot    0.02  0.05  0.123      (of up to 9.6 rad/s)
-#   theta     0.02  0.05  0.0174
-#   thetadot  0.02  0.05  0.0636
+#   phi       0.02  0.05  0.032
+#   phidot    0.02  0.05  0.143      (of up to 9.6 rad/s)
+#   theta     0.02  0.05  0.0184
+#   thetadot  0.02  0.05  0.0684
 ```
 
 For a real rig, step 1 is your logger's CSV (*t, phi, theta, tau_u* in SI
