@@ -947,8 +947,11 @@ static int compare_events(const options *o, tube *tb)
             result = CMP_ERROR;
             goto cleanup;
         }
-        memcpy(tb->events, ta, (size_t)na * sizeof *ta);
-        memcpy(tb->events + na, tc, (size_t)nc * sizeof *tc);
+        /* ta, tc are NULL when a file lists no events */
+        if (na > 0)
+            memcpy(tb->events, ta, (size_t)na * sizeof *ta);
+        if (nc > 0)
+            memcpy(tb->events + na, tc, (size_t)nc * sizeof *tc);
         tb->nevents = (size_t)(na + nc);
         qsort(tb->events, tb->nevents, sizeof *tb->events, cmp_double);
     }
