@@ -8,6 +8,8 @@
 
 #include "furuta/linalg.h"
 
+#include "names.h"
+
 static const double pi = 3.14159265358979323846;
 
 void fu_analysis_x0(fu_about about, double x0[4])
@@ -20,15 +22,13 @@ void fu_analysis_x0(fu_about about, double x0[4])
 
 const char *fu_analysis_eq_kind_name(fu_eq_kind kind)
 {
-    switch (kind) {
-    case FU_EQ_HANGING:
-        return "hanging";
-    case FU_EQ_UPRIGHT:
-        return "upright";
-    case FU_EQ_SPINNING:
-        return "spinning";
-    }
-    return "?";
+    static const char *const kind_names[] = {
+        [FU_EQ_HANGING] = "hanging",
+        [FU_EQ_UPRIGHT] = "upright",
+        [FU_EQ_SPINNING] = "spinning",
+    };
+    static const fu_names kinds = FU_NAMES(kind_names);
+    return fu_names_of(&kinds, (int)kind);
 }
 
 double fu_analysis_spin_threshold(const fu_params *p)

@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "names.h"
+
 static const double pi = 3.14159265358979323846;
 
 enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
@@ -369,20 +371,20 @@ static const char *const about_names[] = {
     [FU_ABOUT_HANGING] = "hanging",
 };
 
+static const fu_names abouts = FU_NAMES(about_names);
+
 const char *fu_control_about_name(fu_about a)
 {
-    return about_names[a];
+    return fu_names_of(&abouts, (int)a);
 }
 
 int fu_control_about_parse(const char *name, fu_about *out)
 {
-    for (size_t i = 0; i < sizeof about_names / sizeof about_names[0]; i++) {
-        if (strcmp(name, about_names[i]) == 0) {
-            *out = (fu_about)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&abouts, name, &v) != 0)
+        return -1;
+    *out = (fu_about)v;
+    return 0;
 }
 
 static const char *const cause_names[] = {
@@ -394,5 +396,6 @@ static const char *const cause_names[] = {
 
 const char *fu_control_cause_name(fu_ctl_cause c)
 {
-    return cause_names[c];
+    static const fu_names causes = FU_NAMES(cause_names);
+    return fu_names_of(&causes, (int)c);
 }

@@ -5,6 +5,8 @@
 
 #include "furuta/fmt.h"
 
+#include "names.h"
+
 static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_T] = "t",
     [FU_COL_PHI] = "phi",
@@ -23,21 +25,20 @@ static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_WORK_U] = "work_u",
 };
 
+static const fu_names columns = FU_NAMES(column_names);
+
 const char *fu_csv_column_name(fu_column c)
 {
-    return column_names[c];
+    return fu_names_of(&columns, (int)c);
 }
 
 static int lookup_column(const char *name, size_t len, fu_column *out)
 {
-    for (int i = 0; i < FU_COL_COUNT; i++) {
-        if (strlen(column_names[i]) == len
-            && strncmp(column_names[i], name, len) == 0) {
-            *out = (fu_column)i;
-            return 0;
-        }
-    }
-    return -1;
+    const int v = fu_names_find(&columns, name, len);
+    if (v < 0)
+        return -1;
+    *out = (fu_column)v;
+    return 0;
 }
 
 int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],

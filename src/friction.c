@@ -21,6 +21,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "names.h"
+
 enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
 
 static int is_exact(const fu_friction *fr)
@@ -815,20 +817,20 @@ static const char *const model_names[] = {
     [FU_FRICTION_KARNOPP] = "karnopp",
 };
 
+static const fu_names models = FU_NAMES(model_names);
+
 const char *fu_friction_model_name(fu_friction_model model)
 {
-    return model_names[model];
+    return fu_names_of(&models, (int)model);
 }
 
 int fu_friction_model_parse(const char *name, fu_friction_model *out)
 {
-    for (size_t i = 0; i < sizeof model_names / sizeof model_names[0]; i++) {
-        if (strcmp(name, model_names[i]) == 0) {
-            *out = (fu_friction_model)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&models, name, &v) != 0)
+        return -1;
+    *out = (fu_friction_model)v;
+    return 0;
 }
 
 static const char *const cause_names[] = {
@@ -844,9 +846,11 @@ static const char *const cause_names[] = {
     [FU_CAUSE_SLIDE_END] = "slide_end",
 };
 
+static const fu_names causes = FU_NAMES(cause_names);
+
 const char *fu_friction_cause_name(fu_cause c)
 {
-    return cause_names[c];
+    return fu_names_of(&causes, (int)c);
 }
 
 /* the pendulum joint's (its only causes) */
@@ -859,7 +863,9 @@ static const char *const pend_cause_names[] = {
 
 const char *fu_friction_pend_cause_name(fu_cause c)
 {
-    return c <= FU_CAUSE_REVERSAL ? pend_cause_names[c] : cause_names[c];
+    static const fu_names pend_causes = FU_NAMES(pend_cause_names);
+    return c <= FU_CAUSE_REVERSAL ? fu_names_of(&pend_causes, (int)c)
+                                  : fu_names_of(&causes, (int)c);
 }
 
 static const char *const mode_names[] = {
@@ -876,5 +882,6 @@ static const char *const mode_names[] = {
 
 const char *fu_friction_mode_name(fu_mode m)
 {
-    return mode_names[m];
+    static const fu_names modes = FU_NAMES(mode_names);
+    return fu_names_of(&modes, (int)m);
 }

@@ -42,6 +42,8 @@
 #include "furuta/lsq.h"
 #include "furuta/model.h"
 
+#include "names.h"
+
 static const double pi = 3.14159265358979323846;
 
 /* The local fits' polynomial degree (step 1); FU_IDENT_DIFF_NU belongs to
@@ -54,17 +56,16 @@ static const char *const param_names[FU_IDENT_NPAR] = {
     "tau_c_theta", "b_theta", "theta_offset",
 };
 
+static const fu_names params = FU_NAMES(param_names);
+
 const char *fu_ident_param_name(int k)
 {
-    return k >= 0 && k < FU_IDENT_NPAR ? param_names[k] : "?";
+    return fu_names_of(&params, k);
 }
 
 int fu_ident_param_index(const char *name)
 {
-    for (int k = 0; k < FU_IDENT_NPAR; k++)
-        if (strcmp(name, param_names[k]) == 0)
-            return k;
-    return -1;
+    return fu_names_find(&params, name, strlen(name));
 }
 
 void fu_ident_default_options(fu_ident_options *o)

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "names.h"
+
 static const double pi = 3.14159265358979323846;
 
 /* Sine: pieces are the half periods between extrema, numbered by
@@ -512,20 +514,20 @@ static const char *const type_names[] = {
     [FU_INPUT_SWINGUP] = "swingup",
 };
 
+static const fu_names types = FU_NAMES(type_names);
+
 const char *fu_input_type_name(fu_input_type type)
 {
-    return type_names[type];
+    return fu_names_of(&types, (int)type);
 }
 
 int fu_input_type_parse(const char *name, fu_input_type *out)
 {
-    for (size_t i = 0; i < sizeof type_names / sizeof type_names[0]; i++) {
-        if (strcmp(name, type_names[i]) == 0) {
-            *out = (fu_input_type)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&types, name, &v) != 0)
+        return -1;
+    *out = (fu_input_type)v;
+    return 0;
 }
 
 int fu_input_is_open_loop(fu_input_type type)
@@ -539,19 +541,18 @@ static const char *const interp_names[] = {
     [FU_INTERP_HOLD] = "hold",
 };
 
+static const fu_names interps = FU_NAMES(interp_names);
+
 const char *fu_input_interp_name(fu_interp interp)
 {
-    return interp_names[interp];
+    return fu_names_of(&interps, (int)interp);
 }
 
 int fu_input_interp_parse(const char *name, fu_interp *out)
 {
-    for (size_t i = 0; i < sizeof interp_names / sizeof interp_names[0];
-         i++) {
-        if (strcmp(name, interp_names[i]) == 0) {
-            *out = (fu_interp)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&interps, name, &v) != 0)
+        return -1;
+    *out = (fu_interp)v;
+    return 0;
 }

@@ -12,6 +12,7 @@ lib_sources = files(
   'lsq.c',
   'measure.c',
   'model.c',
+  'names.c',
   'npy.c',
   'output.c',
   'nvec.c',
