@@ -8,14 +8,13 @@
 
 #include "furuta/linalg.h"
 
+#include "mathconst.h"
 #include "names.h"
-
-static const double pi = 3.14159265358979323846;
 
 void fu_analysis_x0(fu_about about, double x0[4])
 {
     x0[0] = x0[1] = x0[3] = 0.0;
-    x0[2] = about == FU_ABOUT_HANGING ? pi : 0.0;
+    x0[2] = about == FU_ABOUT_HANGING ? FU_PI : 0.0;
 }
 
 /* ---- equilibria ------------------------------------------------------------ */
@@ -41,7 +40,7 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
                            fu_equilibrium eq[4])
 {
     int n = 0;
-    eq[n++] = (fu_equilibrium){ FU_EQ_HANGING, phidot0, pi };
+    eq[n++] = (fu_equilibrium){ FU_EQ_HANGING, phidot0, FU_PI };
     eq[n++] = (fu_equilibrium){ FU_EQ_UPRIGHT, phidot0, 0.0 };
     /* eq. (26) of the general model: cos(theta0) = -delta / (beta_s
      * phidot0^2), |.| <= 1. beta_s > 0 (every physical pendulum): the
@@ -56,9 +55,10 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
     if (ratio > 1.0 && ratio <= 1.0 + 4 * DBL_EPSILON)
         ratio = 1.0;
     if (ratio <= 1.0) {
-        const double theta0 = p->beta_s > 0.0 ? pi - acos(ratio) : acos(ratio);
+        const double theta0 = p->beta_s > 0.0 ? FU_PI - acos(ratio)
+                                              : acos(ratio);
         eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, theta0 };
-        if (theta0 < pi && theta0 > 0.0)
+        if (theta0 < FU_PI && theta0 > 0.0)
             eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, -theta0 };
     }
     return n;

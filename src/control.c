@@ -4,9 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "mathconst.h"
 #include "names.h"
-
-static const double pi = 3.14159265358979323846;
 
 enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
 
@@ -42,18 +41,18 @@ int fu_control_sampled(const fu_control *c, const fu_ctl_state *st)
 
 static double theta0(const fu_control *c)
 {
-    return c->about == FU_ABOUT_HANGING ? pi : 0.0;
+    return c->about == FU_ABOUT_HANGING ? FU_PI : 0.0;
 }
 
 /* The wrap count that puts theta - theta0 - 2 pi wrap in (-pi, pi]. */
 static long nearest_wrap(const fu_control *c, double theta)
 {
-    return (long)ceil((theta - theta0(c) - pi) / (2.0 * pi));
+    return (long)ceil((theta - theta0(c) - FU_PI) / (2.0 * FU_PI));
 }
 
 static double angle_error(const fu_control *c, long wrap, double theta)
 {
-    return theta - theta0(c) - 2.0 * pi * (double)wrap;
+    return theta - theta0(c) - 2.0 * FU_PI * (double)wrap;
 }
 
 /* eq. (36): u = -L (x - x0), x0 = (0, 0, theta0, 0) */
@@ -247,10 +246,10 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
             g[i] = (u_raw(c, st, p, u_open, y) + limit_of(c)) / limit_of(c);
             break;
         case R_WRAP_UP:
-            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) - pi) / pi;
+            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) - FU_PI) / FU_PI;
             break;
         case R_WRAP_DOWN:
-            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) + pi) / pi;
+            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) + FU_PI) / FU_PI;
             break;
         case R_CATCH:
             g[i] = cos(y[Y_THETA]) - cos(c->catch_angle);

@@ -42,9 +42,8 @@
 #include "furuta/lsq.h"
 #include "furuta/model.h"
 
+#include "mathconst.h"
 #include "names.h"
-
-static const double pi = 3.14159265358979323846;
 
 /* The local fits' polynomial degree (step 1); FU_IDENT_DIFF_NU belongs to
  * it. NCOEF <= FU_LINALG_MAX. */
@@ -299,8 +298,8 @@ static long unwrap(size_t n, double *x)
         const double raw = x[i];
         if (i > 0) {
             const double jump = raw + shift - prev;
-            if (fabs(jump) > pi) {
-                shift -= 2.0 * pi * nearbyint(jump / (2.0 * pi));
+            if (fabs(jump) > FU_PI) {
+                shift -= 2.0 * FU_PI * nearbyint(jump / (2.0 * FU_PI));
                 count++;
             }
         }
@@ -400,10 +399,10 @@ int fu_ident_read_with(FILE *in, const char *name,
     }
     const double qraw = quantum(d->n, d->theta);
     d->looks_degrees = !ro->degrees && qraw > 0.0 && degrees_step(qraw);
-    const double f = ro->degrees ? pi / 180.0 : 1.0;
+    const double f = ro->degrees ? FU_PI / 180.0 : 1.0;
     for (size_t i = 0; i < d->n; i++) {
         d->phi[i] *= f;
-        d->theta[i] = d->theta[i] * f + (ro->theta_hanging ? pi : 0.0);
+        d->theta[i] = d->theta[i] * f + (ro->theta_hanging ? FU_PI : 0.0);
     }
     d->step = qraw * f;
     d->unwrapped = unwrap(d->n, d->phi) + unwrap(d->n, d->theta);

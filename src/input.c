@@ -8,16 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mathconst.h"
 #include "names.h"
-
-static const double pi = 3.14159265358979323846;
 
 /* Sine: pieces are the half periods between extrema, numbered by
  * floor(u) with u = 2 f t + phase/pi - 1/2 (u is an integer at each
  * extremum, where 2 pi f t + phase = pi/2 + k pi). */
 static double sine_half_periods(const fu_input *in, double t)
 {
-    return 2.0 * in->frequency * t + in->phase / pi - 0.5;
+    return 2.0 * in->frequency * t + in->phase / FU_PI - 0.5;
 }
 
 /* Count of x[j] <= t in the increasing array x[0..n-1] (binary search). */
@@ -134,14 +133,14 @@ static double chirp_eval(const fu_input *in, long k, double t)
 {
     const int swept = k <= chirp_extrema_before_end(in);
     return in->offset
-           + in->amplitude * sin(2.0 * pi * chirp_cycles(in, t, swept));
+           + in->amplitude * sin(2.0 * FU_PI * chirp_cycles(in, t, swept));
 }
 
 /* ---- multisine ----------------------------------------------------------- */
 
 double fu_input_schroeder_phase(int k, int n)
 {
-    return -pi * (double)(k + 1) * (double)k / (double)n;
+    return -FU_PI * (double)(k + 1) * (double)k / (double)n;
 }
 
 /* The sum g of the unit components (derivative 0), or g' (1) or g'' (2). */
@@ -149,7 +148,7 @@ static double multisine_sum(const fu_input *in, double t, int derivative)
 {
     double s = 0.0;
     for (int k = 0; k < in->nsines; k++) {
-        const double w = 2.0 * pi * in->freqs[k];
+        const double w = 2.0 * FU_PI * in->freqs[k];
         const double arg = w * t + fu_input_schroeder_phase(k, in->nsines);
         switch (derivative) {
         case 0: s += sin(arg); break;
@@ -238,9 +237,9 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
 {
     extrema_search es = { in, 0, 0, 0, 0, NULL, 0, 0, 0 };
     double m1 = 0.0;
-    const double w_max = 2.0 * pi * in->freqs[in->nsines - 1];
+    const double w_max = 2.0 * FU_PI * in->freqs[in->nsines - 1];
     for (int k = 0; k < in->nsines; k++) {
-        const double w = 2.0 * pi * in->freqs[k];
+        const double w = 2.0 * FU_PI * in->freqs[k];
         m1 += w * (1.0 + w * t_end);
         es.m2 += w * w;
         es.m3 += w * w * w;
@@ -275,7 +274,7 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
 
 static double sine_piece_end(const fu_input *in, long k)
 {
-    return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
+    return ((double)(k + 1) + 0.5 - in->phase / FU_PI) / (2.0 * in->frequency);
 }
 
 static long sine_piece(const fu_input *in, double t)
@@ -335,7 +334,8 @@ static double plain_eval(const fu_input *in, long k, double t)
         return k > 0 ? in->slope * (t - in->start) : 0.0;
     case FU_INPUT_SINE:
         return in->offset
-               + in->amplitude * sin(2.0 * pi * in->frequency * t + in->phase);
+               + in->amplitude
+                     * sin(2.0 * FU_PI * in->frequency * t + in->phase);
     case FU_INPUT_TABLE: {
         const size_t n = in->n;
         if (in->interpolation == FU_INTERP_HOLD)

@@ -27,6 +27,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mathconst.h"
+
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_INITIAL, SEC_INPUT, SEC_MOTOR, SEC_SOLVER,
     SEC_OUTPUT, SEC_PENDULUM_FRICTION, SEC_COUNT
@@ -455,7 +457,7 @@ static const char *range_why(range r, double x)
     case RANGE_PRECISION:
         return x >= 1 && x <= 17 ? NULL : "must be between 1 and 17";
     case RANGE_ANGLE:
-        return x > 0 && x < 3.14159265358979323846
+        return x > 0 && x < FU_PI
                ? NULL : "must be > 0 and < pi";
     }
     return NULL;
