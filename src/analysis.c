@@ -13,8 +13,8 @@
 
 void fu_analysis_x0(fu_about about, double x0[4])
 {
-    x0[0] = x0[1] = x0[3] = 0.0;
-    x0[2] = about == FU_ABOUT_HANGING ? FU_PI : 0.0;
+    x0[FU_Y_PHI] = x0[FU_Y_PHIDOT] = x0[FU_Y_THETADOT] = 0.0;
+    x0[FU_Y_THETA] = about == FU_ABOUT_HANGING ? FU_PI : 0.0;
 }
 
 /* ---- equilibria ------------------------------------------------------------ */
@@ -104,9 +104,10 @@ void fu_analysis_linearize(const fu_params *p, fu_about about,
 static void rhs(const fu_params *p, const double x[4], const double u[2],
                 double f[4])
 {
-    f[0] = x[1];
-    f[2] = x[3];
-    fu_model_accel(p, x[1], x[2], x[3], u[0], u[1], &f[1], &f[3]);
+    f[FU_Y_PHI] = x[FU_Y_PHIDOT];
+    f[FU_Y_THETA] = x[FU_Y_THETADOT];
+    fu_model_accel(p, x[FU_Y_PHIDOT], x[FU_Y_THETA], x[FU_Y_THETADOT], u[0],
+                   u[1], &f[FU_Y_PHIDOT], &f[FU_Y_THETADOT]);
 }
 
 /* Central difference of rhs in component j of the joint vector (x, u)
@@ -116,13 +117,13 @@ static void central(const fu_params *p, const double x0[4],
                     const double u0[2], int j, double h, double d[4])
 {
     double xp[6], xm[6], fp[4], fm[4];
-    memcpy(xp, x0, 4 * sizeof *xp);
-    memcpy(xp + 4, u0, 2 * sizeof *xp);
+    memcpy(xp, x0, FU_NSTATE * sizeof *xp);
+    memcpy(xp + FU_NSTATE, u0, 2 * sizeof *xp);
     memcpy(xm, xp, sizeof xm);
     xp[j] += h;
     xm[j] -= h;
-    rhs(p, xp, xp + 4, fp);
-    rhs(p, xm, xm + 4, fm);
+    rhs(p, xp, xp + FU_NSTATE, fp);
+    rhs(p, xm, xm + FU_NSTATE, fm);
     const double dist = xp[j] - xm[j];
     for (int i = 0; i < 4; i++)
         d[i] = (fp[i] - fm[i]) / dist;

@@ -7,8 +7,6 @@
 #include "mathconst.h"
 #include "names.h"
 
-enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
-
 /* The root functions a controller state watches, in the order of g[]. */
 typedef enum root_kind {
     R_SAT_HI_RISE,   /* unsaturated: u_raw rises to +limit */
@@ -58,17 +56,17 @@ static double angle_error(const fu_control *c, long wrap, double theta)
 /* eq. (36): u = -L (x - x0), x0 = (0, 0, theta0, 0) */
 static double feedback(const fu_control *c, long wrap, const double y[4])
 {
-    return -(c->L[0] * y[Y_PHI] + c->L[1] * y[Y_PHIDOT]
-             + c->L[2] * angle_error(c, wrap, y[Y_THETA])
-             + c->L[3] * y[Y_THETADOT]);
+    return -(c->L[0] * y[FU_Y_PHI] + c->L[1] * y[FU_Y_PHIDOT]
+             + c->L[2] * angle_error(c, wrap, y[FU_Y_THETA])
+             + c->L[3] * y[FU_Y_THETADOT]);
 }
 
 double fu_control_pendulum_energy(const fu_params *p, const double y[4])
 {
-    const double s = sin(y[Y_THETA]);
-    return 0.5 * p->beta * y[Y_THETADOT] * y[Y_THETADOT]
-           + p->delta * (cos(y[Y_THETA]) - 1.0)
-           - 0.5 * p->beta_s * s * s * y[Y_PHIDOT] * y[Y_PHIDOT];
+    const double s = sin(y[FU_Y_THETA]);
+    return 0.5 * p->beta * y[FU_Y_THETADOT] * y[FU_Y_THETADOT]
+           + p->delta * (cos(y[FU_Y_THETA]) - 1.0)
+           - 0.5 * p->beta_s * s * s * y[FU_Y_PHIDOT] * y[FU_Y_PHIDOT];
 }
 
 /* Åström & Furuta's energy control, for the pendulum seen from the arm.
@@ -92,9 +90,9 @@ double fu_control_pendulum_energy(const fu_params *p, const double y[4])
  * w / w_ref dimensionless, so k is in rad/s^2 per joule. */
 static double pump_direction(const fu_params *p, const double y[4])
 {
-    const double s = sin(y[Y_THETA]);
-    const double w = p->gamma * y[Y_THETADOT] * cos(y[Y_THETA])
-                     + p->beta_s * s * s * y[Y_PHIDOT];
+    const double s = sin(y[FU_Y_THETA]);
+    const double w = p->gamma * y[FU_Y_THETADOT] * cos(y[FU_Y_THETA])
+                     + p->beta_s * s * s * y[FU_Y_PHIDOT];
     return w / (p->beta * sqrt(p->delta / p->beta));
 }
 
@@ -112,15 +110,15 @@ static double swingup(const fu_control *c, const fu_params *p,
 {
     const double a = c->gain * fu_control_pendulum_energy(p, y)
                      * pump_direction(p, y);
-    const double s = sin(y[Y_THETA]);
+    const double s = sin(y[FU_Y_THETA]);
     const double den = p->alpha * p->beta - p->gamma * p->gamma
                        + (p->beta * p->beta_s + p->gamma * p->gamma) * s * s;
     /* eq. (24): phiddot = beta (tau_phi - hold) / den */
-    const double tau = fu_model_hold_torque(p, y[Y_PHIDOT], y[Y_THETA],
-                                            y[Y_THETADOT], -c->b_theta
-                                            * y[Y_THETADOT])
+    const double tau = fu_model_hold_torque(p, y[FU_Y_PHIDOT], y[FU_Y_THETA],
+                                            y[FU_Y_THETADOT], -c->b_theta
+                                            * y[FU_Y_THETADOT])
                        + a * den / p->beta;
-    return signal_for_torque(c, tau, y[Y_PHIDOT]);
+    return signal_for_torque(c, tau, y[FU_Y_PHIDOT]);
 }
 
 static double u_raw(const fu_control *c, const fu_ctl_state *st,
@@ -172,7 +170,8 @@ void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
     st->sample = k;
-    st->held = clamp(feedback(c, nearest_wrap(c, y[Y_THETA]), y), limit_of(c));
+    st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
+                     limit_of(c));
 }
 
 double fu_control_sample_time(const fu_control *c, long k)
@@ -185,7 +184,7 @@ static void enter_feedback(const fu_control *c, fu_ctl_state *st,
                            const double y[4])
 {
     st->law = FU_LAW_FEEDBACK;
-    st->wrap = nearest_wrap(c, y[Y_THETA]);
+    st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
     if (c->period > 0)
         fu_control_sample(c, st, st->sample, y);
     fu_control_resaturate(c, st, p, u_open, y);
@@ -196,7 +195,7 @@ void fu_control_init(const fu_control *c, fu_ctl_state *st,
 {
     memset(st, 0, sizeof *st);
     st->law = c->law;
-    st->wrap = nearest_wrap(c, y[Y_THETA]);
+    st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
     if (is_sampled(c, st))
         fu_control_sample(c, st, 0, y);
     fu_control_resaturate(c, st, p, u_open, y);
@@ -246,13 +245,13 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
             g[i] = (u_raw(c, st, p, u_open, y) + limit_of(c)) / limit_of(c);
             break;
         case R_WRAP_UP:
-            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) - FU_PI) / FU_PI;
+            g[i] = (angle_error(c, st->wrap, y[FU_Y_THETA]) - FU_PI) / FU_PI;
             break;
         case R_WRAP_DOWN:
-            g[i] = (angle_error(c, st->wrap, y[Y_THETA]) + FU_PI) / FU_PI;
+            g[i] = (angle_error(c, st->wrap, y[FU_Y_THETA]) + FU_PI) / FU_PI;
             break;
         case R_CATCH:
-            g[i] = cos(y[Y_THETA]) - cos(c->catch_angle);
+            g[i] = cos(y[FU_Y_THETA]) - cos(c->catch_angle);
             break;
         }
     }

@@ -98,15 +98,19 @@ double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
 {
     switch (c) {
     case FU_COL_T: return s->t;
-    case FU_COL_PHI: return s->y[0];
-    case FU_COL_PHIDOT: return s->y[1];
-    case FU_COL_THETA: return s->y[2];
-    case FU_COL_THETADOT: return s->y[3];
+    case FU_COL_PHI: return s->y[FU_Y_PHI];
+    case FU_COL_PHIDOT: return s->y[FU_Y_PHIDOT];
+    case FU_COL_THETA: return s->y[FU_Y_THETA];
+    case FU_COL_THETADOT: return s->y[FU_Y_THETADOT];
     case FU_COL_TAU_U: return s->tau_u;
     case FU_COL_TAU_F: return s->tau_f;
     case FU_COL_MODE: return s->mode;
-    case FU_COL_ENERGY: return fu_model_energy(p, s->y[1], s->y[2], s->y[3]);
-    case FU_COL_P_PHI: return fu_model_p_phi(p, s->y[1], s->y[2], s->y[3]);
+    case FU_COL_ENERGY:
+        return fu_model_energy(p, s->y[FU_Y_PHIDOT], s->y[FU_Y_THETA],
+                               s->y[FU_Y_THETADOT]);
+    case FU_COL_P_PHI:
+        return fu_model_p_phi(p, s->y[FU_Y_PHIDOT], s->y[FU_Y_THETA],
+                              s->y[FU_Y_THETADOT]);
     case FU_COL_U: return s->u;
     case FU_COL_TAU_F_THETA: return s->tau_f_theta;
     case FU_COL_MODE_THETA: return s->mode_theta;

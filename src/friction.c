@@ -23,8 +23,6 @@
 
 #include "names.h"
 
-enum { Y_PHI, Y_PHIDOT, Y_THETA, Y_THETADOT };
-
 static int is_exact(const fu_friction *fr)
 {
     return fr->model == FU_FRICTION_COULOMB || fr->model == FU_FRICTION_STICTION;
@@ -52,8 +50,8 @@ static double pend_slip_friction(const fu_forces *f, fu_mode pm,
 static double tau_theta_of(const fu_forces *f, const double y[4])
 {
     if (f->pend == FU_MODE_SMOOTH)
-        return -f->b_theta * y[Y_THETADOT];
-    return -pend_slip_friction(f, f->pend, y[Y_THETADOT]);
+        return -f->b_theta * y[FU_Y_THETADOT];
+    return -pend_slip_friction(f, f->pend, y[FU_Y_THETADOT]);
 }
 
 /* The friction torque that holds phiddot = 0 at y (at phidot = 0: the
@@ -64,11 +62,12 @@ static double hold_friction(const fu_forces *f, const double y[4])
 {
     if (f->pend == FU_MODE_STUCK)
         return f->tau_u;
-    if (y[Y_PHIDOT] == 0.0)
-        return fu_model_stick_torque(f->p, y[Y_THETA], y[Y_THETADOT],
+    if (y[FU_Y_PHIDOT] == 0.0)
+        return fu_model_stick_torque(f->p, y[FU_Y_THETA], y[FU_Y_THETADOT],
                                      f->tau_u, tau_theta_of(f, y));
-    return f->tau_u - fu_model_hold_torque(f->p, y[Y_PHIDOT], y[Y_THETA],
-                                           y[Y_THETADOT], tau_theta_of(f, y));
+    return f->tau_u - fu_model_hold_torque(f->p, y[FU_Y_PHIDOT],
+                                           y[FU_Y_THETA], y[FU_Y_THETADOT],
+                                           tau_theta_of(f, y));
 }
 
 /* The level |tau_stick| must reach to break away: coulomb uses tau_c
@@ -149,7 +148,7 @@ static fu_mode edge_mode(const fu_forces *f, const double y[4], int side,
 
 fu_mode fu_friction_initial_mode(const fu_forces *f, const double y[4])
 {
-    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    const double v = y[FU_Y_PHIDOT], eps = f->fr->phidot_eps;
     switch (f->fr->model) {
     case FU_FRICTION_NONE:
     case FU_FRICTION_VISCOUS:
@@ -176,7 +175,7 @@ fu_mode fu_friction_initial_mode(const fu_forces *f, const double y[4])
 double fu_friction_torque(const fu_forces *f, fu_mode m, const double y[4])
 {
     const fu_friction *fr = f->fr;
-    const double v = y[Y_PHIDOT];
+    const double v = y[FU_Y_PHIDOT];
     switch (m) {
     case FU_MODE_SMOOTH:
         return fr->model == FU_FRICTION_VISCOUS ? fr->tau_v * v : 0.0;
@@ -204,24 +203,26 @@ static double pend_stuck_phiddot(const fu_forces *f, fu_mode arm,
 void fu_friction_rhs(const fu_forces *f, fu_mode m, const double y[4],
                      double ydot[4])
 {
-    ydot[Y_PHI] = y[Y_PHIDOT];
-    ydot[Y_THETA] = y[Y_THETADOT];
+    ydot[FU_Y_PHI] = y[FU_Y_PHIDOT];
+    ydot[FU_Y_THETA] = y[FU_Y_THETADOT];
     if (f->pend == FU_MODE_STUCK) {   /* eq. (S1): the arm moves alone */
-        ydot[Y_PHIDOT] = pend_stuck_phiddot(f, m, y, sin(y[Y_THETA]));
-        ydot[Y_THETADOT] = 0.0;
+        ydot[FU_Y_PHIDOT] = pend_stuck_phiddot(f, m, y, sin(y[FU_Y_THETA]));
+        ydot[FU_Y_THETADOT] = 0.0;
         return;
     }
     const double tau_theta = tau_theta_of(f, y);
     if (m == FU_MODE_STUCK) {
-        ydot[Y_PHIDOT] = 0.0;
-        ydot[Y_THETADOT] = fu_model_stuck_thetaddot(f->p, y[Y_THETA], tau_theta);
+        ydot[FU_Y_PHIDOT] = 0.0;
+        ydot[FU_Y_THETADOT] = fu_model_stuck_thetaddot(f->p, y[FU_Y_THETA],
+                                                       tau_theta);
         return;
     }
     const double tau_phi = f->tau_u - fu_friction_torque(f, m, y);   /* eq. (23) */
-    fu_model_accel(f->p, y[Y_PHIDOT], y[Y_THETA], y[Y_THETADOT], tau_phi,
-                   tau_theta, &ydot[Y_PHIDOT], &ydot[Y_THETADOT]);
+    fu_model_accel(f->p, y[FU_Y_PHIDOT], y[FU_Y_THETA], y[FU_Y_THETADOT],
+                   tau_phi, tau_theta, &ydot[FU_Y_PHIDOT],
+                   &ydot[FU_Y_THETADOT]);
     if (m == FU_MODE_EDGE_FWD || m == FU_MODE_EDGE_BWD)
-        ydot[Y_PHIDOT] = 0.0;   /* held exactly; the formula gives round-off */
+        ydot[FU_Y_PHIDOT] = 0.0;   /* held exactly; the formula rounds */
 }
 
 int fu_friction_nroots(const fu_friction *fr, fu_mode m)
@@ -249,7 +250,7 @@ int fu_friction_nroots(const fu_friction *fr, fu_mode m)
 void fu_friction_roots(const fu_forces *f, fu_mode m, const double y[4],
                        double *g)
 {
-    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    const double v = y[FU_Y_PHIDOT], eps = f->fr->phidot_eps;
     const double ts = torque_scale(f);
     switch (m) {
     case FU_MODE_SMOOTH:
@@ -337,7 +338,7 @@ void fu_friction_root_dirs(const fu_friction *fr, fu_mode m, int *dir)
 static fu_mode slip_ends(const fu_forces *f, fu_mode m, double y[4],
                          fu_cause *cause)
 {
-    y[Y_PHIDOT] = 0.0;
+    y[FU_Y_PHIDOT] = 0.0;
     const fu_mode next = rest_mode(f, y, 0);
     if (next == FU_MODE_STUCK)
         *cause = FU_CAUSE_STICK;
@@ -379,7 +380,7 @@ static fu_cause edge_cause(fu_mode a, fu_mode b)
 static fu_mode reach_edge(const fu_forces *f, fu_mode m, double y[4],
                           int side, int from_inside, fu_cause *cause)
 {
-    y[Y_PHIDOT] = side * f->fr->phidot_eps;
+    y[FU_Y_PHIDOT] = side * f->fr->phidot_eps;
     const fu_mode next = edge_mode(f, y, side, from_inside);
     *cause = edge_cause(m, next);
     return next;
@@ -506,8 +507,8 @@ static double pend_stick_torque(const fu_forces *f, fu_mode arm,
                                 const double y[4])
 {
     const fu_params *p = f->p;
-    const double s = sin(y[Y_THETA]), c = cos(y[Y_THETA]);
-    const double phidot = y[Y_PHIDOT];
+    const double s = sin(y[FU_Y_THETA]), c = cos(y[FU_Y_THETA]);
+    const double phidot = y[FU_Y_PHIDOT];
     const double phiddot = pend_stuck_phiddot(f, arm, y, s);
     return p->delta * s + p->beta_s * c * s * phidot * phidot
            - p->gamma * c * phiddot;
@@ -518,7 +519,7 @@ double fu_friction_pend_torque(const fu_forces *f, fu_mode arm,
 {
     if (f->pend == FU_MODE_STUCK)
         return pend_stick_torque(f, arm, y);
-    return pend_slip_friction(f, f->pend, y[Y_THETADOT]);
+    return pend_slip_friction(f, f->pend, y[FU_Y_THETADOT]);
 }
 
 int fu_friction_pend_nroots(fu_mode pm)
@@ -540,7 +541,7 @@ void fu_friction_pend_roots(const fu_forces *f, fu_mode arm, const double y[4],
     switch (f->pend) {
     case FU_MODE_FORWARD:    /* thetadot reaches 0 */
     case FU_MODE_BACKWARD:
-        g[0] = y[Y_THETADOT] / velocity_scale(f);
+        g[0] = y[FU_Y_THETADOT] / velocity_scale(f);
         return;
     case FU_MODE_STUCK: {    /* |F_p| reaches the breakaway level */
         const double hold = pend_stick_torque(f, arm, y), lim = pend_level(f);
@@ -613,12 +614,12 @@ static int pend_breaks(const fu_forces *f, const double y[4], fu_mode arm,
 /* A joint at rest is exact and has velocity 0 (stuck, or about to slip). */
 static int arm_at_rest(const fu_forces *f, const double y[4])
 {
-    return is_exact(f->fr) && y[Y_PHIDOT] == 0.0;
+    return is_exact(f->fr) && y[FU_Y_PHIDOT] == 0.0;
 }
 
 static int pend_at_rest(const fu_forces *f, const double y[4])
 {
-    return fu_friction_pend_exact(f->frp) && y[Y_THETADOT] == 0.0;
+    return fu_friction_pend_exact(f->frp) && y[FU_Y_THETADOT] == 0.0;
 }
 
 /* (arm, pend) is a consistent choice at y: every stuck joint's constraint
@@ -638,11 +639,12 @@ static int consistent(const fu_forces *f, const double y[4], fu_mode arm,
         && beyond(pend_stick_torque(&g, arm, y), pend_level(f), pend_strict))
         return 0;
     if (arm_at_rest(f, y) && arm != FU_MODE_STUCK
-        && !(arm == FU_MODE_FORWARD ? ydot[Y_PHIDOT] > 0 : ydot[Y_PHIDOT] < 0))
+        && !(arm == FU_MODE_FORWARD ? ydot[FU_Y_PHIDOT] > 0
+                                    : ydot[FU_Y_PHIDOT] < 0))
         return 0;
     if (pend_at_rest(f, y) && pend != FU_MODE_STUCK
-        && !(pend == FU_MODE_FORWARD ? ydot[Y_THETADOT] > 0
-                                     : ydot[Y_THETADOT] < 0))
+        && !(pend == FU_MODE_FORWARD ? ydot[FU_Y_THETADOT] > 0
+                                     : ydot[FU_Y_THETADOT] < 0))
         return 0;
     return 1;
 }
@@ -726,7 +728,7 @@ static fu_mode pend_by_velocity(const fu_forces *f, double thetadot)
 fu_transition fu_friction_initial_modes(const fu_forces *f, const double y[4])
 {
     fu_forces g = *f;
-    g.pend = pend_by_velocity(f, y[Y_THETADOT]);
+    g.pend = pend_by_velocity(f, y[FU_Y_THETADOT]);
     fu_transition tr = { FU_MODE_SMOOTH, g.pend, FU_CAUSE_NONE,
                          FU_CAUSE_NONE };
     tr.arm = fu_friction_initial_mode(&g, y);
@@ -743,7 +745,7 @@ fu_transition fu_friction_restart_modes(const fu_forces *f, fu_mode arm,
         return tr;
     }
     fu_forces g = *f;
-    g.pend = pend_by_velocity(f, y[Y_THETADOT]);
+    g.pend = pend_by_velocity(f, y[FU_Y_THETADOT]);
     tr.pend = g.pend;
     tr.arm = fu_friction_restart(&g, arm, y, &tr.arm_cause);
     const fu_mode arm_decided = tr.arm;
@@ -764,7 +766,7 @@ static fu_transition pend_event(const fu_forces *f, fu_mode arm, int which,
         tr.pend = which == 0 ? FU_MODE_FORWARD : FU_MODE_BACKWARD;
         settle(f, y, &tr.arm, &tr.pend, 1, 1, 1);
     } else {
-        y[Y_THETADOT] = 0.0;
+        y[FU_Y_THETADOT] = 0.0;
         tr.pend = FU_MODE_STUCK;
         settle(f, y, &tr.arm, &tr.pend, 1, 0, 1);
     }

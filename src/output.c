@@ -74,7 +74,8 @@ int fu_output_row(fu_output *o, const fu_sample *s)
     o->rows++;
     if (fu_measure_active(&sc->meas)) {   /* the rows only, not the run */
         measured = *s;
-        fu_measure_apply(&o->meas, &measured.y[0], &measured.y[2]);
+        fu_measure_apply(&o->meas, &measured.y[FU_Y_PHI],
+                         &measured.y[FU_Y_THETA]);
         s = &measured;
     }
     errno = 0;

@@ -63,7 +63,7 @@ static int collect(void *ctx, const fu_sample *s)
     }
     double *row = r->v + ROW * r->n++;
     row[0] = s->t;
-    memcpy(row + 1, s->y, 4 * sizeof *row);
+    memcpy(row + 1, s->y, FU_NSTATE * sizeof *row);
     return 0;
 }
 
@@ -78,7 +78,7 @@ static void interpolate(const rows *r, double tau, size_t *at, double x[4])
     *at = k;
     const double *a = r->v + ROW * k;
     if (k + 1 >= r->n) {
-        memcpy(x, a + 1, 4 * sizeof *x);
+        memcpy(x, a + 1, FU_NSTATE * sizeof *x);
         return;
     }
     const double *b = a + ROW;
@@ -87,7 +87,7 @@ static void interpolate(const rows *r, double tau, size_t *at, double x[4])
     const double s2 = s * s, s3 = s2 * s;
     const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
     const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    for (int j = 0; j < 4; j += 2) {
+    for (int j = FU_Y_PHI; j <= FU_Y_THETA; j += 2) {   /* angle, its rate */
         const double p0 = a[1 + j], m0 = a[2 + j];
         const double p1 = b[1 + j], m1 = b[2 + j];
         x[j] = h00 * p0 + h10 * h * m0 + h01 * p1 + h11 * h * m1;
@@ -100,7 +100,7 @@ typedef struct replay {
     const fu_scenario *sc;
     const fu_ident_data *d;
     double *t, *u;            /* the input table of a run (scratch) */
-    double *est[4];           /* smoothed phi, phidot, theta, thetadot */
+    double *est[FU_NSTATE];   /* smoothed phi, phidot, theta, thetadot */
     unsigned char *ok;        /* est[] valid at the sample */
     double dt;                /* the rows' spacing */
     double delay;             /* of the input [s] */
@@ -136,7 +136,7 @@ static int simulate(replay *rp, size_t i, double t_stop)
     s.in.interpolation = FU_INTERP_HOLD;
     s.in.delay = 0.0;
     s.ctl.law = FU_LAW_OPEN;
-    for (int j = 0; j < 4; j++)
+    for (int j = 0; j < FU_NSTATE; j++)
         s.y0[j] = rp->est[j][i];
     s.t_end = t_stop - t0;
     s.dt = fmin(rp->dt, s.t_end);
@@ -207,8 +207,10 @@ static int open_loop(replay *rp, fu_replay_result *r)
             held++;
         row[5] = d->tau == NULL ? 0.0
                  : d->t[held] + rp->delay <= d->t[j] ? d->tau[held] : d->tau[0];
-        row[6] = fu_control_torque(&rp->sc->ctl, row[5], row[2]);
-        err_count(&r->open, row[1] - d->phi[j], row[3] - d->theta[j]);
+        row[6] = fu_control_torque(&rp->sc->ctl, row[5],
+                                   row[1 + FU_Y_PHIDOT]);
+        err_count(&r->open, row[1 + FU_Y_PHI] - d->phi[j],
+                  row[1 + FU_Y_THETA] - d->theta[j]);
     }
     return 0;
 }
@@ -234,7 +236,8 @@ static int ahead(replay *rp, const fu_replay_result *r, double h,
         if (simulate(rp, i, d->t[m]) != 0)
             return -1;
         const double *last = rp->out.v + ROW * (rp->out.n - 1);
-        err_count(e, last[1] - d->phi[m], last[3] - d->theta[m]);
+        err_count(e, last[1 + FU_Y_PHI] - d->phi[m],
+                  last[1 + FU_Y_THETA] - d->theta[m]);
     }
 }
 
@@ -267,19 +270,19 @@ int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
     rp.t = malloc(d->n * sizeof *rp.t);
     rp.u = malloc(d->n * sizeof *rp.u);
     rp.ok = malloc(d->n);
-    for (int j = 0; j < 4; j++)
+    for (int j = 0; j < FU_NSTATE; j++)
         rp.est[j] = malloc(d->n * sizeof *rp.est[j]);
-    if (!rp.t || !rp.u || !rp.ok || !rp.est[0] || !rp.est[1] || !rp.est[2]
-        || !rp.est[3]) {
+    if (!rp.t || !rp.u || !rp.ok || !rp.est[FU_Y_PHI] || !rp.est[FU_Y_PHIDOT]
+        || !rp.est[FU_Y_THETA] || !rp.est[FU_Y_THETADOT]) {
         fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
     const double w = FU_IDENT_DIFF_NU / o->cutoff;
     unsigned char *ok2 = (unsigned char *)rp.u;   /* scratch: theta's flags */
-    if (fu_ident_smooth(d->n, d->t, d->phi, w, rp.est[0], rp.est[1], NULL,
-                        rp.ok) != 0
-        || fu_ident_smooth(d->n, d->t, d->theta, w, rp.est[2], rp.est[3],
-                           NULL, ok2) != 0) {
+    if (fu_ident_smooth(d->n, d->t, d->phi, w, rp.est[FU_Y_PHI],
+                        rp.est[FU_Y_PHIDOT], NULL, rp.ok) != 0
+        || fu_ident_smooth(d->n, d->t, d->theta, w, rp.est[FU_Y_THETA],
+                           rp.est[FU_Y_THETADOT], NULL, ok2) != 0) {
         fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
@@ -296,7 +299,7 @@ int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
                      w, o->cutoff);
         goto cleanup;
     }
-    for (int j = 0; j < 4; j++)
+    for (int j = 0; j < FU_NSTATE; j++)
         r->y0[j] = rp.est[j][r->first];
     rp.dt = median_spacing(d, rp.t);
     if (open_loop(&rp, r) != 0)
@@ -308,7 +311,7 @@ int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
     ok = 1;
 cleanup:
     free(rp.out.v);
-    for (int j = 3; j >= 0; j--)
+    for (int j = FU_NSTATE - 1; j >= 0; j--)
         free(rp.est[j]);
     free(rp.ok);
     free(rp.u);

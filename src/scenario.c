@@ -1019,10 +1019,10 @@ static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
 
 static int finish_initial(loader *ld, fu_scenario *sc)
 {
-    sc->y0[0] = real_or(ld, KEY_PHI, 0.0);
-    sc->y0[1] = real_or(ld, KEY_PHIDOT, 0.0);
-    sc->y0[2] = real_or(ld, KEY_THETA, 0.0);
-    sc->y0[3] = real_or(ld, KEY_THETADOT, 0.0);
+    sc->y0[FU_Y_PHI] = real_or(ld, KEY_PHI, 0.0);
+    sc->y0[FU_Y_PHIDOT] = real_or(ld, KEY_PHIDOT, 0.0);
+    sc->y0[FU_Y_THETA] = real_or(ld, KEY_THETA, 0.0);
+    sc->y0[FU_Y_THETADOT] = real_or(ld, KEY_THETADOT, 0.0);
     return 0;
 }
 
@@ -1501,10 +1501,10 @@ static void describe_friction(FILE *out, const fu_scenario *sc)
 static void describe_initial(FILE *out, const fu_scenario *sc)
 {
     fputs("\n[initial]\n", out);
-    put_real(out, "phi", sc->y0[0]);
-    put_real(out, "phidot", sc->y0[1]);
-    put_real(out, "theta", sc->y0[2]);
-    put_real(out, "thetadot", sc->y0[3]);
+    put_real(out, "phi", sc->y0[FU_Y_PHI]);
+    put_real(out, "phidot", sc->y0[FU_Y_PHIDOT]);
+    put_real(out, "theta", sc->y0[FU_Y_THETA]);
+    put_real(out, "thetadot", sc->y0[FU_Y_THETADOT]);
 }
 
 static void describe_input(FILE *out, const fu_scenario *sc)

@@ -106,7 +106,7 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
-                    fu_control_torque(&sc->ctl, signal, y[1]),
+                    fu_control_torque(&sc->ctl, signal, y[FU_Y_PHIDOT]),
                     &sc->frp, d->pend };
     return f;
 }
@@ -154,7 +154,7 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     fu_friction_rhs(&f, d->mode, x, yd);
     /* recoverable: CVODE retries with a smaller step, and fails cleanly
      * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
-    if (!has_nan(yd, 4))
+    if (!has_nan(yd, FU_NSTATE))
         return 0;
     d->nan_in = "right-hand side";
     return 1;
@@ -257,9 +257,9 @@ static void sample_at(const driver *d, double t, const double y[4],
     memcpy(s->y, y, sizeof s->y);
     s->tau_u = f.tau_u;
     s->tau_f = fu_friction_torque(&f, d->mode, y);
-    s->mode = fu_friction_mode_code(d->mode, y[1]);
+    s->mode = fu_friction_mode_code(d->mode, y[FU_Y_PHIDOT]);
     s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
-    s->mode_theta = fu_friction_mode_code(d->pend, y[3]);
+    s->mode_theta = fu_friction_mode_code(d->pend, y[FU_Y_THETADOT]);
 }
 
 /* The work integrals at y: friction's (dissipated, both joints) and the
@@ -268,9 +268,9 @@ static void work_rates(const driver *d, double t, const double y[4],
                        double rate[2])
 {
     const fu_forces f = actuate(d, t, y, NULL);
-    rate[0] = y[1] * fu_friction_torque(&f, d->mode, y)
-              + y[3] * fu_friction_pend_torque(&f, d->mode, y);
-    rate[1] = y[1] * f.tau_u;
+    rate[0] = y[FU_Y_PHIDOT] * fu_friction_torque(&f, d->mode, y)
+              + y[FU_Y_THETADOT] * fu_friction_pend_torque(&f, d->mode, y);
+    rate[1] = y[FU_Y_PHIDOT] * f.tau_u;
 }
 
 /* Rows write the work integrals in w (NULL: not integrated, 0). */
@@ -462,8 +462,9 @@ static int record_switch(driver *d, double t, fu_mode prev, int from, int to,
 static int record_event(driver *d, double t, fu_mode prev, const char *cause)
 {
     const double *y = N_VGetArrayPointer(d->y);
-    return record_switch(d, t, prev, fu_friction_mode_code(prev, y[1]),
-                         fu_friction_mode_code(d->mode, y[1]), cause);
+    const double phidot = y[FU_Y_PHIDOT];
+    return record_switch(d, t, prev, fu_friction_mode_code(prev, phidot),
+                         fu_friction_mode_code(d->mode, phidot), cause);
 }
 
 /* Both joints' modes change as tr says at t: the arm's switch is reported
@@ -482,8 +483,10 @@ static int switch_modes(driver *d, double t, const fu_transition *tr)
     d->pend = tr->pend;
     if (tr->pend_cause == FU_CAUSE_NONE)
         return 0;
-    return record_switch(d, t, d->mode, fu_friction_mode_code(prev_pend, y[3]),
-                         fu_friction_mode_code(d->pend, y[3]),
+    const double thetadot = y[FU_Y_THETADOT];
+    return record_switch(d, t, d->mode,
+                         fu_friction_mode_code(prev_pend, thetadot),
+                         fu_friction_mode_code(d->pend, thetadot),
                          fu_friction_pend_cause_name(tr->pend_cause));
 }
 
@@ -682,8 +685,8 @@ static int setup_solver(driver *d)
     if (SUNContext_Create(FU_SUN_COMM_NULL, &d->ctx) != 0)
         return fu_error_code_set(d->err, FU_ERR_SOLVER,
                                  "SUNContext_Create failed");
-    d->y = N_VNew_Serial(4, d->ctx);
-    d->dky = N_VNew_Serial(4, d->ctx);
+    d->y = N_VNew_Serial(FU_NSTATE, d->ctx);
+    d->dky = N_VNew_Serial(FU_NSTATE, d->ctx);
     if (d->y == NULL || d->dky == NULL)
         return fu_error_code_set(d->err, FU_ERR_NOMEM,
                                  "N_VNew_Serial failed: out of memory");
@@ -729,7 +732,7 @@ static int setup_solver(driver *d)
     CHECK_FLAG(d, CVodeSetNoInactiveRootWarn(d->cvode),
                "CVodeSetNoInactiveRootWarn", t0);
     if (sc->method == FU_METHOD_BDF) {
-        d->jac = SUNDenseMatrix(4, 4, d->ctx);
+        d->jac = SUNDenseMatrix(FU_NSTATE, FU_NSTATE, d->ctx);
         d->ls = d->jac ? SUNLinSol_Dense(d->y, d->jac, d->ctx) : NULL;
         if (d->ls == NULL)
             return fu_error_code_set(d->err, FU_ERR_SOLVER,

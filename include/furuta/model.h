@@ -14,6 +14,11 @@
 #ifndef FURUTA_MODEL_H
 #define FURUTA_MODEL_H
 
+/* The state vector's indices, the same for every module and every public
+ * double y[4] (fu_sample, fu_scenario's y0, the right-hand sides): the
+ * arm's angle and rate, the pendulum's angle and rate. */
+enum { FU_Y_PHI, FU_Y_PHIDOT, FU_Y_THETA, FU_Y_THETADOT, FU_NSTATE };
+
 typedef struct fu_params {
     double alpha, beta, gamma, delta;   /* eq. (17) */
     double beta_s;                      /* = beta for Gäfvert's model */

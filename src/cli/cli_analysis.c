@@ -337,7 +337,7 @@ static int run_linearize(const args *a, const fu_scenario *sc)
     const fu_about about = a->about_given ? a->about : FU_ABOUT_UPRIGHT;
     linear_result cf, jac;
     linear_check ck;
-    double x0[4];
+    double x0[FU_NSTATE];
     const double u0[2] = { 0.0, 0.0 };
     fu_analysis_x0(about, x0);
     fu_analysis_linearize(&sc->p, about, &cf.lin);
@@ -375,7 +375,7 @@ static int run_linearize(const args *a, const fu_scenario *sc)
     put_ignored_note(sc);
     puts("[linearization]");
     printf("about = %s\n", fu_control_about_name(about));
-    put_list("", "x0", x0, 4, 1);
+    put_list("", "x0", x0, FU_NSTATE, 1);
     put_value("", "k", k);
     put_value("", "omega", fu_analysis_omega(&sc->p));
     put_linear_ini("closed_form", &cf);
