@@ -1,11 +1,13 @@
 lib_sources = files(
   'analysis.c',
   'control.c',
+  'csvread.c',
   'csv.c',
   'error.c',
   'fmt.c',
   'friction.c',
   'ident.c',
+  'ident_read.c',
   'ini.c',
   'input.c',
   'linalg.c',
