@@ -529,13 +529,17 @@ static const char *parse_name(kind kd, const char *text, long *out)
     }
 }
 
+/* A value parser's reason when an allocation failed: store_value reports
+ * it as out of memory (FU_ERR_NOMEM), not as a bad value. */
+static const char nomem[] = "out of memory";
+
 static const char *parse_path(const char *text, value *v)
 {
     if (*text == '\0')
         return "empty value, expected a file name";
     char *copy = malloc(strlen(text) + 1);
     if (copy == NULL)
-        return "out of memory";
+        return nomem;
     strcpy(copy, text);
     free(v->text);
     v->text = copy;
@@ -666,6 +670,11 @@ static int store_value(loader *ld, section sec, const char *name,
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
                     section_names[sec], name, ld->given[k].line);
     const char *why = parse_value(ld, (key_id)k, text);
+    if (why == nomem) {
+        fail(ld, w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
+        return -1;
+    }
     if (why != NULL)
         return bad_value(ld, (key_id)k, text, w, why);
     ld->given[k] = *w;

@@ -8,3 +8,14 @@ test_scenario_exe = executable('test_scenario', 'test_scenario.c',
 test('scenario', test_scenario_exe,
   suite : 'unit',
   workdir : meson.current_source_dir())
+
+# Out of memory in the loader (test_scenario_oom.c): every allocation of
+# its own made to fail in turn, malloc wrapped at link time.
+test_scenario_oom_exe = executable('test_scenario_oom',
+  'test_scenario_oom.c',
+  include_directories : test_inc,
+  dependencies : furuta_dep,
+  link_args : ['-Wl,--wrap=malloc'])
+test('scenario-oom', test_scenario_oom_exe,
+  suite : 'unit',
+  workdir : meson.current_source_dir())
