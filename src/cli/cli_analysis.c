@@ -116,8 +116,9 @@ static int number_index(fu_cli_option opt)
 }
 
 /* One option or operand; returns -1 to go on, else the exit status. */
-static int take_argument(args *a, fu_cli_option opt, const char *v)
+static int take_argument(void *user, fu_cli_option opt, const char *v)
 {
+    args *a = user;
     static const char *const formats[] = { "csv", "ini" };
     static const char *const abouts[] = { "upright", "hanging" };
     const int k = number_index(opt);
@@ -160,15 +161,8 @@ static int take_argument(args *a, fu_cli_option opt, const char *v)
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    fu_cli_args scan;
-    fu_cli_args_init(&scan, a->cmd, argc, argv, 1);
-    fu_cli_option opt;
-    const char *v;
-    int rc;
-    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
-        if ((rc = take_argument(a, opt, v)) >= 0)
-            return rc;
-    if (rc > 0)
+    const int rc = fu_cli_scan(a->cmd, argc, argv, 1, take_argument, a);
+    if (rc >= 0)
         return rc;
     if (a->scenario == NULL)
         return fu_cli_usage_error(a->cmd, "no scenario given");

@@ -110,7 +110,7 @@ typedef struct args {
     double fixed[FU_IDENT_NPAR];
     int fixed_given[FU_IDENT_NPAR], fit_given[FU_IDENT_NPAR];
     int fit_option;
-    int pendulum_only, degrees, theta_hanging, theta_zero_given;
+    int pendulum_only, degrees, theta_hanging;
     const char *motor, *scenario;
     double R_m, k_t, k_m;
     int delay_given, delay_auto, input_hold;
@@ -249,103 +249,83 @@ static int parse_motor(args *a, const char *s)
     return -1;
 }
 
+/* One option or operand (fu_cli_scan); -1 to go on, else the status. */
+static int take_argument(void *user, fu_cli_option opt, const char *v)
+{
+    args *a = user;
+    for (int k = 0; k < OPT_COUNT; k++)
+        if (strcmp(fu_cli_option_name(opt), number_options[k].name) == 0)
+            return parse_number(a, k, v);
+    switch (opt) {
+    case FU_OPT_HELP:
+        return fu_cli_help(usage_text);
+    case FU_OPT_FIX:
+        return parse_fix(a, v);
+    case FU_OPT_FIT:
+        return parse_fit(a, v);
+    case FU_OPT_MOTOR:
+        if (a->motor != NULL || a->scenario != NULL)
+            return usage_error("the motor given twice (--motor or "
+                               "--scenario, once)");
+        a->motor = v;
+        return parse_motor(a, v);
+    case FU_OPT_SCENARIO:
+        if (a->motor != NULL || a->scenario != NULL)
+            return usage_error("the motor given twice (--motor or "
+                               "--scenario, once)");
+        a->scenario = v;
+        return -1;
+    case FU_OPT_DELAY:
+        a->delay_given = 1;
+        if (strcmp(v, "auto") == 0) {
+            a->delay_auto = 1;
+            return -1;
+        }
+        int dummy = 0;
+        return number_value("--delay", 2, v, &a->delay, &dummy);
+    case FU_OPT_THETA_ZERO:
+        if (strcmp(v, "hanging") == 0)
+            a->theta_hanging = 1;
+        else if (strcmp(v, "up") != 0)
+            return usage_error("--theta-zero '%s': expected up or "
+                               "hanging", v);
+        return -1;
+    case FU_OPT_INPUT:
+        if (strcmp(v, "hold") == 0)
+            a->input_hold = 1;
+        else if (strcmp(v, "linear") == 0)
+            a->input_hold = 2;
+        else
+            return usage_error("--input '%s': expected hold or linear", v);
+        return -1;
+    case FU_OPT_PENDULUM_ONLY:
+        a->pendulum_only = 1;
+        return -1;
+    case FU_OPT_DEGREES:
+        a->degrees = 1;
+        return -1;
+    case FU_OPT_OPERAND:
+        if (a->ndata == FU_IDENT_MAX_FILES)
+            return usage_error("more than %d DATA files",
+                               FU_IDENT_MAX_FILES);
+        for (int k = 0; k < a->ndata; k++)
+            if (strcmp(a->data[k], v) == 0)
+                return usage_error("DATA file '%s' given twice", v);
+        a->data[a->ndata++] = v;
+        return -1;
+    default:   /* fu_cli_next gives only identify's options */
+        return usage_error("option '%s' is not handled",
+                           fu_cli_option_name(opt));
+    }
+}
+
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        const char *next = i + 1 < argc ? argv[i + 1] : NULL;
-        int which = -1;
-        for (int k = 0; k < OPT_COUNT; k++)
-            if (strcmp(s, number_options[k].name) == 0)
-                which = k;
-        static const char *const with_value[] = {
-            "--fix", "--fit", "--motor", "--scenario", "--delay",
-            "--theta-zero", "--input",
-        };
-        int valued = which >= 0;
-        for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
-            valued |= strcmp(s, with_value[k]) == 0;
-        if (strcmp(s, "-h") == 0 || strcmp(s, "--help") == 0)
-            return fu_cli_help(usage_text);
-        if (valued && next == NULL)
-            return usage_error("option '%s' needs an argument", s);
-        int rc = -1;
-        if (which >= 0) {
-            rc = parse_number(a, which, next);
-        } else if (strcmp(s, "--fix") == 0) {
-            rc = parse_fix(a, next);
-        } else if (strcmp(s, "--fit") == 0) {
-            rc = parse_fit(a, next);
-        } else if (strcmp(s, "--motor") == 0) {
-            if (a->motor != NULL || a->scenario != NULL)
-                return usage_error("the motor given twice (--motor or "
-                                   "--scenario, once)");
-            a->motor = next;
-            rc = parse_motor(a, next);
-        } else if (strcmp(s, "--scenario") == 0) {
-            if (a->motor != NULL || a->scenario != NULL)
-                return usage_error("the motor given twice (--motor or "
-                                   "--scenario, once)");
-            a->scenario = next;
-        } else if (strcmp(s, "--delay") == 0) {
-            if (a->delay_given)
-                return usage_error("option '--delay' given twice");
-            a->delay_given = 1;
-            if (strcmp(next, "auto") == 0) {
-                a->delay_auto = 1;
-            } else {
-                int dummy = 0;
-                rc = number_value("--delay", 2, next, &a->delay, &dummy);
-            }
-        } else if (strcmp(s, "--theta-zero") == 0) {
-            if (a->theta_zero_given)
-                return usage_error("option '--theta-zero' given twice");
-            a->theta_zero_given = 1;
-            if (strcmp(next, "hanging") == 0)
-                a->theta_hanging = 1;
-            else if (strcmp(next, "up") != 0)
-                return usage_error("--theta-zero '%s': expected up or "
-                                   "hanging", next);
-        } else if (strcmp(s, "--input") == 0) {
-            if (a->input_hold)
-                return usage_error("option '--input' given twice");
-            if (strcmp(next, "hold") == 0)
-                a->input_hold = 1;
-            else if (strcmp(next, "linear") == 0)
-                a->input_hold = 2;
-            else
-                return usage_error("--input '%s': expected hold or linear",
-                                   next);
-        } else if (strcmp(s, "--pendulum-only") == 0) {
-            if (a->pendulum_only)
-                return usage_error("option '%s' given twice", s);
-            a->pendulum_only = 1;
-        } else if (strcmp(s, "--degrees") == 0) {
-            if (a->degrees)
-                return usage_error("option '%s' given twice", s);
-            a->degrees = 1;
-        } else if (s[0] == '-' && s[1] != '\0') {
-            /* another command's option: say so, as cli_util does */
-            for (int k = 0; k < FU_OPT_COUNT; k++)
-                if (strcmp(s, fu_cli_option_name((fu_cli_option)k)) == 0)
-                    return usage_error("option '%s' does not go with "
-                                       "identify", s);
-            return usage_error("unknown option '%s'", s);
-        } else {
-            if (a->ndata == FU_IDENT_MAX_FILES)
-                return usage_error("more than %d DATA files",
-                                   FU_IDENT_MAX_FILES);
-            for (int k = 0; k < a->ndata; k++)
-                if (strcmp(a->data[k], s) == 0)
-                    return usage_error("DATA file '%s' given twice", s);
-            a->data[a->ndata++] = s;
-        }
-        if (rc >= 0)
-            return rc;
-        if (valued)
-            i++;
-    }
+    const int rc = fu_cli_scan(FU_CMD_IDENTIFY, argc, argv, 1,
+                               take_argument, a);
+    if (rc >= 0)
+        return rc;
     if (a->ndata == 0)
         return usage_error("no DATA file given");
     for (int k = 0; k < FU_IDENT_NPAR; k++)

@@ -96,8 +96,9 @@ static int parse_horizons(args *a, const char *list)
 }
 
 /* One option or operand; returns -1 to go on, else the exit status. */
-static int take_argument(args *a, fu_cli_option opt, const char *v)
+static int take_argument(void *user, fu_cli_option opt, const char *v)
 {
+    args *a = user;
     switch (opt) {
     case FU_OPT_HELP:
         return fu_cli_help(usage_text);
@@ -134,15 +135,9 @@ static int take_argument(args *a, fu_cli_option opt, const char *v)
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    fu_cli_args scan;
-    fu_cli_args_init(&scan, FU_CMD_REPLAY, argc, argv, 1);
-    fu_cli_option opt;
-    const char *v;
-    int rc;
-    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
-        if ((rc = take_argument(a, opt, v)) >= 0)
-            return rc;
-    if (rc > 0)
+    const int rc = fu_cli_scan(FU_CMD_REPLAY, argc, argv, 1, take_argument,
+                               a);
+    if (rc >= 0)
         return rc;
     if (a->scenario == NULL)
         return fu_cli_usage_error(FU_CMD_REPLAY, "no SCENARIO given");

@@ -32,13 +32,15 @@ typedef struct option_spec {
     const char *alias;    /* a short form, or NULL */
     int takes_value;
     unsigned commands;    /* BIT(command) for each command it belongs to */
+    int repeats;          /* may be given more than once */
 } option_spec;
 
 static const option_spec options[FU_OPT_COUNT] = {
     [FU_OPT_HELP] = { "--help", "-h", 0, ~0u },
     [FU_OPT_VERSION] = { "--version", NULL, 0,
                          BIT(FU_CMD_SIMULATE) | BIT(FU_CMD_DESCRIBE) },
-    [FU_OPT_SET] = { "--set", NULL, 1, SCENARIO_COMMANDS | BIT(FU_CMD_REPLAY) },
+    [FU_OPT_SET] = { "--set", NULL, 1, SCENARIO_COMMANDS | BIT(FU_CMD_REPLAY),
+                     1 },
     [FU_OPT_OUTPUT] = { "-o", NULL, 1,
                         BIT(FU_CMD_SIMULATE) | BIT(FU_CMD_REPLAY) },
     [FU_OPT_EVENTS] = { "--events", NULL, 1, BIT(FU_CMD_SIMULATE) },
@@ -61,8 +63,18 @@ static const option_spec options[FU_OPT_COUNT] = {
     [FU_OPT_WEIGHT_THETA] = { "--weight-theta", NULL, 1,
                               BIT(FU_CMD_IDENTIFY) },
     [FU_OPT_MIN_SPEED] = { "--min-speed", NULL, 1, BIT(FU_CMD_IDENTIFY) },
-    [FU_OPT_HORIZON] = { "--horizon", NULL, 1, BIT(FU_CMD_REPLAY) },
-    [FU_OPT_DELAY] = { "--delay", NULL, 1, BIT(FU_CMD_REPLAY) },
+    [FU_OPT_HORIZON] = { "--horizon", NULL, 1, BIT(FU_CMD_REPLAY), 1 },
+    [FU_OPT_DELAY] = { "--delay", NULL, 1, RECORDING_COMMANDS },
+    [FU_OPT_RATE] = { "--rate", NULL, 1, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_FIX] = { "--fix", NULL, 1, BIT(FU_CMD_IDENTIFY), 1 },
+    [FU_OPT_FIT] = { "--fit", NULL, 1, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_MOTOR] = { "--motor", NULL, 1, BIT(FU_CMD_IDENTIFY), 1 },
+    [FU_OPT_SCENARIO] = { "--scenario", NULL, 1, BIT(FU_CMD_IDENTIFY), 1 },
+    [FU_OPT_THETA_ZERO] = { "--theta-zero", NULL, 1, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_INPUT] = { "--input", NULL, 1, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_PENDULUM_ONLY] = { "--pendulum-only", NULL, 0,
+                               BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_DEGREES] = { "--degrees", NULL, 0, BIT(FU_CMD_IDENTIFY) },
 };
 
 const char *fu_cli_command_name(fu_cli_command cmd)
@@ -160,7 +172,7 @@ int fu_cli_next(fu_cli_args *a, fu_cli_option *opt, const char **value)
         return fu_cli_usage_error(a->cmd, "option '%s' does not go with %s",
                                   s, a->cmd == FU_CMD_SIMULATE
                                   ? "a simulation" : command_names[a->cmd]);
-    if (a->given[k]++ && k != FU_OPT_SET && k != FU_OPT_HORIZON)
+    if (a->given[k]++ && !options[k].repeats)
         return fu_cli_usage_error(a->cmd, "option '%s' given twice", s);
     if (options[k].takes_value) {
         if (a->next >= a->argc)
@@ -170,6 +182,20 @@ int fu_cli_next(fu_cli_args *a, fu_cli_option *opt, const char **value)
     }
     *opt = (fu_cli_option)k;
     return -1;
+}
+
+int fu_cli_scan(fu_cli_command cmd, int argc, char **argv, int first,
+                fu_cli_take take, void *user)
+{
+    fu_cli_args a;
+    fu_cli_args_init(&a, cmd, argc, argv, first);
+    fu_cli_option opt;
+    const char *v;
+    int rc;
+    while ((rc = fu_cli_next(&a, &opt, &v)) < 0)
+        if ((rc = take(user, opt, v)) >= 0)
+            return rc;
+    return rc > 0 ? rc : -1;
 }
 
 int fu_cli_number(fu_cli_command cmd, fu_cli_option opt, int positive,

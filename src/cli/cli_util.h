@@ -30,6 +30,8 @@ typedef enum fu_cli_option {
     FU_OPT_CUTOFF, FU_OPT_EQ_CUTOFF, FU_OPT_TRIM_START, FU_OPT_TRIM_END,
     FU_OPT_WEIGHT_THETA, FU_OPT_MIN_SPEED,
     FU_OPT_HORIZON, FU_OPT_DELAY,
+    FU_OPT_RATE, FU_OPT_FIX, FU_OPT_FIT, FU_OPT_MOTOR, FU_OPT_SCENARIO,
+    FU_OPT_THETA_ZERO, FU_OPT_INPUT, FU_OPT_PENDULUM_ONLY, FU_OPT_DEGREES,
     FU_OPT_COUNT,
     FU_OPT_OPERAND = FU_OPT_COUNT   /* not an option: a file operand */
 } fu_cli_option;
@@ -57,10 +59,23 @@ void fu_cli_args_init(fu_cli_args *a, fu_cli_command cmd, int argc,
  * operand, "-" included) and *value (the option's argument, or the
  * operand; NULL for an option without one) and returns -1; returns 0 when
  * the arguments are exhausted. Misuse (an unknown option, an option of
- * another command: "does not go with", a missing argument, an option other
- * than --set and --horizon given twice) is reported as fu_cli_usage_error does and its
+ * another command: "does not go with", a missing argument, an option given
+ * twice other than those that may repeat: --set, --horizon, and identify's
+ * --fix, --motor, --scenario, which check their repeats themselves) is
+ * reported as fu_cli_usage_error does and its
  * exit status returned. */
 int fu_cli_next(fu_cli_args *a, fu_cli_option *opt, const char **value);
+
+/* Takes one option or operand from fu_cli_scan (as fu_cli_next reports
+ * it); returns -1 to go on, else the exit status to end with. */
+typedef int (*fu_cli_take)(void *user, fu_cli_option opt, const char *value);
+
+/* Scans argv[first..argc-1] for command cmd with fu_cli_next, handing each
+ * option and operand in turn to take(user, ...). Returns -1 when every
+ * argument was taken, else the exit status of the misuse fu_cli_next
+ * reported or the one take returned. */
+int fu_cli_scan(fu_cli_command cmd, int argc, char **argv, int first,
+                fu_cli_take take, void *user);
 
 /* "furuta-sim[ COMMAND]: message" and "Try 'furuta-sim[ COMMAND] --help'."
  * on stderr, the message as fu_cli_error writes it. Returns
