@@ -1,13 +1,18 @@
-# Shared by the shell tests that run the built binary: a failure count and
-# the checks on its output. Source it with bin (the binary) and tmp (a
-# scratch directory) set; end the script with `finish WHAT`.
+# Shared by the shell tests that run the built binary: a scratch
+# directory $tmp (removed at exit), a failure count and the checks on the
+# binary's output. Source it with bin (the binary) set; end the script with
+# `finish WHAT`.
 #   run NAME STATUS ARGS...  runs "$bin" ARGS, keeps $tmp/NAME.out and
 #                            $tmp/NAME.err, checks the exit status
+#   refused NAME STATUS PATTERN ARGS...
+#                            run, and nothing on stdout, PATTERN on stderr
 #   has FILE TEXT            $tmp/FILE contains TEXT
 #   empty FILE               $tmp/FILE is empty
 #   skip WHAT WHY            a part not run here (a missing optional tool):
 #                            finish then exits 77, meson's "skipped", once
 #                            everything else has passed
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/furuta-test.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT
 fails=0
 skips=0
 
@@ -22,6 +27,14 @@ run() {
     got=$?
     [ "$got" -eq "$want" ] \
         || fail "$name: exit status $got, want $want ($(head -c 400 "$tmp/$name.err"))"
+}
+
+refused() {
+    name=$1 want=$2 pattern=$3
+    shift 3
+    run "$name" "$want" "$@"
+    empty "$name.out"
+    has "$name.err" "$pattern"
 }
 
 has() { grep -q -- "$2" "$tmp/$1" || fail "$1 lacks '$2': $(head -c 400 "$tmp/$1")"; }

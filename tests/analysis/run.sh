@@ -9,8 +9,6 @@
 set -u
 bin=$1
 dir=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 sc=$dir/lund.ini
 . "${0%/*}/../check.sh"
 

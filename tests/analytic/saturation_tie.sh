@@ -12,8 +12,6 @@
 set -u
 bin=$1
 sc=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 for case in "low 0.125 -1" "high -0.125 1"; do

@@ -7,8 +7,6 @@
 set -u
 bin=$1
 dir=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 sc=$dir/small.ini
 . "${0%/*}/../check.sh"
 

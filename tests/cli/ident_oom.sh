@@ -10,8 +10,6 @@
 # Usage: ident_oom.sh FURUTA_SIM
 set -u
 bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 limit_kib=100000

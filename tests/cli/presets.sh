@@ -9,8 +9,6 @@
 set -u
 bin=$1
 scen=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 # near NAME GOT WANT: |GOT - WANT| <= 1e-15 |WANT|

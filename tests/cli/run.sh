@@ -5,8 +5,6 @@
 set -u
 bin=$1
 dir=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 sc=$dir/small.ini

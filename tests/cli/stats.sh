@@ -14,8 +14,6 @@
 set -u
 bin=$1
 dir=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 run stats 0 --stats --events "$tmp/ev.csv" "$dir/small.ini"

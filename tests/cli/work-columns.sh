@@ -12,8 +12,6 @@
 #     work-columns.sh FURUTA_SIM SOURCE_ROOT
 set -u
 bin=$1 src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/fu-work.XXXXXX") || exit 1
-trap 'rm -rf "$tmp"' EXIT
 . "$src/tests/check.sh"
 
 base=t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy

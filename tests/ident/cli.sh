@@ -20,20 +20,10 @@ bin=$1
 csvcmp=$2
 root=$3
 scenario=$root/scenarios/identification.ini
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 # refused NAME STATUS PATTERN ARGS...: status, nothing on stdout, PATTERN
 # on stderr
-refused() {
-    name=$1 want=$2 pattern=$3
-    shift 3
-    run "$name" "$want" "$@"
-    empty "$name.out"
-    has "$name.err" "$pattern"
-}
-
 # within FILE TOLERANCE: every identified parameter of FILE within the
 # relative TOLERANCE of the simulated truth (Table 1 lumped by eq. 17)
 within() {

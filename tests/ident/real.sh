@@ -23,8 +23,6 @@ bin=$1
 root=$2
 gen=$root/tests/ident/gen_recording.py
 qube=$root/tests/data/qube3/alpha_free_oscillation.csv
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 py=/usr/bin/python3
@@ -32,14 +30,6 @@ if ! "$py" -c 'import numpy, scipy' 2>/dev/null; then
     echo "SKIP: python3-numpy/python3-scipy not installed (tools/test installs them)"
     exit 77
 fi
-
-refused() {
-    name=$1 want=$2 pattern=$3
-    shift 3
-    run "$name" "$want" "$@"
-    empty "$name.out"
-    has "$name.err" "$pattern"
-}
 
 # check OUT TOLERANCE NSE KEY...: each KEY of the identify output OUT
 # within the relative TOLERANCE of the generator's truth, and (NSE > 0)

@@ -8,8 +8,6 @@
 #   usage: real.sh FURUTA_SIM SOURCE_ROOT
 set -u
 bin=$1 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "$root/tests/check.sh"
 rec=$root/tests/data/qube3/alpha_free_oscillation.csv
 # the free motion: released at 11.004 s, at rest within a count after 41 s

@@ -5,8 +5,6 @@
 set -u
 bin=$1 root=$2
 here=$root/tests/replay
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "$root/tests/check.sh"
 command -v python3 >/dev/null || { echo "python3 missing: skipped"; exit 77; }
 
