@@ -264,17 +264,16 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
     case FU_OPT_FIT:
         return parse_fit(a, v);
     case FU_OPT_MOTOR:
-        if (a->motor != NULL || a->scenario != NULL)
-            return usage_error("the motor given twice (--motor or "
-                               "--scenario, once)");
-        a->motor = v;
-        return parse_motor(a, v);
     case FU_OPT_SCENARIO:
         if (a->motor != NULL || a->scenario != NULL)
             return usage_error("the motor given twice (--motor or "
                                "--scenario, once)");
-        a->scenario = v;
-        return -1;
+        if (opt == FU_OPT_SCENARIO) {
+            a->scenario = v;
+            return -1;
+        }
+        a->motor = v;
+        return parse_motor(a, v);
     case FU_OPT_DELAY:
         a->delay_given = 1;
         if (strcmp(v, "auto") == 0) {
