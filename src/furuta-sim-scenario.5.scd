@@ -616,7 +616,8 @@ sign of *phidot*); *energy* (*E* of MODEL.md: kinetic energy plus
 *(alpha + beta_s sin^2 theta) phidot + gamma cos(theta) thetadot*);
 *tau_f_theta* and *mode_theta* (the pendulum joint's friction torque and mode
 code); *work_f* (the work done against friction on both joints since *t = 0*,
-*int phidot\*tau_F + thetadot\*F_p dt >= 0*) and *work_u* (the drive's,
+*int phidot\*tau_F + thetadot\*F_p dt*, never decreasing except inside
+karnopp's band) and *work_u* (the drive's,
 *int phidot\*tau_u dt*), so that *energy - energy(0) = work_u - work_f* is
 checkable in any run (to about 1e-9 J at the default tolerances; 3e-11 J in
 *tests/regression/both-joints-stickslip.ini*). The two work columns are

@@ -311,8 +311,10 @@ The CSV has a header line naming its columns, then one row per output time.
 
 *work_f*
 	The work done against friction since t = 0, on both joints: the
-	integral of phidot\*tau_F + thetadot\*F_p [J] (>= 0, the energy
-	dissipated).
+	integral of phidot\*tau_F + thetadot\*F_p [J]: the energy dissipated,
+	never decreasing, except with *karnopp* on the arm, whose band holds the
+	arm with the applied torque while |phidot| < eps (that torque can do
+	work of either sign there).
 
 *work_u*
 	The work done by the drive since t = 0, the integral of
