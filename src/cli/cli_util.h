@@ -1,6 +1,7 @@
 /* The command-line toolkit every furuta-sim command uses (main.c,
- * cli_analysis.c, cli_ident.c): the commands and their options in one
- * table, one argument scanner, one usage-error printer, strict number
+ * cli_analysis.c, cli_ident.c, cli_replay.c): the commands and their
+ * options in one table, one argument scan (fu_cli_scan, with a callback
+ * per command), one usage-error printer, strict number
  * options, messages with the user's text made safe for a terminal, and the
  * end of standard output. Part of the executable, not the library: it
  * prints. The exit statuses are furuta/error.h's. */

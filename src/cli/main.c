@@ -76,60 +76,56 @@ typedef struct options {
     int npy;              /* -1: by the name of -o FILE; 0 csv; 1 npy */
 } options;
 
+/* One option or operand (fu_cli_scan); -1 to go on, else the status. */
+static int take_argument(void *user, fu_cli_option opt, const char *v)
+{
+    static const char *const formats[] = { "csv", "npy" };
+    options *o = user;
+    switch (opt) {
+    case FU_OPT_HELP:
+        return fu_cli_help(usage_text);
+    case FU_OPT_VERSION:
+        printf("furuta-sim %s (SUNDIALS %s)\n", FU_VERSION,
+               SUNDIALS_VERSION);
+        return fu_cli_finish_stdout(FU_EXIT_OK);
+    case FU_OPT_STATS:
+        o->stats = 1;
+        return -1;
+    case FU_OPT_MAX_ROWS:
+        return fu_cli_number(o->cmd, opt, 2, v, &o->max_rows);
+    case FU_OPT_FORMAT:
+        return fu_cli_choice(o->cmd, opt, v, formats, 2, &o->npy);
+    case FU_OPT_SET:
+        o->sets[o->nsets++] = v;
+        return -1;
+    case FU_OPT_OUTPUT:
+        o->out_path = v;
+        return -1;
+    case FU_OPT_EVENTS:
+        o->events_path = v;
+        return -1;
+    case FU_OPT_OPERAND:
+        if (o->scenario != NULL)
+            return fu_cli_usage_error(o->cmd, "more than one scenario "
+                                      "given ('%s')", v);
+        o->scenario = v;
+        return -1;
+    default:   /* fu_cli_next gives only this command's options */
+        return fu_cli_usage_error(o->cmd, "option '%s' is not handled",
+                                  fu_cli_option_name(opt));
+    }
+}
+
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, int first, options *o)
 {
-    static const char *const formats[] = { "csv", "npy" };
-    fu_cli_args a;
-    fu_cli_args_init(&a, o->cmd, argc, argv, first);
     o->sets = calloc((size_t)argc, sizeof *o->sets);
     if (o->sets == NULL) {
         fu_cli_error(o->cmd, "out of memory");
         return FU_EXIT_INTERNAL;
     }
-    fu_cli_option opt;
-    const char *v;
-    int rc;
-    while ((rc = fu_cli_next(&a, &opt, &v)) < 0) {
-        switch (opt) {
-        case FU_OPT_HELP:
-            return fu_cli_help(usage_text);
-        case FU_OPT_VERSION:
-            printf("furuta-sim %s (SUNDIALS %s)\n", FU_VERSION,
-                   SUNDIALS_VERSION);
-            return fu_cli_finish_stdout(FU_EXIT_OK);
-        case FU_OPT_STATS:
-            o->stats = 1;
-            break;
-        case FU_OPT_MAX_ROWS:
-            rc = fu_cli_number(o->cmd, opt, 2, v, &o->max_rows);
-            break;
-        case FU_OPT_FORMAT:
-            rc = fu_cli_choice(o->cmd, opt, v, formats, 2, &o->npy);
-            break;
-        case FU_OPT_SET:
-            o->sets[o->nsets++] = v;
-            break;
-        case FU_OPT_OUTPUT:
-            o->out_path = v;
-            break;
-        case FU_OPT_EVENTS:
-            o->events_path = v;
-            break;
-        case FU_OPT_OPERAND:
-            if (o->scenario != NULL)
-                return fu_cli_usage_error(o->cmd, "more than one scenario "
-                                          "given ('%s')", v);
-            o->scenario = v;
-            break;
-        default:   /* fu_cli_next gives only this command's options */
-            return fu_cli_usage_error(o->cmd, "option '%s' is not handled",
-                                      fu_cli_option_name(opt));
-        }
-        if (rc >= 0)
-            return rc;
-    }
-    if (rc > 0)
+    const int rc = fu_cli_scan(o->cmd, argc, argv, first, take_argument, o);
+    if (rc >= 0)
         return rc;
     if (o->scenario == NULL)
         return fu_cli_usage_error(o->cmd, "no scenario given");
