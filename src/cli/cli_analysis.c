@@ -147,14 +147,9 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         a->about = choice == 0 ? FU_ABOUT_UPRIGHT : FU_ABOUT_HANGING;
         return -1;
     case FU_OPT_OPERAND:
-        if (a->scenario != NULL)
-            return fu_cli_usage_error(a->cmd, "more than one scenario "
-                                      "given ('%s')", v);
-        a->scenario = v;
-        return -1;
+        return fu_cli_scenario_operand(a->cmd, &a->scenario, v);
     default:   /* fu_cli_next gives only this command's options */
-        return fu_cli_usage_error(a->cmd, "option '%s' is not handled",
-                                  fu_cli_option_name(opt));
+        return fu_cli_unhandled(a->cmd, opt);
     }
 }
 

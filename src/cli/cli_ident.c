@@ -313,8 +313,7 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         a->data[a->ndata++] = v;
         return -1;
     default:   /* fu_cli_next gives only identify's options */
-        return usage_error("option '%s' is not handled",
-                           fu_cli_option_name(opt));
+        return fu_cli_unhandled(FU_CMD_IDENTIFY, opt);
     }
 }
 

@@ -127,8 +127,7 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         return -1;
     default:
         /* fu_cli_next gives only replay's options */
-        return fu_cli_usage_error(FU_CMD_REPLAY, "option '%s' is not "
-                                  "handled", fu_cli_option_name(opt));
+        return fu_cli_unhandled(FU_CMD_REPLAY, opt);
     }
 }
 

@@ -198,6 +198,22 @@ int fu_cli_scan(fu_cli_command cmd, int argc, char **argv, int first,
     return rc > 0 ? rc : -1;
 }
 
+int fu_cli_scenario_operand(fu_cli_command cmd, const char **scenario,
+                            const char *value)
+{
+    if (*scenario != NULL)
+        return fu_cli_usage_error(cmd, "more than one scenario given ('%s')",
+                                  value);
+    *scenario = value;
+    return -1;
+}
+
+int fu_cli_unhandled(fu_cli_command cmd, fu_cli_option opt)
+{
+    return fu_cli_usage_error(cmd, "option '%s' is not handled",
+                              options[opt].name);
+}
+
 int fu_cli_number(fu_cli_command cmd, fu_cli_option opt, int positive,
                   const char *value, double *out)
 {

@@ -78,6 +78,15 @@ typedef int (*fu_cli_take)(void *user, fu_cli_option opt, const char *value);
 int fu_cli_scan(fu_cli_command cmd, int argc, char **argv, int first,
                 fu_cli_take take, void *user);
 
+/* For a take callback: the scenario operand into *scenario, -1; or, when
+ * one was given already, the usage error "more than one scenario given". */
+int fu_cli_scenario_operand(fu_cli_command cmd, const char **scenario,
+                            const char *value);
+
+/* For a take callback's default: an option fu_cli_next accepts for cmd
+ * that the command does not handle (a bug, reported as misuse). */
+int fu_cli_unhandled(fu_cli_command cmd, fu_cli_option opt);
+
 /* "furuta-sim[ COMMAND]: message" and "Try 'furuta-sim[ COMMAND] --help'."
  * on stderr, the message as fu_cli_error writes it. Returns
  * FU_EXIT_USAGE. */

@@ -105,14 +105,9 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         o->events_path = v;
         return -1;
     case FU_OPT_OPERAND:
-        if (o->scenario != NULL)
-            return fu_cli_usage_error(o->cmd, "more than one scenario "
-                                      "given ('%s')", v);
-        o->scenario = v;
-        return -1;
+        return fu_cli_scenario_operand(o->cmd, &o->scenario, v);
     default:   /* fu_cli_next gives only this command's options */
-        return fu_cli_usage_error(o->cmd, "option '%s' is not handled",
-                                  fu_cli_option_name(opt));
+        return fu_cli_unhandled(o->cmd, opt);
     }
 }
 
