@@ -253,7 +253,7 @@ static int parse_motor(args *a, const char *s)
 static int take_argument(void *user, fu_cli_option opt, const char *v)
 {
     args *a = user;
-    for (int k = 0; k < OPT_COUNT; k++)
+    for (int k = 0; k < OPT_COUNT && opt != FU_OPT_OPERAND; k++)
         if (strcmp(fu_cli_option_name(opt), number_options[k].name) == 0)
             return parse_number(a, k, v);
     switch (opt) {
