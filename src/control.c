@@ -167,6 +167,35 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
     }
 }
 
+double fu_control_u_raw(const fu_control *c, const fu_ctl_state *st,
+                        const fu_params *p, double u_open, const double y[4])
+{
+    return u_raw(c, st, p, u_open, y);
+}
+
+int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
+                   const fu_params *p, double u_open, const double y[4])
+{
+    const double lim = limit_of(c);
+    if (!(lim > 0) || is_sampled(c, st))
+        return 0;
+    const double u = u_raw(c, st, p, u_open, y);
+    return u == lim ? 1 : u == -lim ? -1 : 0;
+}
+
+fu_ctl_cause fu_control_break_tie(fu_ctl_state *st, int side,
+                                  double u_rate)
+{
+    const int was = st->sat;
+    if (u_rate * side > 0)
+        st->sat = side;
+    else if (u_rate * side < 0)
+        st->sat = 0;
+    if (st->sat == was)
+        return FU_CTL_NONE;
+    return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
+}
+
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {

@@ -352,7 +352,10 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 
 *saturate*, *desaturate*
 	A controller's output (or the motor's voltage) reaches or leaves its
-	limit; the mode codes are the friction modes at that instant.
+	limit, also where an input jump takes it beyond or back; the mode codes
+	are the friction modes at that instant. Exactly on the limit (at the
+	start or a restart) the way u moves decides: outwards it saturates.
+	At the start this is the initial state, not an event.
 
 *catch*
 	The swing-up hands over to the balancing law.

@@ -410,9 +410,14 @@ static int arm_roots(driver *d, double t)
     return 0;
 }
 
-/* Starts a new smooth segment at (t, y): counters kept, history dropped. */
+static int settle_tie(driver *d, double t, int report);
+
+/* Starts a new smooth segment at (t, y): counters kept, history dropped;
+ * a saturation tie at t is decided first (settle_tie). */
 static int restart(driver *d, double t)
 {
+    if (settle_tie(d, t, 1) != 0)
+        return -1;
     add_solver_stats(d);
     d->stats->restarts++;
     CHECK_FLAG(d, CVodeReInit(d->cvode, t, d->y), "CVodeReInit", t);
@@ -487,20 +492,34 @@ static int switch_modes(driver *d, double t, const fu_transition *tr)
                          fu_friction_pend_cause_name(tr->pend_cause));
 }
 
+/* The saturation went from `was` to d->ctl.sat at t: an event. */
+static int record_saturation(driver *d, double t, int was)
+{
+    if (d->ctl.sat == was)
+        return 0;
+    return record_event(d, t, d->mode, fu_control_cause_name(
+        d->ctl.sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE));
+}
+
 /* tau_u may have jumped at t (input discontinuity, sample, controller
  * switch): the friction mode is decided afresh, then a new segment. After
  * a jump of the open-loop input the saturation is decided afresh too
- * (`resaturate`); a controller switch has decided it already, and must not
- * be second-guessed where u_raw sits on the limit to the last bit. */
+ * (`resaturate`; a tie by the direction u_raw moves in the new friction
+ * modes, which a tie leaves as they are, u being the limit either way),
+ * and a change is an event; a controller switch has decided it already. */
 static int on_jump(driver *d, double t, int resaturate)
 {
     double *y = N_VGetArrayPointer(d->y);
+    const int was = d->ctl.sat;
     if (resaturate)
         fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p,
                               open_input(d, t), y);
     const fu_forces f = actuate(d, t, y, NULL);
     const fu_transition tr = fu_friction_restart_modes(&f, d->mode, y);
     if (switch_modes(d, t, &tr) != 0)
+        return -1;
+    if (resaturate && (settle_tie(d, t, 0) != 0
+                       || record_saturation(d, t, was) != 0))
         return -1;
     return restart(d, t);
 }
@@ -523,6 +542,10 @@ static double next_sample_time(const driver *d)
     return fu_control_sample_time(&d->sc->ctl, d->next_sample);
 }
 
+/* Something of the controller's at (t, y), for rate_along. */
+typedef double (*ctl_probe)(const driver *d, double t, const double y[4],
+                            int which);
+
 /* Controller root `which` at (t, y), the friction roots' count first. */
 static double control_root(const driver *d, double t, const double y[4],
                            int which)
@@ -532,11 +555,20 @@ static double control_root(const driver *d, double t, const double y[4],
     return g[which];
 }
 
-/* d/dt of controller root `which` along the solution at (t, y), by a
- * central difference along the right-hand side: only its sign matters,
- * to tell a crossing from a touch. */
-static double control_root_rate(const driver *d, double t, const double y[4],
-                                int which)
+/* The unsaturated law u_raw at (t, y). */
+static double control_u_raw(const driver *d, double t, const double y[4],
+                            int which)
+{
+    (void)which;
+    return fu_control_u_raw(&d->sc->ctl, &d->ctl, &d->sc->p,
+                            open_input(d, t), y);
+}
+
+/* d/dt of probe(which) along the solution at (t, y), by a central
+ * difference along the right-hand side: only its sign matters, to tell a
+ * crossing from a touch, or which way a tie goes. */
+static double rate_along(const driver *d, double t, const double y[4],
+                         ctl_probe probe, int which)
 {
     const fu_forces f = actuate(d, t, y, NULL);
     double ydot[4], lo[4], hi[4];
@@ -546,8 +578,28 @@ static double control_root_rate(const driver *d, double t, const double y[4],
         lo[i] = y[i] - h * ydot[i];
         hi[i] = y[i] + h * ydot[i];
     }
-    return (control_root(d, t + h, hi, which)
-            - control_root(d, t - h, lo, which)) / (2.0 * h);
+    return (probe(d, t + h, hi, which) - probe(d, t - h, lo, which))
+           / (2.0 * h);
+}
+
+/* A run or a segment starts at t with u_raw exactly on a saturation
+ * limit: its root function is exactly 0 there, which CVODE ignores
+ * (SOLVER.md), so the saturation is decided here by the direction u_raw
+ * moves (fu_control_break_tie), the way the friction modes decide their
+ * ties from the forces. `report`: a change is an event (not at the start,
+ * where it is part of the initial state, as the initial saturation is). */
+static int settle_tie(driver *d, double t, int report)
+{
+    const double *y = N_VGetArrayPointer(d->y);
+    const int side = fu_control_tie(&d->sc->ctl, &d->ctl, &d->sc->p,
+                                    open_input(d, t), y);
+    if (side == 0)
+        return 0;
+    const double rate = rate_along(d, t, y, control_u_raw, 0);
+    const fu_ctl_cause cause = fu_control_break_tie(&d->ctl, side, rate);
+    if (!report || cause == FU_CTL_NONE)
+        return 0;
+    return record_event(d, t, d->mode, fu_control_cause_name(cause));
 }
 
 /* The controller's roots fired[0..] (of its plan when they fired) at t:
@@ -561,7 +613,7 @@ static int on_control_roots(driver *d, double t, const int *fired)
     fu_ctl_cause causes[FU_CONTROL_MAX_ROOTS];
     for (int i = 0; i < n; i++)
         if (fired[i])
-            rate[i] = control_root_rate(d, t, y, i);
+            rate[i] = rate_along(d, t, y, control_root, i);
     fu_control_switch_all(&d->sc->ctl, &d->ctl, &d->sc->p, fired, rate,
                           open_input(d, t), y, causes);
     d->next_sample = sample_after(d, t);
@@ -745,6 +797,8 @@ static int setup_solver(driver *d)
                    "CVodeSetNonlinearSolver", t0);
     }
     d->work_on = needs_work(sc);
+    if (settle_tie(d, t0, 0) != 0)
+        return -1;
     return arm_roots(d, t0);
 }
 

@@ -114,10 +114,33 @@ double fu_control_sample_time(const fu_control *c, long k);
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4]);
 
-/* Saturation state matching u_raw (used at restarts, where u may jump). */
+/* Saturation state matching u_raw (used at restarts, where u may jump):
+ * saturated where u_raw is strictly beyond a limit. A u_raw exactly on a
+ * limit is left unsaturated here; fu_control_tie and fu_control_break_tie
+ * decide that case by the direction u_raw moves. */
 void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const fu_params *p, double u_open,
                            const double y[4]);
+
+/* The unsaturated law u_raw at y (a sampled law: the value it holds). */
+double fu_control_u_raw(const fu_control *c, const fu_ctl_state *st,
+                        const fu_params *p, double u_open, const double y[4]);
+
+/* The limit u_raw sits exactly on at y: +1 (+limit), -1 (-limit), 0 (on
+ * neither, no limit, or a sampled law, which has no saturation roots).
+ * There the saturation root function is exactly 0, and CVODE ignores a
+ * root function that is exactly 0 where it starts (SOLVER.md): a run or a
+ * restart at a tie must decide the saturation by fu_control_break_tie. */
+int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
+                   const fu_params *p, double u_open, const double y[4]);
+
+/* At a tie on `side` (fu_control_tie's), the saturation by the direction
+ * of motion: u_rate is d(u_raw)/dt there (u is the limit in both states,
+ * so the motion is the same in both): outwards (u_rate * side > 0)
+ * saturates at side, inwards desaturates, 0 (a standstill) keeps st.
+ * Returns what changed (FU_CTL_NONE: st->sat stays). */
+fu_ctl_cause fu_control_break_tie(fu_ctl_state *st, int side,
+                                  double u_rate);
 
 /* The pendulum's energy seen from the arm, relative to upright at rest:
  * beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2. */

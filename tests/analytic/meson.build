@@ -14,7 +14,9 @@ exe = executable('analytic_control', 'test_control.c',
 test('control', exe, args : [meson.project_source_root() / 'scenarios'],
   suite : 'analytic', timeout : 300)
 
-# a feedback run starting exactly at its saturation limit, moving inside
+# runs starting exactly at a saturation limit, moving inside or outwards,
+# and an input reaching its limit exactly at a restart
 test('saturation-tie', find_program('sh'),
-  args : [files('saturation_tie.sh'), furuta_exe, files('saturation-tie.ini')],
+  args : [files('saturation_tie.sh'), furuta_exe, files('saturation-tie.ini'),
+          files('saturation-tie-ramp.ini')],
   suite : 'analytic')

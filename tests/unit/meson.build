@@ -17,7 +17,8 @@ if unit_python.found()
     suite : 'unit', timeout : 600)
 endif
 
-foreach name : ['friction', 'pend_friction', 'input', 'csv', 'npy', 'nvec']
+foreach name : ['friction', 'pend_friction', 'control', 'input', 'csv', 'npy',
+                'nvec']
   exe = executable('unit_' + name, 'test_' + name + '.c',
     dependencies : furuta_dep, include_directories : test_inc)
   test(name, exe, suite : 'unit')
