@@ -149,6 +149,29 @@ double fu_control_u(const fu_control *c, const fu_ctl_state *st,
     return u_raw(c, st, p, u_open, y);
 }
 
+/* The root functions state st watches, into st->plan (replan keeps it:
+ * every function that changes st calls it). */
+static void replan(const fu_control *c, fu_ctl_state *st)
+{
+    unsigned char *kind = st->plan;
+    int n = 0;
+    if (limit_of(c) > 0 && !is_sampled(c, st)) {
+        if (st->sat == 0) {
+            kind[n++] = R_SAT_HI_RISE;
+            kind[n++] = R_SAT_LO_FALL;
+        } else {
+            kind[n++] = st->sat > 0 ? R_SAT_HI_FALL : R_SAT_LO_RISE;
+        }
+    }
+    if (st->law == FU_LAW_FEEDBACK && !is_sampled(c, st)) {
+        kind[n++] = R_WRAP_UP;
+        kind[n++] = R_WRAP_DOWN;
+    }
+    if (st->law == FU_LAW_SWINGUP)
+        kind[n++] = R_CATCH;
+    st->nroots = n;
+}
+
 double fu_control_torque(const fu_control *c, double u, double phidot)
 {
     if (c->R_m > 0)
@@ -165,6 +188,7 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
         const double u = u_raw(c, st, p, u_open, y);
         st->sat = u > limit_of(c) ? 1 : u < -limit_of(c) ? -1 : 0;
     }
+    replan(c, st);
 }
 
 double fu_control_u_raw(const fu_control *c, const fu_ctl_state *st,
@@ -183,8 +207,8 @@ int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
     return u == lim ? 1 : u == -lim ? -1 : 0;
 }
 
-fu_ctl_cause fu_control_break_tie(fu_ctl_state *st, int side,
-                                  double u_rate)
+fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
+                                  int side, double u_rate)
 {
     const int was = st->sat;
     if (u_rate * side > 0)
@@ -193,6 +217,7 @@ fu_ctl_cause fu_control_break_tie(fu_ctl_state *st, int side,
         st->sat = 0;
     if (st->sat == was)
         return FU_CTL_NONE;
+    replan(c, st);
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
@@ -230,41 +255,19 @@ void fu_control_init(const fu_control *c, fu_ctl_state *st,
     fu_control_resaturate(c, st, p, u_open, y);
 }
 
-static int root_plan(const fu_control *c, const fu_ctl_state *st,
-                     root_kind kind[FU_CONTROL_MAX_ROOTS])
-{
-    int n = 0;
-    if (limit_of(c) > 0 && !is_sampled(c, st)) {
-        if (st->sat == 0) {
-            kind[n++] = R_SAT_HI_RISE;
-            kind[n++] = R_SAT_LO_FALL;
-        } else {
-            kind[n++] = st->sat > 0 ? R_SAT_HI_FALL : R_SAT_LO_RISE;
-        }
-    }
-    if (st->law == FU_LAW_FEEDBACK && !is_sampled(c, st)) {
-        kind[n++] = R_WRAP_UP;
-        kind[n++] = R_WRAP_DOWN;
-    }
-    if (st->law == FU_LAW_SWINGUP)
-        kind[n++] = R_CATCH;
-    return n;
-}
-
 int fu_control_nroots(const fu_control *c, const fu_ctl_state *st)
 {
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
-    return root_plan(c, st, kind);
+    (void)c;
+    return st->nroots;
 }
 
 void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
                       const fu_params *p, double u_open, const double y[4],
                       double *g)
 {
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
-    const int n = root_plan(c, st, kind);
+    const int n = st->nroots;
     for (int i = 0; i < n; i++) {
-        switch (kind[i]) {
+        switch ((root_kind)st->plan[i]) {
         case R_SAT_HI_RISE:
         case R_SAT_HI_FALL:
             g[i] = (u_raw(c, st, p, u_open, y) - limit_of(c)) / limit_of(c);
@@ -289,10 +292,10 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
 void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
                           int *dir)
 {
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
-    const int n = root_plan(c, st, kind);
+    (void)c;
+    const int n = st->nroots;
     for (int i = 0; i < n; i++) {
-        switch (kind[i]) {
+        switch ((root_kind)st->plan[i]) {
         case R_SAT_HI_RISE: dir[i] = +1; break;
         case R_SAT_LO_FALL: dir[i] = -1; break;
         case R_SAT_HI_FALL: dir[i] = -1; break;
@@ -344,14 +347,16 @@ void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
                            const double *rate, double u_open,
                            const double y[4], fu_ctl_cause *causes)
 {
-    root_kind kind[FU_CONTROL_MAX_ROOTS];
+    unsigned char kind[FU_CONTROL_MAX_ROOTS];
     int dir[FU_CONTROL_MAX_ROOTS];
-    const int n = root_plan(c, st, kind);   /* the plan they fired in */
+    const int n = st->nroots;   /* the plan they fired in */
+    memcpy(kind, st->plan, sizeof kind);
     fu_control_root_dirs(c, st, dir);
     for (int i = 0; i < n; i++)
-        causes[i] = fired[i] ? switch_kind(c, st, p, kind[i], dir[i], u_open,
-                                           y, rate[i])
+        causes[i] = fired[i] ? switch_kind(c, st, p, (root_kind)kind[i],
+                                           dir[i], u_open, y, rate[i])
                              : FU_CTL_NONE;
+    replan(c, st);
 }
 
 void fu_control_design(const fu_params *p, fu_about about, double w1,

@@ -137,8 +137,10 @@ int fu_csv_write_row(FILE *out, const fu_column *cols, int ncols,
     char row[FU_COL_COUNT * (FU_FMT_BUF + 1)];
     size_t n = 0;
     for (int i = 0; i < ncols; i++) {
-        if (cols[i] == FU_COL_MODE || cols[i] == FU_COL_MODE_THETA)
-            n += put_mode(row + n, (int)fu_csv_value(cols[i], p, s));
+        /* mode_theta (-1, 0, 1) takes fu_fmt_g's path, which writes the
+         * same digits, so that a row pays one test here, not two */
+        if (cols[i] == FU_COL_MODE)
+            n += put_mode(row + n, s->mode);
         else
             n += (size_t)fu_fmt_g(row + n, fu_csv_value(cols[i], p, s),
                                   precision);

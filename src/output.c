@@ -54,6 +54,7 @@ int fu_output_open(fu_output *o, const fu_scenario *sc, FILE *traj,
     o->events_name = events_name;
     o->format = format;
     fu_measure_init(&o->meas, &sc->meas);
+    o->measured = fu_measure_active(&sc->meas);
     errno = 0;
     if (events != NULL
         && fputs("t,from_mode,to_mode,cause\n", events) == EOF)
@@ -67,12 +68,14 @@ int fu_output_open(fu_output *o, const fu_scenario *sc, FILE *traj,
     return fu_output_error(o, err);
 }
 
-int fu_output_row(fu_output *o, const fu_sample *s)
+/* fu_output_row's body, inlined into the sink's row callback too (a row
+ * is written every dt: the run's hot path outside the solver). */
+static inline int output_row(fu_output *o, const fu_sample *s)
 {
     const fu_scenario *sc = o->sc;
     fu_sample measured;
     o->rows++;
-    if (fu_measure_active(&sc->meas)) {   /* the rows only, not the run */
+    if (o->measured) {   /* the rows only, not the run */
         measured = *s;
         fu_measure_apply(&o->meas, &measured.y[0], &measured.y[2]);
         s = &measured;
@@ -83,6 +86,11 @@ int fu_output_row(fu_output *o, const fu_sample *s)
         : fu_csv_write_row(o->traj, sc->cols, sc->ncols, sc->precision,
                            &sc->p, s);
     return rc == 0 ? 0 : write_failed(o, o->traj);
+}
+
+int fu_output_row(fu_output *o, const fu_sample *s)
+{
+    return output_row(o, s);
 }
 
 int fu_output_event(fu_output *o, double t, int from_mode, int to_mode,
@@ -99,7 +107,7 @@ int fu_output_event(fu_output *o, double t, int from_mode, int to_mode,
 
 static int sink_row(void *ctx, const fu_sample *s)
 {
-    return fu_output_row(ctx, s);
+    return output_row(ctx, s);
 }
 
 static int sink_event(void *ctx, double t, int from_mode, int to_mode,

@@ -72,12 +72,16 @@ typedef struct driver {
     double last_event;       /* time of the last mode switch */
     long chatter;            /* switches in a row, each close to the last */
     fu_sim_status failure;   /* what a non-zero return means */
+    int nroots[3];           /* root functions now: arm, pendulum, control */
 
     SUNContext ctx;
     void *cvode;
     N_Vector y, dky;
+    const double *dky_data;   /* dky's numbers (a row's state) */
     int open_loop;        /* 1: tau_u is an open-loop input (open_input) */
     int work_on;          /* 1: a column needs work_f or work_u */
+    int col_tau_f;        /* 1: the tau_f column is selected */
+    int col_pend;         /* 1: tau_f_theta or mode_theta is */
     double work[2];       /* work_f, work_u at t_work */
     double t_work;
     char mode_text[64];   /* mode_name()'s */
@@ -122,19 +126,21 @@ static const char *mode_name(driver *d, fu_mode arm)
     return d->mode_text;
 }
 
+/* The root functions CVODE watches (arm_roots counts them at every
+ * (re)start): the arm's, the pendulum's, the controller's. */
 static int arm_nroots(const driver *d)
 {
-    return fu_friction_nroots(&d->sc->fr, d->mode);
+    return d->nroots[0];
 }
 
 static int friction_roots(const driver *d)
 {
-    return arm_nroots(d) + fu_friction_pend_nroots(d->pend);
+    return d->nroots[0] + d->nroots[1];
 }
 
 static int control_roots(const driver *d)
 {
-    return fu_control_nroots(&d->sc->ctl, &d->ctl);
+    return d->nroots[2];
 }
 
 static int has_nan(const double *v, int n)
@@ -145,12 +151,17 @@ static int has_nan(const double *v, int n)
     return 0;
 }
 
+/* The numbers of a vector of the solver's: all are serial (clones of
+ * d->y), so the serial layout's macro, not two calls through the vector's
+ * operations, at every evaluation. */
+#define FU_DATA(v) NV_DATA_S(v)
+
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
     driver *d = user;
-    const double *x = N_VGetArrayPointer(y);
+    const double *x = FU_DATA(y);
     const fu_forces f = actuate(d, t, x, NULL);
-    double *yd = N_VGetArrayPointer(ydot);
+    double *yd = FU_DATA(ydot);
     fu_friction_rhs(&f, d->mode, x, yd);
     /* recoverable: CVODE retries with a smaller step, and fails cleanly
      * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
@@ -163,9 +174,9 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
     driver *d = user;
-    const double *x = N_VGetArrayPointer(y);
+    const double *x = FU_DATA(y);
     const fu_forces f = actuate(d, t, x, NULL);
-    const int na = arm_nroots(d), np = fu_friction_pend_nroots(d->pend);
+    const int na = arm_nroots(d), np = d->nroots[1];
     const int nf = na + np;
     fu_friction_roots(&f, d->mode, x, g);
     if (np > 0)   /* a smooth pendulum has none */
@@ -249,6 +260,9 @@ static double schedule_time(const schedule *s)
     return s->next > s->n_grid ? s->t_end : (double)s->next * s->dt;
 }
 
+/* The row at (t, y); the friction torques and the pendulum's mode only
+ * when their columns are selected (fu_sample: 0 otherwise), as a row is
+ * written every dt and most runs select neither pendulum column. */
 static void sample_at(const driver *d, double t, const double y[4],
                       fu_sample *s)
 {
@@ -256,10 +270,14 @@ static void sample_at(const driver *d, double t, const double y[4],
     s->t = t;
     memcpy(s->y, y, sizeof s->y);
     s->tau_u = f.tau_u;
-    s->tau_f = fu_friction_torque(&f, d->mode, y);
     s->mode = fu_friction_mode_code(d->mode, y[1]);
-    s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
-    s->mode_theta = fu_friction_mode_code(d->pend, y[3]);
+    s->tau_f = d->col_tau_f ? fu_friction_torque(&f, d->mode, y) : 0.0;
+    s->tau_f_theta = 0.0;
+    s->mode_theta = 0;
+    if (d->col_pend) {
+        s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
+        s->mode_theta = fu_friction_mode_code(d->pend, y[3]);
+    }
 }
 
 /* The work integrals at y: friction's (dissipated, both joints) and the
@@ -310,36 +328,33 @@ static int work_increase(driver *d, double b, double inc[2])
         const double ti = mid + half * x[i];
         double rate[2];
         CHECK_FLAG(d, CVodeGetDky(d->cvode, ti, 0, d->dky), "CVodeGetDky", ti);
-        work_rates(d, ti, N_VGetArrayPointer(d->dky), rate);
+        work_rates(d, ti, d->dky_data, rate);
         inc[0] += w[i] * half * rate[0];
         inc[1] += w[i] * half * rate[1];
     }
     return 0;
 }
 
-/* The work integrals at tk in the last step, into w; NULL when they are
- * not integrated (or on failure, with *fail set). */
-static const double *work_at(driver *d, double tk, double w[2], int *fail)
+/* The work integrals at tk in the last step, into w (only when they are
+ * integrated, d->work_on). */
+static int work_at(driver *d, double tk, double w[2])
 {
-    if (!d->work_on)
-        return NULL;
     double inc[2];
-    if (work_increase(d, tk, inc) != 0) {
-        *fail = 1;
-        return NULL;
-    }
+    if (work_increase(d, tk, inc) != 0)
+        return -1;
     w[0] = d->work[0] + inc[0];
     w[1] = d->work[1] + inc[1];
-    return w;
+    return 0;
 }
 
 /* Carries the work integrals to t, the end of the step just taken. */
 static int advance_work(driver *d, double t)
 {
     double w[2];
-    int fail = 0;
-    if (work_at(d, t, w, &fail) == NULL)
-        return fail ? -1 : 0;
+    if (!d->work_on)
+        return 0;
+    if (work_at(d, t, w) != 0)
+        return -1;
     d->work[0] = w[0];
     d->work[1] = w[1];
     d->t_work = t;
@@ -357,10 +372,14 @@ static int emit_rows_before(driver *d, double t)
     while (!schedule_done(&d->out) && schedule_time(&d->out) < t) {
         const double tk = schedule_time(&d->out);
         double w[2];
-        int fail = 0;
-        const double *work = work_at(d, tk, w, &fail);
+        const double *work = NULL;
+        if (d->work_on) {
+            if (work_at(d, tk, w) != 0)
+                return -1;
+            work = w;
+        }
         CHECK_FLAG(d, CVodeGetDky(d->cvode, tk, 0, d->dky), "CVodeGetDky", tk);
-        if (fail || emit(d, tk, N_VGetArrayPointer(d->dky), work) != 0)
+        if (emit(d, tk, d->dky_data, work) != 0)
             return -1;
         d->out.next++;
     }
@@ -395,6 +414,9 @@ static void add_solver_stats(driver *d)
  * friction mode's first, then the controller's. */
 static int arm_roots(driver *d, double t)
 {
+    d->nroots[0] = fu_friction_nroots(&d->sc->fr, d->mode);
+    d->nroots[1] = fu_friction_pend_nroots(d->pend);
+    d->nroots[2] = fu_control_nroots(&d->sc->ctl, &d->ctl);
     const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeRootInit(d->cvode, n, n > 0 ? roots : NULL),
                "CVodeRootInit", t);
@@ -596,7 +618,8 @@ static int settle_tie(driver *d, double t, int report)
     if (side == 0)
         return 0;
     const double rate = rate_along(d, t, y, control_u_raw, 0);
-    const fu_ctl_cause cause = fu_control_break_tie(&d->ctl, side, rate);
+    const fu_ctl_cause cause = fu_control_break_tie(&d->sc->ctl, &d->ctl, side,
+                                                    rate);
     if (!report || cause == FU_CTL_NONE)
         return 0;
     return record_event(d, t, d->mode, fu_control_cause_name(cause));
@@ -718,11 +741,11 @@ static int take_stop_here(driver *d, double *t, double t_stop)
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
 }
 
-/* 1 when a selected column is a work integral. */
-static int needs_work(const fu_scenario *sc)
+/* 1 when column c is selected. */
+static int selected(const fu_scenario *sc, fu_column c)
 {
     for (int i = 0; i < sc->ncols; i++)
-        if (sc->cols[i] == FU_COL_WORK_F || sc->cols[i] == FU_COL_WORK_U)
+        if (sc->cols[i] == c)
             return 1;
     return 0;
 }
@@ -740,6 +763,7 @@ static int setup_solver(driver *d)
         return fu_error_code_set(d->err, FU_ERR_NOMEM,
                                  "N_VNew_Serial failed: out of memory");
     memcpy(N_VGetArrayPointer(d->y), sc->y0, sizeof sc->y0);
+    d->dky_data = N_VGetArrayPointer(d->dky);
     /* one loop instead of a call per term in CVODE's vector combinations
      * (the interpolation of each output row among them): 6 % fewer
      * instructions on the headline case, identical results */
@@ -796,7 +820,10 @@ static int setup_solver(driver *d)
         CHECK_FLAG(d, CVodeSetNonlinearSolver(d->cvode, d->nls),
                    "CVodeSetNonlinearSolver", t0);
     }
-    d->work_on = needs_work(sc);
+    d->work_on = selected(sc, FU_COL_WORK_F) || selected(sc, FU_COL_WORK_U);
+    d->col_tau_f = selected(sc, FU_COL_TAU_F);
+    d->col_pend = selected(sc, FU_COL_TAU_F_THETA)
+                  || selected(sc, FU_COL_MODE_THETA);
     if (settle_tie(d, t0, 0) != 0)
         return -1;
     return arm_roots(d, t0);

@@ -50,6 +50,8 @@ typedef struct fu_control {
     double u_max;         /* the motor's voltage limit; 0: none */
 } fu_control;
 
+#define FU_CONTROL_MAX_ROOTS 4
+
 /* The controller's hybrid state. */
 typedef struct fu_ctl_state {
     fu_law law;           /* the law acting now (a swing-up becomes FEEDBACK) */
@@ -57,6 +59,10 @@ typedef struct fu_ctl_state {
     long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
     double held;          /* sampled feedback: u held since the last sample */
     long sample;          /* index of the last sample taken */
+    /* the root functions this state watches, kept by every function below
+     * that changes the state (the roots are evaluated at every step) */
+    int nroots;
+    unsigned char plan[FU_CONTROL_MAX_ROOTS];
 } fu_ctl_state;
 
 /* Why the controller's state changed (for --events). */
@@ -66,8 +72,6 @@ typedef enum fu_ctl_cause {
     FU_CTL_DESATURATE,
     FU_CTL_CATCH
 } fu_ctl_cause;
-
-#define FU_CONTROL_MAX_ROOTS 4
 
 /* The state at the start: wrap chosen so the angle error is in (-pi, pi],
  * saturation by the initial value, a first sample at t = 0. u_open is the
@@ -139,8 +143,8 @@ int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
  * so the motion is the same in both): outwards (u_rate * side > 0)
  * saturates at side, inwards desaturates, 0 (a standstill) keeps st.
  * Returns what changed (FU_CTL_NONE: st->sat stays). */
-fu_ctl_cause fu_control_break_tie(fu_ctl_state *st, int side,
-                                  double u_rate);
+fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
+                                  int side, double u_rate);
 
 /* The pendulum's energy seen from the arm, relative to upright at rest:
  * beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2. */

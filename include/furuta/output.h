@@ -40,6 +40,7 @@ typedef struct fu_output {
     fu_output_format format;
     long rows;                 /* rows written */
     fu_measure_state meas;     /* the rows' random stream */
+    int measured;              /* 1: the measurement model changes rows */
     FILE *failed;              /* the stream the first failed write was
                                 * to (traj or events), or NULL */
     int failed_errno;          /* its errno (0: unknown) */

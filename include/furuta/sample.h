@@ -12,7 +12,9 @@ typedef enum fu_column {
     FU_COL_COUNT
 } fu_column;
 
-/* One sample of the trajectory, as the driver produces it. */
+/* One sample of the trajectory, as the driver produces it. tau_f,
+ * tau_f_theta and mode_theta are computed only when the scenario selects
+ * their columns (0 otherwise); work_f and work_u likewise (fu_sim_run). */
 typedef struct fu_sample {
     double t;
     double y[4];        /* phi, phidot, theta, thetadot */

@@ -65,7 +65,7 @@ static void test_break_tie(void)
     const int unsat_roots = fu_control_nroots(&c, &st);
 
     /* moving outwards: saturated at -limit */
-    CHECK(fu_control_break_tie(&st, -1, -1.0) == FU_CTL_SATURATE);
+    CHECK(fu_control_break_tie(&c, &st, -1, -1.0) == FU_CTL_SATURATE);
     CHECK(st.sat == -1);
     CHECK(fu_control_u(&c, &st, &lund, 0.0, y) == -0.125);
     CHECK(fu_control_nroots(&c, &st) == unsat_roots - 1);
@@ -76,22 +76,22 @@ static void test_break_tie(void)
     fu_control_root_dirs(&c, &st, dir);
     CHECK(g[0] == 0.0 && dir[0] == 1);
     /* again outwards: nothing changes */
-    CHECK(fu_control_break_tie(&st, -1, -3.0) == FU_CTL_NONE);
+    CHECK(fu_control_break_tie(&c, &st, -1, -3.0) == FU_CTL_NONE);
     CHECK(st.sat == -1);
     /* a standstill keeps the state, saturated or not */
-    CHECK(fu_control_break_tie(&st, -1, 0.0) == FU_CTL_NONE);
+    CHECK(fu_control_break_tie(&c, &st, -1, 0.0) == FU_CTL_NONE);
     CHECK(st.sat == -1);
     /* inwards: desaturated */
-    CHECK(fu_control_break_tie(&st, -1, 2.0) == FU_CTL_DESATURATE);
+    CHECK(fu_control_break_tie(&c, &st, -1, 2.0) == FU_CTL_DESATURATE);
     CHECK(st.sat == 0);
-    CHECK(fu_control_break_tie(&st, -1, 0.0) == FU_CTL_NONE);
+    CHECK(fu_control_break_tie(&c, &st, -1, 0.0) == FU_CTL_NONE);
     CHECK(st.sat == 0);
-    CHECK(fu_control_break_tie(&st, -1, 2.0) == FU_CTL_NONE);
+    CHECK(fu_control_break_tie(&c, &st, -1, 2.0) == FU_CTL_NONE);
     CHECK(st.sat == 0);
     /* the high side, mirrored */
-    CHECK(fu_control_break_tie(&st, 1, 1e-12) == FU_CTL_SATURATE);
+    CHECK(fu_control_break_tie(&c, &st, 1, 1e-12) == FU_CTL_SATURATE);
     CHECK(st.sat == 1);
-    CHECK(fu_control_break_tie(&st, 1, -1e-12) == FU_CTL_DESATURATE);
+    CHECK(fu_control_break_tie(&c, &st, 1, -1e-12) == FU_CTL_DESATURATE);
     CHECK(st.sat == 0);
 }
 
