@@ -15,7 +15,8 @@
  *
  * The pendulum joint (coulomb, stiction) has the arm's three modes, derived
  * below ("the pendulum joint"); a joint's switch re-decides a stuck other
- * joint (settle), whose constraint torque jumps with it. */
+ * joint (settle), whose constraint torque jumps with it, and karnopp's arm
+ * on a band edge, whose holding friction does (arm_edge_decides). */
 #include "furuta/friction.h"
 
 #include <math.h>
@@ -608,6 +609,35 @@ static int pend_breaks(const fu_forces *f, const double y[4], fu_mode arm,
     return 1;
 }
 
+/* karnopp's arm on a band edge, decided again with the pendulum in pend
+ * (the other joint just switched, so the friction that holds the arm
+ * jumped, or the arm's own switch left it exactly on the edge): an edge
+ * slide goes on while the field inside the band pushes out and the one
+ * outside pushes in, as edge_mode decides it (a field inside that neither
+ * pushes out nor in counts as in: the band holds the arm). A band mode
+ * exactly at |phidot| = eps leaves the band when the fields push out
+ * (edge_mode from inside): its edge's root function is exactly 0 there,
+ * which CVODE would ignore, and a band_push at the edge would slip on
+ * inside the band with F = tau_s. 1 if the arm's mode changes. */
+static int arm_edge_decides(const fu_forces *f, const double y[4],
+                            fu_mode *arm, fu_mode pend)
+{
+    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    const int on_edge = is_edge(*arm);
+    if (f->fr->model != FU_FRICTION_KARNOPP
+        || !(on_edge || (is_band(*arm) && (v == eps || v == -eps))))
+        return 0;
+    fu_forces g = *f;
+    g.pend = pend;
+    const int side = on_edge ? (*arm == FU_MODE_EDGE_FWD ? 1 : -1)
+                             : (v > 0 ? 1 : -1);
+    const fu_mode next = edge_mode(&g, y, side, !on_edge);
+    if (next == *arm || (is_band(next) && is_band(*arm)))
+        return 0;
+    *arm = next;
+    return 1;
+}
+
 /* A joint at rest is exact and has velocity 0 (stuck, or about to slip). */
 static int arm_at_rest(const fu_forces *f, const double y[4])
 {
@@ -663,11 +693,12 @@ static void settle(const fu_forces *f, const double y[4], fu_mode *arm,
                    fu_mode *pend, int arm_strict, int pend_strict,
                    int pend_first)
 {
-    for (int pass = 0; pass < 2; pass++) {
+    for (int pass = 0; pass < 3; pass++) {
         int broke = 0;
         if (pend_first)
             broke |= pend_breaks(f, y, *arm, pend, pend_strict);
         broke |= arm_breaks(f, y, arm, *pend, arm_strict);
+        broke |= arm_edge_decides(f, y, arm, *pend);
         if (!pend_first)
             broke |= pend_breaks(f, y, *arm, pend, pend_strict);
         if (!broke)
@@ -709,6 +740,13 @@ static fu_cause exact_cause(fu_mode a, fu_mode b)
     return FU_CAUSE_REVERSAL;
 }
 
+/* The cause of the arm's change from a to b found by settle(). */
+static fu_cause arm_cause(const fu_forces *f, fu_mode a, fu_mode b)
+{
+    return f->fr->model == FU_FRICTION_KARNOPP ? edge_cause(a, b)
+                                               : exact_cause(a, b);
+}
+
 /* The pendulum's mode by the sign of thetadot, STUCK at 0 (to be settled). */
 static fu_mode pend_by_velocity(const fu_forces *f, double thetadot)
 {
@@ -747,7 +785,7 @@ fu_transition fu_friction_restart_modes(const fu_forces *f, fu_mode arm,
     const fu_mode arm_decided = tr.arm;
     settle(f, y, &tr.arm, &tr.pend, 1, 1, 0);
     if (tr.arm != arm_decided)
-        tr.arm_cause = exact_cause(arm, tr.arm);
+        tr.arm_cause = arm_cause(f, arm, tr.arm);
     tr.pend_cause = exact_cause(f->pend, tr.pend);
     return tr;
 }
@@ -767,7 +805,7 @@ static fu_transition pend_event(const fu_forces *f, fu_mode arm, int which,
         settle(f, y, &tr.arm, &tr.pend, 1, 0, 1);
     }
     tr.pend_cause = exact_cause(f->pend, tr.pend);
-    tr.arm_cause = exact_cause(arm, tr.arm);
+    tr.arm_cause = arm_cause(f, arm, tr.arm);
     return tr;
 }
 
@@ -779,14 +817,16 @@ fu_transition fu_friction_event(const fu_forces *f, fu_mode arm, int which,
         return pend_event(f, arm, which - na, y);
     fu_transition tr = { arm, f->pend, FU_CAUSE_NONE, FU_CAUSE_NONE };
     tr.arm = fu_friction_switch(f, arm, which, y, &tr.arm_cause);
-    if (f->pend != FU_MODE_STUCK)
+    if (f->pend != FU_MODE_STUCK && !(f->fr->model == FU_FRICTION_KARNOPP
+                                      && fu_friction_pend_exact(f->frp)))
         return tr;
     /* the pendulum is held: its constraint torque (S3) jumps with the
-     * arm's acceleration; the arm, if it stuck, is re-decided with it */
+     * arm's acceleration; the arm, if it stuck, is re-decided with it
+     * (karnopp's, on a band edge, whatever the pendulum's mode) */
     const fu_mode arm_decided = tr.arm;
     settle(f, y, &tr.arm, &tr.pend, 0, 1, 0);
     if (tr.arm != arm_decided)
-        tr.arm_cause = exact_cause(arm, tr.arm);
+        tr.arm_cause = arm_cause(f, arm, tr.arm);
     tr.pend_cause = exact_cause(f->pend, tr.pend);
     return tr;
 }

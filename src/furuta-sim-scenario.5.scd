@@ -172,10 +172,10 @@ tau_theta = -F_p.
 
 *model*
 	*none*, *viscous*, *coulomb* or *stiction* (*karnopp* is refused: its
-	band model is the arm's only). Default *none*. *coulomb* and
-	*stiction* are refused together with *[friction]* *model* = *karnopp*:
-	the arm's band is not decided again when the pendulum joint switches,
-	so that combination would be simulated wrongly.
+	band model is the arm's only). Default *none*. With *[friction]*
+	*model* = *karnopp*, an arm sliding along a band edge (or inside the
+	band exactly at its edge) is decided again whenever the pendulum joint
+	switches: the friction that holds it there jumps with the pendulum's.
 
 *tau_c*
 	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.

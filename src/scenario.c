@@ -992,19 +992,6 @@ static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
                    fu_friction_model_name(model)) != 0
         || check_levels(ld, KEY_PF_TAU_S, KEY_PF_TAU_C) != 0)
         return -1;
-    /* karnopp's edge slide is not decided again when the pendulum joint
-     * switches (a reversal can push the holding force past tau_s, and the
-     * arm must then enter the band), nor is the band's exit located after a
-     * band_push in that combination: refused until it is, rather than
-     * simulated wrongly (found by the independent SciPy implementation). */
-    if ((model == FU_FRICTION_COULOMB || model == FU_FRICTION_STICTION)
-        && sc->fr.model == FU_FRICTION_KARNOPP)
-        return fail(ld, &ld->given[KEY_PF_MODEL], "[pendulum_friction] "
-                    "model = %s with [friction] model = karnopp is not "
-                    "supported: karnopp's band is not decided again when the "
-                    "pendulum joint switches; use the exact arm models "
-                    "(coulomb, stiction) with it, or a viscous pendulum "
-                    "joint", fu_friction_model_name(model));
     sc->frp.model = model;
     sc->frp.tau_c = real_or(ld, KEY_PF_TAU_C, 0.0);
     sc->frp.tau_s = model == FU_FRICTION_COULOMB

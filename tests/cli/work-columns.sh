@@ -19,7 +19,9 @@ trap 'rm -rf "$tmp"' EXIT
 base=t,phi,phidot,theta,thetadot,tau_u,tau_f,mode,energy
 for f in scenarios/lund-release.ini scenarios/sine-stickslip.ini \
          scenarios/lund-balance-stiction.ini scenarios/lund-karnopp.ini \
-         tests/regression/both-joints-stickslip.ini; do
+         tests/regression/both-joints-stickslip.ini \
+         tests/regression/karnopp-pendulum-stiction.ini \
+         tests/regression/karnopp-pendulum-push.ini; do
     n=$(basename "$f" .ini)
     run "$n-base" 0 --set output.columns=$base --set output.events=true \
         --events "$tmp/$n-base.ev" "$src/$f"
@@ -56,6 +58,31 @@ printf '1.5,0,1,breakaway\n1.5,0,1,breakaway_theta\n' |
     cmp -s - "$tmp/ramp-first.ev" ||
     fail "both-stuck-ramp: the first events are $(tr '\n' ' ' <"$tmp/ramp-first.ev")"
 has ramp.ev ',1,0,stick_theta$'
+
+# karnopp's arm on a band edge when the pendulum sticks (its tau_s raised
+# to 0.01): the edge's holding friction becomes tau_u, the band's friction
+# too, so the field inside neither pushes out nor in and the band takes the
+# arm at phidot = eps exactly (band_enter at the pendulum's stick_theta);
+# it stays there exactly until |tau_u| reaches tau_s (band_push), and the
+# band's exit at -eps is then located (band_exit). Energy balance as above.
+f=$src/tests/regression/karnopp-pendulum-stiction.ini
+run edge-stick 0 --set pendulum_friction.tau_s=0.01 \
+    --set output.columns=$base,work_f,work_u --events "$tmp/edge.ev" "$f"
+awk -F, 'NR > 1 { t[NR] = $1; c[NR] = $4 }
+    END { for (i = 2; i < NR; i++)
+              if (c[i] == "band_enter" && c[i + 1] == "stick_theta" &&
+                  t[i] == t[i + 1] && c[i + 2] == "band_push" &&
+                  c[i + 3] == "band_exit") {
+                  print t[i], t[i + 2]; exit 0 }
+          exit 1 }' "$tmp/edge.ev" >"$tmp/edge.when" ||
+    fail "edge-stick: no band_enter at a stick_theta then band_push, band_exit: $(head -c 600 "$tmp/edge.ev")"
+read -r t_in t_push <"$tmp/edge.when"
+awk -F, -v a="$t_in" -v b="$t_push" 'NR > 1 && $1 > a && $1 < b && $3 != 0.02 { print $1, $3; exit 1 }' \
+    "$tmp/edge-stick.out" || fail "edge-stick: phidot leaves eps = 0.02 inside the band before band_push"
+awk -F, 'NR == 2 { e0 = $9 }
+    NR > 1 { b = $9 - e0 - $11 + $10; if (b < 0) b = -b; if (b > m) m = b }
+    END { if (!(m < 2e-9)) { print "energy balance off by " m; exit 1 } }' \
+    "$tmp/edge-stick.out" || fail "edge-stick: energy - energy(0) != work_u - work_f"
 
 f=$src/tests/regression/pendulum-coulomb-decay.ini
 run viscous-section 2 --set pendulum_friction.model=viscous \

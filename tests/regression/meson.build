@@ -32,6 +32,8 @@ test_scenarios = [
   'both-joints-stickslip',
   'both-stuck-ramp',
   'events-all-columns',
+  'karnopp-pendulum-push',
+  'karnopp-pendulum-stiction',
   'karnopp-sine-events',
   'karnopp-viscous-edges',
   'lumped-upright-fall',
