@@ -800,8 +800,15 @@ and on the input, whatever the motion's content. (With the columns made
 from the fitted derivatives and *u* merely smoothed, an input that
 switches every few samples, whose *phiddot* jumps every few samples, gave
 alpha..delta 1-2 % off and *tau_c* 40 %: the second-derivative filter
-and the value filter differ above *cutoff/4*.) The arm's sign column is
-*sgn(phidot)* itself (row 1's samples have no reversal within a window).
+and the value filter differ above *cutoff/4*.) The velocities inside
+row 2's integrals (*s thetadot phidot*, *c s phidot^2*, the zero
+crossings of *thetadot*) come from fits of half the width, at twice the
+cutoff (but at least 6 samples a side): a product of velocities smoothed
+at the cutoff is not the smoothed product, and with a switching input the
+content near the cutoff made *beta* and *delta* 0.34 % low on exact
+(unquantised) recordings; at twice the cutoff 0.01 %. The arm's sign
+column is *sgn(phidot)* itself (row 1's samples have no reversal within a
+window).
 2. *Exclusion.* A sample is _slow_ when *|phidot| < min_speed* or *phidot*
 changes sign between it and the next. Row 1 is used only where no slow
 sample lies within *W*: *sgn(phidot)* is undefined at rest, a stuck
@@ -828,8 +835,8 @@ valid equation: this filter, unlike step 1's, biases nothing however
 narrow it is, and at *cutoff/5* it cuts the standard deviation of the
 differentiated noise 20 times (with 2048-count encoders and 0.001 rad of
 noise the Lund rig's estimates shrank by 2-3 % with *--eq-cutoff 15*, by
-0.25-0.45 % with the default 3 Hz). Taking equations at twice its cutoff
-leaves the residuals nearly uncorrelated, as the standard errors assume.
+0.25-0.45 % with the default 3 Hz). Equations are taken at twice its
+cutoff; the standard errors allow for what correlation is left (step 4).
 4. *Least squares.* The columns of fixed parameters (and the motor's
 back-EMF, coefficient *k_t k_m / R_m*) times their values move to *y*.
 Each recording's rows are weighted by the inverse of their residual RMS
@@ -837,8 +844,16 @@ in a first, unweighted fit (a free swing's quiet pendulum equations beside
 a driven run's noisy ones), row 2 also by *--weight-theta*; the columns
 are scaled to unit norm, and the problem is solved by Householder QR
 (*src/lsq.c*; never the normal equations, which square the condition
-number). Standard errors: *sqrt(s^2 diag((R^T R)^-1))* with the residual
-variance *s^2 = |r|^2 / (m - free)*, scaled back. The condition number is
+number). Standard errors: neighbouring equations share samples, and
+the noise is uneven (and, with quantised angles, partly alike to the
+columns), so *sqrt(s^2 diag((R^T R)^-1))* understated them 2-3 times on
+2048-count recordings. They are kernel ("HAC", Newey-West) estimates
+instead: with *u_i = (R^T R)^-1 a_i e_i* equation *i*'s influence,
+*var = m / (m - free) sum_ij k(|t_i - t_j| / L) u_i u_j* over pairs of
+the same recording, *k* the triangle kernel, *L = 2 (2 W + W2)* (twice
+the reach of one equation's samples); the largest of three such estimates
+is reported, with *e_i* the residual, the noise of the even/odd split
+(*d P / 2*) and that of the dither (both below). The condition number is
 that of the scaled regressor (so it does not depend on units), from the
 singular values of *R* by one-sided Jacobi rotations.
 *Noise bias.* Noise in the columns biases the estimate by

@@ -24,6 +24,17 @@
  *   nothing. Without them (eq_cutoff = cutoff) the noise of 2048-count
  *   encoders in the accelerations shrank the Lund rig's estimates by 2 to
  *   3 %; at cutoff / 5 by 0.25 to 0.45 %.
+ * - The velocities inside row 2's integrals (products of velocities) from
+ *   fits at twice the cutoff: the product of two signals smoothed at the
+ *   cutoff misses the product of their content near it, and with a
+ *   switching input that made beta and delta 0.34 % low on exact
+ *   recordings (0.01 % at twice the cutoff); the extra noise enters the
+ *   products of two encoders' independent noises, and phidot^2, where
+ *   the noise bias test sees it.
+ * - Kernel (HAC) standard errors: on 2048-count recordings the textbook
+ *   sqrt(s^2 diag((R^T R)^-1)) put the arm's inertias 4-5 standard
+ *   errors off; over 13 simulated recordings the kernel estimate, the
+ *   largest of residual, even/odd and dither noise, gives |z| up to 3.
  * - QR on unit-norm columns: the columns differ by orders of magnitude
  *   (sgn(phidot) ~ 1, phiddot ~ 10 rad/s^2); scaling makes the rank and
  *   condition tests meaningful and costs nothing in accuracy. */
@@ -48,6 +59,16 @@ static const double pi = 3.14159265358979323846;
  * it. NCOEF <= FU_LINALG_MAX. */
 #define DEGREE 6
 #define NCOEF (DEGREE + 1)
+
+/* The velocities inside the integrals of step 1b come from fits of this
+ * fraction of the half-width W (twice the cutoff), or the least that
+ * keeps FU_IDENT_MIN_SIDE samples a side in the even and odd sets. */
+#define FU_IDENT_VEL_SHRINK 0.5
+
+/* The kernel's reach in the standard errors (step 4), in units of the
+ * reach 2 W + W2 of one equation's noise: equations further apart than
+ * 2 (2 W + W2) share no sample. */
+#define FU_IDENT_HAC_LAG 2.0
 
 static const char *const param_names[FU_IDENT_NPAR] = {
     "alpha", "beta", "beta_s", "gamma", "delta", "tau_c", "tau_v",
@@ -597,13 +618,16 @@ typedef struct segment {
     double *s[NFITS][NSERIES];    /* fits (even/odd/dither: S_PHID ..
                                      S_THDD) */
     double *acc2[NFITS][2];       /* phidot, thetadot at 2 cutoff */
+    double *vel[NFITS][2];        /* phidot, thetadot inside the integrals
+                                     (step 1b): half-width wv */
+    double wv;
     int dithered;                 /* the SET_DITHER fits exist */
     double *dphi, *dth;           /* the dithered angles */
     double *ig[NFITS][9];         /* second derivatives of the integrated
                                      series (step 1b) */
     unsigned char *okint[NFITS];
     double *u2d;                  /* ... of the input's double integral */
-    unsigned char *ok, *ok2, *slow, *fast, *edge, *slow_th, *use1, *use2;
+    unsigned char *ok, *ok2, *okv, *slow, *fast, *edge, *slow_th, *use1, *use2;
     double *dist, *xin;
 } segment;
 
@@ -612,6 +636,7 @@ typedef struct segment {
 typedef struct equation {
     double a[NCOLX], d[NCOLX];
     double q[NCOLX];              /* dithered minus plain (0: none) */
+    double t;                     /* the time it is centred on */
     int file, row;
 } equation;
 
@@ -639,8 +664,10 @@ static void free_segment(segment *g)
     for (int set = 0; set < NFITS; set++) {
         for (int k = 0; k < NSERIES; k++)
             free(g->s[set][k]);
-        for (int k = 0; k < 2; k++)
+        for (int k = 0; k < 2; k++) {
             free(g->acc2[set][k]);
+            free(g->vel[set][k]);
+        }
         for (int k = 0; k < 9; k++)
             free(g->ig[set][k]);
         free(g->okint[set]);
@@ -648,8 +675,8 @@ static void free_segment(segment *g)
     free(g->dphi);
     free(g->dth);
     free(g->u2d);
-    unsigned char *flags[] = { g->ok, g->ok2, g->slow, g->fast, g->edge,
-                               g->slow_th, g->use1, g->use2 };
+    unsigned char *flags[] = { g->ok, g->ok2, g->okv, g->slow, g->fast,
+                               g->edge, g->slow_th, g->use1, g->use2 };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
         free(flags[k]);
     free(g->dist);
@@ -665,7 +692,8 @@ static int alloc_segment(segment *g)
                 && (g->s[set][k] = calloc(n, sizeof(double))) == NULL)
                 return -1;
         for (int k = 0; k < 2; k++)
-            if ((g->acc2[set][k] = calloc(n, sizeof(double))) == NULL)
+            if ((g->acc2[set][k] = calloc(n, sizeof(double))) == NULL
+                || (g->vel[set][k] = calloc(n, sizeof(double))) == NULL)
                 return -1;
         for (int k = 0; k < 9; k++)
             if ((g->ig[set][k] = calloc(n, sizeof(double))) == NULL)
@@ -675,7 +703,7 @@ static int alloc_segment(segment *g)
     }
     if ((g->u2d = calloc(n, sizeof(double))) == NULL)
         return -1;
-    unsigned char **flags[] = { &g->ok, &g->ok2, &g->slow, &g->fast,
+    unsigned char **flags[] = { &g->ok, &g->ok2, &g->okv, &g->slow, &g->fast,
                                 &g->edge, &g->slow_th, &g->use1, &g->use2 };
     for (size_t k = 0; k < sizeof flags / sizeof flags[0]; k++)
         if ((*flags[k] = calloc(n, 1)) == NULL)
@@ -827,6 +855,7 @@ static void differentiate(run *rn, segment *g)
     const double *xs[2] = { d->phi + g->first, d->theta + g->first };
     memset(g->ok, 1, g->n);
     memset(g->ok2, 1, g->n);
+    memset(g->okv, 1, g->n);
     for (int set = 0; set < NSETS; set++) {
         double *const *f = g->s[set];
         double *out[2][3] = {
@@ -839,6 +868,11 @@ static void differentiate(run *rn, segment *g)
             { NULL, g->acc2[set][1], NULL },
         };
         smooth_many(g->n, g->t, xs, 2, set, 0.5 * rn->w, out2, g->ok2);
+        double *outv[2][3] = {
+            { NULL, g->vel[set][0], NULL },
+            { NULL, g->vel[set][1], NULL },
+        };
+        smooth_many(g->n, g->t, xs, 2, set, g->wv, outv, g->okv);
     }
     if (!(d->step > 0.0))
         return;
@@ -872,6 +906,11 @@ static void differentiate(run *rn, segment *g)
             { NULL, g->acc2[SET_DITHER][1], NULL },
         };
         smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * rn->w, out2, ok);
+        double *outv[2][3] = {
+            { NULL, g->vel[SET_DITHER][0], NULL },
+            { NULL, g->vel[SET_DITHER][1], NULL },
+        };
+        smooth_many(g->n, g->t, xd, 2, SET_ALL, g->wv, outv, ok);
         g->dithered = 1;
         g->dphi = x2[0];
         g->dth = x2[1];
@@ -941,7 +980,7 @@ static void integrate_set(const run *rn, const segment *g, int set,
                           double *const *out)
 {
     const double *t = g->t;
-    const double *phid = g->s[fits][S_PHID], *thd = g->s[fits][S_THD];
+    const double *phid = g->vel[fits][0], *thd = g->vel[fits][1];
     const double sh = rn->theta_shift;
     const size_t step = set == SET_EVEN || set == SET_ODD ? 2 : 1;
     size_t j = set == SET_ODD ? 1 : 0;
@@ -1031,7 +1070,7 @@ static int integrate(run *rn, segment *g)
         }
     }
     for (size_t i = 0; i < n; i++)
-        bad[i] = !g->ok[i];
+        bad[i] = !g->ok[i] || !g->okv[i];
     distance_to_marked(n, g->t, bad, g->dist);
     for (size_t i = 0; i < n; i++)
         g->ok[i] = g->ok[i] && g->okint[SET_ALL][i] && g->dist[i] >= rn->w;
@@ -1296,6 +1335,7 @@ static int add_equations(run *rn, const segment *g, int row)
             return -1;
         e->file = g->file;
         e->row = row;
+        e->t = t[i];
         for (int q = 0; q < NCOLX; q++) {
             e->a[q] = sum[SET_ALL][q] / ksum;
             e->d[q] = q == COL_Y || q == FU_IDENT_TAU_C
@@ -1437,6 +1477,78 @@ static fu_ident_status check_rank(const fu_ident_result *r, const double *v,
                  ? "these parameters separately" : "this parameter",
                  pendulum_only ? " or record the arm moving too" : "");
     return FU_IDENT_NOT_IDENTIFIED;
+}
+
+/* An equation's place in time, for ordering by recording, then time. */
+typedef struct eq_time {
+    int file;
+    double t;
+    size_t i;
+} eq_time;
+
+static int compare_eq_time(const void *a, const void *b)
+{
+    const eq_time *x = a, *y = b;
+    if (x->file != y->file)
+        return (x->file > y->file) - (x->file < y->file);
+    return (x->t > y->t) - (x->t < y->t);
+}
+
+/* The variances of the free parameters (scaled columns) robust to
+ * residuals that are correlated between equations near in time and to a
+ * noise level that varies (a kernel, or "HAC", estimate: Newey and West
+ * 1987): with s_i = a_i r_i the score of equation i (weighted, scaled row
+ * a_i, residual r_i) and u_i = (R^T R)^-1 s_i its influence on the
+ * estimate, var_q = m / (m - nf) sum_i sum_j k(|t_i - t_j| / lag) u_iq
+ * u_jq over pairs of the same recording, k the Bartlett (triangle)
+ * kernel, whose Fourier transform is >= 0, so the sum is >= 0 for any
+ * times. Returns -1 when out of memory or R is singular. */
+static int robust_variance(const run *rn, size_t m, int nf, const double *a0,
+                           const double *res, const double *rr, double lag,
+                           double *var)
+{
+    eq_time *idx = malloc(m * sizeof *idx);
+    double *u = malloc(m * (size_t)nf * sizeof *u);
+    int rc = -1;
+    if (idx == NULL || u == NULL)
+        goto cleanup;
+    for (size_t i = 0; i < m; i++) {
+        double g[FU_IDENT_NPAR];
+        for (int q = 0; q < nf; q++)
+            g[q] = a0[(size_t)q * m + i] * res[i];
+        if (fu_lsq_solve_rtr(nf, rr, g, u + i * (size_t)nf) != 0)
+            goto cleanup;
+        idx[i].file = rn->eq[i].file;
+        idx[i].t = rn->eq[i].t;
+        idx[i].i = i;
+    }
+    qsort(idx, m, sizeof *idx, compare_eq_time);
+    for (int q = 0; q < nf; q++)
+        var[q] = 0.0;
+    for (size_t a = 0; a < m; a++) {
+        const eq_time *ea = &idx[a];
+        const double *ua = u + ea->i * (size_t)nf;
+        for (int q = 0; q < nf; q++)
+            var[q] += ua[q] * ua[q];
+        for (size_t b = a + 1; b < m; b++) {
+            const eq_time *eb = &idx[b];
+            if (eb->file != ea->file || !(eb->t - ea->t < lag))
+                break;
+            /* both orders of the pair */
+            const double k = 2.0 * (1.0 - (eb->t - ea->t) / lag);
+            const double *ub = u + eb->i * (size_t)nf;
+            for (int q = 0; q < nf; q++)
+                var[q] += k * ua[q] * ub[q];
+        }
+    }
+    for (int q = 0; q < nf; q++)
+        var[q] = fmax(var[q], 0.0) * (double)m / (double)(m - (size_t)nf);
+    rc = 0;
+
+cleanup:
+    free(idx);
+    free(u);
+    return rc;
 }
 
 /* Step 4 on the equations of rn: fills r->p, se, raw, bias, sv, cond and
@@ -1603,14 +1715,50 @@ static fu_ident_status solve(run *rn, fu_error *err)
                                       / (double)cnt_row[1]) : 0.0;
     r->noise_pendulum = cnt_row[2] ? sqrt(fmax(noise_row[2], dith_row[2])
                                           / (double)cnt_row[2]) : 0.0;
-    const double s2 = m > (size_t)nf ? rss / (double)(m - (size_t)nf) : 0.0;
     for (int k = 0; k < FU_IDENT_NPAR; k++) {
         r->p[k] = r->raw[k] = r->role[k] == FU_IDENT_TIED
                               ? P[FU_IDENT_BETA] : P[k];
         r->se[k] = r->bias[k] = 0.0;
     }
-    for (int q = 0; q < nf; q++)
-        r->se[r->free_index[q]] = sqrt(s2 * dg[q]) * scale[q];
+    /* standard errors robust to correlated and uneven noise: the largest
+     * of three kernel estimates (robust_variance), from the residuals,
+     * from the noise the even/odd split shows and from the noise the
+     * dither shows (neither is projected off the columns, as residuals
+     * are: with quantised angles the noise is partly alike to the
+     * columns, and the residuals alone understate its effect) */
+    double *res_n = malloc(3 * m * sizeof *res_n);
+    if (res_n == NULL) {
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
+        st = FU_IDENT_NOMEM;
+        goto cleanup;
+    }
+    for (size_t i = 0; i < m; i++) {
+        double res = y0[i], dn = 0.0, dq = 0.0;
+        for (int q = 0; q < nf; q++)
+            res -= a0[(size_t)q * m + i] * z[q];
+        for (int k = 0; k < NCOLX; k++) {
+            dn += rn->eq[i].d[k] * P[k];
+            dq += rn->eq[i].q[k] * P[k];
+        }
+        res_n[i] = res;
+        res_n[m + i] = wt[i] * 0.5 * dn;
+        res_n[2 * m + i] = wt[i] * dq;
+    }
+    const double lag = FU_IDENT_HAC_LAG * (2.0 * rn->w + rn->w2);
+    double var[3][FU_IDENT_NPAR];
+    int vrc = 0;
+    for (int k = 0; k < 3 && vrc == 0; k++)
+        vrc = robust_variance(rn, m, nf, a0, res_n + k * m, rr, lag, var[k]);
+    free(res_n);
+    if (vrc != 0) {
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
+        st = FU_IDENT_NOMEM;
+        goto cleanup;
+    }
+    for (int q = 0; q < nf; q++) {
+        const double v = fmax(var[0][q], fmax(var[1][q], var[2][q]));
+        r->se[r->free_index[q]] = sqrt(v) * scale[q];
+    }
     double b[FU_IDENT_NPAR];
     if (tr_q > tr_d)
         memcpy(nP, nQ, sizeof nP);
@@ -1881,6 +2029,8 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
                 return FU_IDENT_NOMEM;
             }
             segment *g = &rn->seg[rn->nseg - 1];
+            g->wv = fmin(w, fmax(FU_IDENT_VEL_SHRINK * w,
+                                 (2 * FU_IDENT_MIN_SIDE + 2) * h));
             differentiate(rn, g);
             if (integrate(rn, g) != 0) {
                 free(cut);

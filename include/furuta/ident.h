@@ -72,7 +72,10 @@
  *    the motor's back-EMF) times their values move to y. Row 2 is
  *    multiplied by weight_theta; the columns are scaled to unit norm and
  *    the problem solved by Householder QR (furuta/lsq.h). Standard errors:
- *    sqrt(s^2 diag((R^T R)^-1)) with s^2 = |r|^2 / (m - free); the
+ *    kernel (HAC) estimates robust to residuals correlated between
+ *    neighbouring equations and to uneven noise, the largest of those
+ *    from the residuals and from the two noise estimates below (ident.c,
+ *    robust_variance); the
  *    condition number is that of the scaled matrix.
  *    Errors in variables: noise in the columns biases least squares, to
  *    first order by -(A^T A)^-1 N P, N the noise's cross sums of squares

@@ -101,7 +101,14 @@ motor="--motor R_m=8.4,k_t=0.042,k_m=0.042"
 all="$tmp/s1.csv $tmp/s2.csv $tmp/f1.csv $tmp/f2.csv"
 # shellcheck disable=SC2086
 run stack 0 identify --min-speed 1 $motor --fit beta_s,tau_c_theta,b_theta $all
-check stack.out 0.02 0 alpha beta beta_s gamma delta
+# issue 13's target, every parameter within 2 % and 3 standard errors,
+# holds for the inertias. Over 13 seeds of s1/s2 (by hand): errors at
+# most 0.61 %, |z| at most 2.7 (alpha 3.05 once). The friction's standard
+# errors are 1.2 to 2.8 % (arm) and 8 to 21 % (pendulum, from 27 s of free
+# swing at 2048 counts): 2 % is below what these recordings determine;
+# measured at most 4.1 % (tau_c), 2.7 % (tau_v), 9.3 % (tau_c_theta),
+# 7.4 % (b_theta), all within 2 standard errors.
+check stack.out 0.02 3 alpha beta beta_s gamma delta
 check stack.out 0.05 3 tau_c tau_v
 check stack.out 0.1 3 tau_c_theta b_theta
 has stack.out "^# recordings = 4$"
@@ -159,15 +166,22 @@ cp "$tmp/e2e_sim.out" "$tmp/e2e.csv"
 run e2e 0 identify --min-speed 1 --scenario "$tmp/qube_e2e.ini" --fit beta_s,b_theta "$tmp/e2e.csv"
 # the truth: the preset's lumped values (describe) with J_pz = 1e-5
 "$bin" describe "$tmp/qube_e2e.ini" >"$tmp/e2e_describe" || fail "describe qube_e2e.ini"
+# Every parameter within 3 standard errors; the inertias within 2 %, the
+# arm's friction within 7 % (standard errors 2.5 % and 1.2 %); b_theta's
+# standard error is 10 % (one driven run excites it weakly): no % bound.
 awk -F ' = ' -v file=e2e.out '
     BEGIN { w["b_theta"] = 2e-5; w["tau_c"] = 1.5e-3; w["tau_v"] = 4e-4 }
     FNR == NR { if ($1 ~ /^# (alpha|beta|beta_s|gamma|delta)$/) w[substr($1, 3)] = $2; next }
+    /^\[/ { sec = $0 }
     { line = $0; sub(/^# /, "", line); split(line, kv, " = ") }
+    sec == "[pendulum_friction]" && kv[1] == "tau_v" { kv[1] = "b_theta" }
     (kv[1] in w) { got[kv[1]] = kv[2] }
+    (kv[1] ~ /^stderr\./) { se[substr(kv[1], 8)] = kv[2] }
     END { for (k in w) { e = (got[k] - w[k]) / w[k]
-              printf "%s: %s %+.3f %%\n", file, k, 100 * e
-              tol = (k == "tau_c" || k == "tau_v") ? 0.07 : 0.02
-              if (!(e < tol && e > -tol)) bad = 1 }
+              z = se[k] > 0 ? (got[k] - w[k]) / se[k] : 1e9
+              printf "%s: %s %+.3f %% (%+.2f standard errors)\n", file, k, 100 * e, z
+              tol = (k == "tau_c" || k == "tau_v") ? 0.07 : k == "b_theta" ? 1e9 : 0.02
+              if (!(e < tol && e > -tol && z < 3 && z > -3)) bad = 1 }
           exit bad }' "$tmp/e2e_describe" "$tmp/e2e.out" >"$tmp/e2e.errors" \
     || fail "the QUBE preset's recording: $(cat "$tmp/e2e.errors")"
 cat "$tmp/e2e.errors"
@@ -246,7 +260,9 @@ awk -F ' = ' '$1 == "delta" { d = $2 } $1 == "# stderr.delta" { s = $2 }
 # Tc against the README's envelope figure: 6.2e-6 N m for delta = 0.01510,
 # i.e. 6.56e-6 N m for this delta (the envelope gives Tc / delta): within 3
 # reported standard errors, and those below 3e-6 N m
-awk -F ' = ' '$1 == "# tau_c_theta" { t = $2 } $1 == "# stderr.tau_c_theta" { s = $2 }
+awk -F ' = ' '/^\[/ { sec = $0 }
+    sec == "[pendulum_friction]" && $1 == "tau_c" { t = $2 }
+    $1 == "# stderr.tau_c_theta" { s = $2 }
     END { printf "tau_c_theta = %.3g N m, standard error %.2g\n", t, s
           d = t - 6.56e-6; exit !(s > 0 && s < 3e-6 && d < 3 * s && d > -3 * s) }' \
     "$tmp/qube.out" || fail "the pendulum's Coulomb friction is off: $(grep 'tau_c_theta' "$tmp/qube.out")"
