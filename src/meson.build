@@ -6,6 +6,7 @@ lib_sources = files(
   'fmt.c',
   'friction.c',
   'ident.c',
+  'ident_oe.c',
   'ini.c',
   'input.c',
   'linalg.c',

@@ -213,6 +213,136 @@ static int open_loop(replay *rp, fu_replay_result *r)
     return 0;
 }
 
+/* A turning point: time, value, +1 a maximum, -1 a minimum. */
+typedef struct turn {
+    double t, x;
+    int kind;
+} turn;
+
+/* The turning points of x[k * stride], k < n, at times t[k * tstride]
+ * with band b (furuta/replay.h) into out (room for n); returns how many. */
+static size_t turning_points(size_t n, const double *t, size_t tstride,
+                             const double *x, size_t stride, double b,
+                             turn *out)
+{
+    size_t m = 0;
+    int dir = 0;                 /* +1 rising (a maximum next), -1 falling */
+    double ext = x[0], t0 = t[0], t1 = t[0];   /* the extreme, its plateau */
+    for (size_t k = 1; k < n; k++) {
+        const double v = x[k * stride], tk = t[k * tstride];
+        if (dir == 0) {
+            if (fabs(v - x[0]) > b)
+                dir = v > x[0] ? 1 : -1;
+            else
+                continue;
+            ext = v;
+            t0 = t1 = tk;
+            continue;
+        }
+        if (dir * (v - ext) > 0) {
+            ext = v;
+            t0 = t1 = tk;
+        } else if (v == ext) {
+            t1 = tk;
+        } else if (dir * (ext - v) > b) {
+            out[m++] = (turn){ 0.5 * (t0 + t1), ext, dir };
+            dir = -dir;
+            ext = v;
+            t0 = t1 = tk;
+        }
+    }
+    return m;
+}
+
+/* The value of x (samples at t, stride as above) at time tau: linear
+ * between the neighbouring samples, held beyond the ends. */
+static double value_at(size_t n, const double *t, size_t tstride,
+                       const double *x, size_t stride, double tau)
+{
+    if (tau <= t[0])
+        return x[0];
+    size_t lo = 0, hi = n - 1;
+    if (tau >= t[hi * tstride])
+        return x[hi * stride];
+    while (hi - lo > 1) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (t[mid * tstride] <= tau)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const double ta = t[lo * tstride], tb = t[hi * tstride];
+    const double s = (tau - ta) / (tb - ta);
+    return x[lo * stride] + s * (x[hi * stride] - x[lo * stride]);
+}
+
+/* The turning points of the open loop against the recording's. */
+static int compare_turns(replay *rp, fu_replay_result *r)
+{
+    const fu_ident_data *d = rp->d;
+    const size_t n = r->n;
+    const double *tm = d->t + r->first, *xm = d->theta + r->first;
+    const double *ts = r->sim, *xs = r->sim + 3;
+    r->tp_band = d->step > 0.0 ? 2.0 * d->step : FU_REPLAY_TP_BAND;
+    turn *a = malloc(2 * n * sizeof *a);
+    size_t *of_kind = malloc(n * sizeof *of_kind);
+    r->tp = malloc(2 * n * 4 * sizeof *r->tp);
+    if (a == NULL || of_kind == NULL || r->tp == NULL) {
+        free(of_kind);
+        free(a);
+        return fu_error_code_set(rp->err, FU_ERR_NOMEM, "out of memory");
+    }
+    turn *b = a + n;
+    const size_t na = turning_points(n, tm, 1, xm, 1, r->tp_band, a);
+    const size_t nb = turning_points(n, ts, FU_REPLAY_COLS, xs,
+                                     FU_REPLAY_COLS, r->tp_band, b);
+    /* the k-th maximum (minimum) of each pairs with the other's k-th */
+    size_t count_a[2] = { 0, 0 };
+    for (size_t i = 0; i < na; i++)
+        count_a[a[i].kind > 0]++;
+    /* of_kind: the simulated minima's indices, then the maxima's */
+    size_t nmin = 0;
+    for (size_t j = 0; j < nb; j++)
+        nmin += b[j].kind < 0;
+    size_t fill[2] = { 0, nmin };
+    for (size_t j = 0; j < nb; j++)
+        of_kind[fill[b[j].kind > 0]++] = j;
+    const size_t nkind[2] = { nmin, nb - nmin }, first[2] = { 0, nmin };
+    size_t rank[2] = { 0, 0 };
+    for (size_t i = 0; i < na; i++) {
+        const int kind = a[i].kind > 0;
+        const size_t want = rank[kind]++;
+        double *row = r->tp + 4 * r->ntp++;
+        row[0] = a[i].t;
+        row[1] = a[i].x;
+        row[2] = a[i].t;
+        row[3] = value_at(n, ts, FU_REPLAY_COLS, xs, FU_REPLAY_COLS, a[i].t);
+        if (want < nkind[kind]) {
+            const turn *p = &b[of_kind[first[kind] + want]];
+            row[2] = p->t;
+            row[3] = p->x;
+        }
+    }
+    rank[0] = rank[1] = 0;
+    for (size_t j = 0; j < nb; j++) {
+        const int kind = b[j].kind > 0;
+        if (rank[kind]++ < count_a[kind])
+            continue;
+        double *row = r->tp + 4 * r->ntp++;
+        row[0] = row[2] = b[j].t;
+        row[1] = value_at(n, tm, 1, xm, 1, b[j].t);
+        row[3] = b[j].x;
+    }
+    for (size_t k = 0; k < r->ntp; k++) {
+        const double e = fabs(r->tp[4 * k + 3] - r->tp[4 * k + 1]);
+        r->tp_max = fmax(r->tp_max, e);
+        r->tp_ss += e * e;
+    }
+    free(of_kind);
+    free(a);
+    return 0;
+}
+
 /* k-step-ahead: runs of length h from the measured state, h apart. */
 static int ahead(replay *rp, const fu_replay_result *r, double h,
                  fu_replay_err *e)
@@ -299,7 +429,7 @@ int fu_replay_run(const fu_scenario *sc, const fu_ident_data *d,
     for (int j = 0; j < 4; j++)
         r->y0[j] = rp.est[j][r->first];
     rp.dt = median_spacing(d, rp.t);
-    if (open_loop(&rp, r) != 0)
+    if (open_loop(&rp, r) != 0 || compare_turns(&rp, r) != 0)
         goto cleanup;
     for (int k = 0; k < o->nhorizons; k++)
         if (ahead(&rp, r, o->horizon[k], &r->horizon[k]) != 0)
@@ -323,4 +453,7 @@ void fu_replay_result_free(fu_replay_result *r)
     free(r->sim);
     r->sim = NULL;
     r->n = 0;
+    free(r->tp);
+    r->tp = NULL;
+    r->ntp = 0;
 }

@@ -6,15 +6,25 @@
  * late (an actuator's latency). The simulation starts from the measured state:
  * the angles and their rates from the same local polynomial fit identify
  * uses (furuta/ident.h, step 1, with `cutoff`), at the first sample where
- * that fit is not cut by the start of the data. Two measures of how well
- * the model predicts the rig, both on phi and theta against the recorded
- * angles:
+ * that fit is not cut by the start of the data. Three measures of how well
+ * the model predicts the rig against the recorded angles:
  *
  *  - open loop: one simulation over the whole recording, compared at every
  *    sample from the start on;
  *  - k-step-ahead with horizon H: a fresh simulation from the measured
  *    state at samples H apart (the first at the start), each compared at
- *    its last sample within H of its start (the prediction error at H).
+ *    its last sample within H of its start (the prediction error at H);
+ *  - turning points of theta (its local extrema) in the open loop against
+ *    the recorded ones: how well the model keeps a swing's amplitude and
+ *    phase. A turning point is the extreme value of a swing that then
+ *    reverses by more than a band b (hysteresis: 2 quantisation steps for
+ *    quantised angles, else FU_REPLAY_TP_BAND rad), the same rule on both
+ *    trajectories; the time of a plateau of equal samples is its middle.
+ *    The k-th measured maximum (minimum) pairs with the k-th simulated
+ *    one; a turning point of either without a partner (one trajectory
+ *    still swinging when the other has stopped) pairs with the other
+ *    trajectory's value at its own time. Its error is the difference of
+ *    the two values.
  *
  * The scenario supplies the model, friction, motor and solver tolerances;
  * its [initial] state, its [input] and its [output] are not used. */
@@ -31,6 +41,9 @@
 
 /* Values per simulated sample in fu_replay_result.sim. */
 #define FU_REPLAY_COLS 7
+
+/* The turning points' band for angles that are not quantised [rad]. */
+#define FU_REPLAY_TP_BAND 1e-3
 
 typedef struct fu_replay_options {
     double cutoff;            /* [Hz] of the rate estimates (as identify) */
@@ -65,6 +78,15 @@ typedef struct fu_replay_result {
     double y0[4];             /* the measured state there */
     fu_replay_err open;
     fu_replay_err horizon[FU_REPLAY_MAX_HORIZONS];
+    /* turning points of theta: the measured ones in time order, then the
+     * simulated ones without a partner; tp[4k .. 4k+3] = t_meas,
+     * theta_meas, t_sim, theta_sim (an unpaired one has both times equal);
+     * owned */
+    size_t ntp;
+    double *tp;
+    double tp_band;           /* the band b used [rad] */
+    double tp_max, tp_ss;     /* largest |theta_sim - theta_meas| over the
+                                 ntp turning points, the sum of squares */
     size_t n;                 /* samples simulated: first .. first + n - 1 */
     double *sim;              /* the open-loop simulation at those samples:
                                  sim[7k .. 7k+6] = t, phi, phidot, theta,

@@ -18,6 +18,7 @@
 
 #include "furuta/error.h"
 #include "furuta/ident.h"
+#include "furuta/ident_oe.h"
 #include "furuta/ini.h"
 #include "furuta/scenario.h"
 
@@ -79,9 +80,18 @@ static const char *const usage_text =
     "  --theta-zero up|hanging\n"
     "                      where theta = 0 is in the logs (default up; with\n"
     "                      hanging, pi is added)\n"
+    "  --refine            then refine the free parameters by output error:\n"
+    "                      minimise the replayed (open-loop simulated)\n"
+    "                      angles' error against each recording, as\n"
+    "                      'furuta-sim replay' simulates it, by\n"
+    "                      Levenberg-Marquardt; the fragment holds the\n"
+    "                      refined values, refine.* comments the rest\n"
+    "  --refine-iterations N\n"
+    "                      at most N Jacobians (default 50)\n"
     "  -h, --help          print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line or DATA,\n"
-    "3 the data do not determine the parameters, 4 output failure.\n";
+    "3 the data do not determine the parameters (or --refine did not\n"
+    "converge), 4 output failure.\n";
 
 typedef struct number_option {
     const char *name;
@@ -89,7 +99,7 @@ typedef struct number_option {
 } number_option;
 
 enum { OPT_CUTOFF, OPT_EQ_CUTOFF, OPT_TRIM_START, OPT_TRIM_END, OPT_WEIGHT_THETA,
-       OPT_MIN_SPEED, OPT_RATE, OPT_COUNT };
+       OPT_MIN_SPEED, OPT_RATE, OPT_REFINE_ITER, OPT_COUNT };
 
 static const number_option number_options[OPT_COUNT] = {
     [OPT_CUTOFF] = { "--cutoff", 1 },
@@ -99,6 +109,7 @@ static const number_option number_options[OPT_COUNT] = {
     [OPT_WEIGHT_THETA] = { "--weight-theta", 1 },
     [OPT_MIN_SPEED] = { "--min-speed", 1 },
     [OPT_RATE] = { "--rate", 1 },
+    [OPT_REFINE_ITER] = { "--refine-iterations", 1 },
 };
 
 typedef struct args {
@@ -110,7 +121,7 @@ typedef struct args {
     double fixed[FU_IDENT_NPAR];
     int fixed_given[FU_IDENT_NPAR], fit_given[FU_IDENT_NPAR];
     int fit_option;
-    int pendulum_only, degrees, theta_hanging, theta_zero_given;
+    int pendulum_only, degrees, theta_hanging, theta_zero_given, refine;
     const char *motor, *scenario;
     double R_m, k_t, k_m;
     int delay_given, delay_auto, input_hold;
@@ -321,6 +332,10 @@ static int parse_args(int argc, char **argv, args *a)
             if (a->pendulum_only)
                 return usage_error("option '%s' given twice", s);
             a->pendulum_only = 1;
+        } else if (strcmp(s, "--refine") == 0) {
+            if (a->refine)
+                return usage_error("option '%s' given twice", s);
+            a->refine = 1;
         } else if (strcmp(s, "--degrees") == 0) {
             if (a->degrees)
                 return usage_error("option '%s' given twice", s);
@@ -352,6 +367,14 @@ static int parse_args(int argc, char **argv, args *a)
         if (a->fixed_given[k] && a->fit_given[k])
             return usage_error("%s both fixed (--fix) and fitted (--fit)",
                                fu_ident_param_name(k));
+    if (a->given[OPT_REFINE_ITER]) {
+        const double n = a->num[OPT_REFINE_ITER];
+        if (!a->refine)
+            return usage_error("--refine-iterations without --refine");
+        if (n != floor(n) || n > 1e6)
+            return usage_error("--refine-iterations needs a whole number "
+                               "from 1 to 1000000, not '%.17g'", n);
+    }
     return -1;
 }
 
@@ -443,8 +466,48 @@ static void put_comment_param(const fu_ident_result *r, int k,
     }
 }
 
+/* The refinement's lines of parameter k (none unless it was refined). */
+static void put_refined(const fu_oe_result *oe, const double *start, int k)
+{
+    if (oe == NULL)
+        return;
+    for (int j = 0; j < oe->nfree; j++)
+        if (oe->free_index[j] == k) {
+            const char *name = fu_ident_param_name(k);
+            printf("# refine.start.%s = %.17g\n", name, start[k]);
+            printf("# refine.stderr.%s = %.17g\n", name, oe->se[k]);
+        }
+}
+
+/* The refinement's summary. */
+static void put_refine(const args *a, const fu_oe_result *oe)
+{
+    puts("# refine: output error, Levenberg-Marquardt on the replayed\n"
+         "# trajectories (furuta-sim replay's open loop); the values below\n"
+         "# are refined, refine.start.P the least-squares values above,\n"
+         "# refine.stderr.P from the Jacobian; rms_* of all angles [rad],\n"
+         "# theta_rms and tp_max_theta (turning points) per recording");
+    printf("# refine.iterations = %d\n", oe->iterations);
+    printf("# refine.evaluations = %d\n", oe->evaluations);
+    printf("# refine.converged = %s\n", oe->converged == 1 ? "step" : "stall");
+    put_count("refine.samples", oe->m);
+    put_value("refine.condition_number", oe->cond);
+    put_value("refine.rms_before", oe->rms_before);
+    put_value("refine.rms_after", oe->rms_after);
+    char key[96];
+    for (int f = 0; f < a->ndata; f++) {
+#define REC_KEY(k) (snprintf(key, sizeof key, "refine.recording.%d.%s", f + 1, k), key)
+        put_value(REC_KEY("theta_rms_before"), oe->theta_before[f]);
+        put_value(REC_KEY("theta_rms_after"), oe->theta_after[f]);
+        put_value(REC_KEY("tp_max_theta_before"), oe->tp_before[f]);
+        put_value(REC_KEY("tp_max_theta_after"), oe->tp_after[f]);
+#undef REC_KEY
+    }
+}
+
 static void print_result(const args *a, const fu_ident_options *o,
-                         const fu_ident_data *d, const fu_ident_result *r)
+                         const fu_ident_data *d, const fu_ident_result *r,
+                         const fu_oe_result *oe, const double *start)
 {
     printf("# furuta-sim identify:");
     for (int f = 0; f < a->ndata; f++)
@@ -497,6 +560,8 @@ static void print_result(const args *a, const fu_ident_options *o,
         put_file(a, r, f);
     for (int k = 0; k < r->nwarnings; k++)
         printf("# warning: %s\n", r->warnings[k]);
+    if (oe != NULL)
+        put_refine(a, oe);
     const int pend_coulomb = r->role[FU_IDENT_TAU_C_THETA] != FU_IDENT_FIXED
                              || r->p[FU_IDENT_TAU_C_THETA] != 0.0;
     puts("[model]");
@@ -514,13 +579,16 @@ static void print_result(const args *a, const fu_ident_options *o,
                 || pend_coulomb))
             continue;
         put_param(r, k);
+        put_refined(oe, start, k);
     }
     if (r->role[FU_IDENT_BETA_S] == FU_IDENT_TIED)
         printf("# tied.beta_s = beta\n");
     if (r->role[FU_IDENT_TAU_C] != FU_IDENT_UNUSED) {
         puts("\n[friction]\nmodel = coulomb");
         put_param(r, FU_IDENT_TAU_C);
+        put_refined(oe, start, FU_IDENT_TAU_C);
         put_param(r, FU_IDENT_TAU_V);
+        put_refined(oe, start, FU_IDENT_TAU_V);
     }
     if (pend_coulomb) {
         /* the scenario's keys: tau_c_theta is [pendulum_friction] tau_c,
@@ -528,12 +596,15 @@ static void print_result(const args *a, const fu_ident_options *o,
         printf("\n[pendulum_friction]\nmodel = coulomb\n");
         printf("tau_c = %.17g\n", r->p[FU_IDENT_TAU_C_THETA]);
         put_stats(r, FU_IDENT_TAU_C_THETA);
+        put_refined(oe, start, FU_IDENT_TAU_C_THETA);
         printf("tau_v = %.17g\n", r->p[FU_IDENT_B_THETA]);
         put_stats(r, FU_IDENT_B_THETA);
+        put_refined(oe, start, FU_IDENT_B_THETA);
     }
     put_comment_param(r, FU_IDENT_THETA_OFFSET,
                       "the logs' theta offset [rad]: the true theta is the "
                       "logged one plus this");
+    put_refined(oe, start, FU_IDENT_THETA_OFFSET);
 }
 
 /* The options from the arguments; -1 to go on, else an exit status. */
@@ -642,18 +713,47 @@ int fu_cli_ident(int argc, char **argv)
         char pre[300] = "";
         if (a.ndata == 1)
             snprintf(pre, sizeof pre, "%s: ", d[0].name);
-        if (st == FU_IDENT_OK) {
+        fu_oe_result *oe = NULL;
+        double start[FU_IDENT_NPAR];
+        memcpy(start, r->p, sizeof start);
+        fu_ident_status so = FU_IDENT_OK;
+        if (st == FU_IDENT_OK && a.refine) {
+            oe = calloc(1, sizeof *oe);
+            fu_oe_options ro_oe;
+            fu_oe_default_options(&ro_oe);
+            if (a.given[OPT_REFINE_ITER])
+                ro_oe.max_iter = (int)a.num[OPT_REFINE_ITER];
+            fu_error_clear(&err);
+            so = oe == NULL ? FU_IDENT_NOMEM
+                 : fu_oe_refine(d, (size_t)a.ndata, &o, r, &ro_oe, oe, &err);
+            if (oe == NULL)
+                fu_error_code_set(&err, FU_ERR_NOMEM, "out of memory");
+            if (so == FU_IDENT_OK) {
+                /* the fragment gets the refined values */
+                for (int j = 0; j < oe->nfree; j++) {
+                    const int k = oe->free_index[j];
+                    r->p[k] = r->raw[k] = oe->p[k];
+                }
+            }
+        }
+        if (st == FU_IDENT_OK && so == FU_IDENT_OK) {
             for (int k = 0; k < r->nwarnings; k++)
                 fprintf(stderr, "furuta-sim identify: warning: %s\n",
                         r->warnings[k]);
-            print_result(&a, &o, d, r);
+            print_result(&a, &o, d, r, oe, start);
             status = EXIT_OK;
+        } else if (st == FU_IDENT_OK) {
+            fprintf(stderr, "furuta-sim identify: %s%s\n", pre, err.msg);
+            status = so == FU_IDENT_NOMEM ? EXIT_INTERNAL
+                     : so == FU_IDENT_BAD_OPTIONS ? EXIT_USAGE
+                                                  : EXIT_NOT_IDENTIFIED;
         } else {
             fprintf(stderr, "furuta-sim identify: %s%s\n", pre, err.msg);
             status = st == FU_IDENT_NOMEM ? EXIT_INTERNAL
                      : st == FU_IDENT_BAD_OPTIONS ? EXIT_USAGE
                                                   : EXIT_NOT_IDENTIFIED;
         }
+        free(oe);
     }
     free(r);
     for (int k = 0; k < nread; k++)

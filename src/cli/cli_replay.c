@@ -8,6 +8,7 @@
 #include "cli_util.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,11 +28,13 @@ static const char *const usage_text =
     "measured initial state, with the recording's input held from sample to\n"
     "sample (volts u with a [motor], else tau_u), and prints how well the\n"
     "model predicts the measured angles, as CSV on stdout:\n"
-    "  recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta\n"
+    "  recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,\n"
+    "  tp_max_theta\n"
     "one line per recording and horizon ('open': the whole recording in one\n"
     "run; H: runs of H seconds restarted from the measured state every H\n"
     "seconds, error at H), then the same pooled over all recordings\n"
-    "(recording 'all'). Errors in rad.\n"
+    "(recording 'all'). Errors in rad. tp_n, tp_max_theta (open lines\n"
+    "only): theta's turning points compared and their largest error.\n"
     "\n"
     "DATA: CSV with columns t, phi, theta and the input (as identify reads\n"
     "it); - reads standard input.\n"
@@ -46,7 +49,9 @@ static const char *const usage_text =
     "  -o DIR           write each simulated trajectory to\n"
     "                   DIR/NAME.replay.csv (NAME: the recording's file name\n"
     "                   without .csv): t,phi,phidot,theta,thetadot,u,tau_u\n"
-    "                   at the recording's samples\n"
+    "                   at the recording's samples, and theta's turning\n"
+    "                   points to DIR/NAME.turning.csv:\n"
+    "                   t_meas,theta_meas,t_sim,theta_sim\n"
     "  --set S.K=V      override a scenario key (repeatable)\n"
     "  -h, --help       print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line, scenario\n"
@@ -162,49 +167,60 @@ static const char *display_name(const char *path)
     return strcmp(path, "-") == 0 ? "<stdin>" : path;
 }
 
+/* A summary line; tp_n, tp_max empty when tp_n is (size_t)-1. */
 static void put_err(const char *name, const char *horizon,
-                    const fu_replay_err *e)
+                    const fu_replay_err *e, size_t tp_n, double tp_max)
 {
-    printf("%s,%s,%zu,%.9g,%.9g,%.9g,%.9g\n", name, horizon, e->n,
+    printf("%s,%s,%zu,%.9g,%.9g,%.9g,%.9g,", name, horizon, e->n,
            fu_replay_rms(e->ss_phi, e->n), e->max_phi,
            fu_replay_rms(e->ss_theta, e->n), e->max_theta);
+    if (tp_n == (size_t)-1)
+        puts(",");
+    else
+        printf("%zu,%.9g\n", tp_n, tp_max);
 }
 
 static void print_summary(const args *a, const fu_replay_result *r)
 {
-    puts("recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta");
+    puts("recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,"
+         "tp_max_theta");
     fu_replay_err all_open = {0}, all_h[FU_REPLAY_MAX_HORIZONS];
     memset(all_h, 0, sizeof all_h);
+    size_t all_tp = 0;
+    double all_tp_max = 0.0;
+    const size_t none = (size_t)-1;
     char h[64];
     for (int k = 0; k < a->ndata; k++) {
         const char *name = display_name(a->data[k]);
-        put_err(name, "open", &r[k].open);
+        put_err(name, "open", &r[k].open, r[k].ntp, r[k].tp_max);
         fu_replay_err_add(&all_open, &r[k].open);
+        all_tp += r[k].ntp;
+        all_tp_max = fmax(all_tp_max, r[k].tp_max);
         for (int j = 0; j < a->o.nhorizons; j++) {
             snprintf(h, sizeof h, "%.17g", a->o.horizon[j]);
-            put_err(name, h, &r[k].horizon[j]);
+            put_err(name, h, &r[k].horizon[j], none, 0.0);
             fu_replay_err_add(&all_h[j], &r[k].horizon[j]);
         }
     }
-    put_err("all", "open", &all_open);
+    put_err("all", "open", &all_open, all_tp, all_tp_max);
     for (int j = 0; j < a->o.nhorizons; j++) {
         snprintf(h, sizeof h, "%.17g", a->o.horizon[j]);
-        put_err("all", h, &all_h[j]);
+        put_err("all", h, &all_h[j], none, 0.0);
     }
 }
 
-/* DIR/NAME.replay.csv for recording path (NAME: its base name without a
+/* DIR/NAME.SUFFIX for recording path (NAME: its base name without a
  * final .csv; "stdin" for -). */
-static int output_path(const char *dir, const char *path, char *out,
-                       size_t size)
+static int output_path(const char *dir, const char *path, const char *suffix,
+                       char *out, size_t size)
 {
     const char *base = strcmp(path, "-") == 0 ? "stdin" : strrchr(path, '/');
     base = base ? (base[0] == '/' ? base + 1 : base) : path;
     size_t len = strlen(base);
     if (len > 4 && strcmp(base + len - 4, ".csv") == 0)
         len -= 4;
-    const int n = snprintf(out, size, "%s/%.*s.replay.csv", dir, (int)len,
-                           base);
+    const int n = snprintf(out, size, "%s/%.*s.%s", dir, (int)len, base,
+                           suffix);
     return n >= 0 && (size_t)n < size ? 0 : -1;
 }
 
@@ -219,13 +235,26 @@ static int write_trajectory(FILE *f, const fu_replay_result *r)
     return ferror(f) ? -1 : 0;
 }
 
-/* Writes every trajectory under a temporary name (cli_output.h), then
- * renames them all into place; on a failure removes what it wrote. */
+static int write_turns(FILE *f, const fu_replay_result *r)
+{
+    fputs("t_meas,theta_meas,t_sim,theta_sim\n", f);
+    for (size_t k = 0; k < r->ntp; k++) {
+        const double *v = r->tp + 4 * k;
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", v[0], v[1], v[2], v[3]);
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+/* Writes every file (two per recording: the trajectory and the turning
+ * points) under a temporary name (cli_output.h), then renames them all
+ * into place; on a failure removes what it wrote. */
 static int write_outputs(const args *a, const fu_replay_result *r)
 {
     enum { PATH = 4096 };
-    char (*paths)[PATH] = calloc((size_t)a->ndata, sizeof *paths);
-    fu_cli_output *out = calloc((size_t)a->ndata, sizeof *out);
+    static const char *const suffix[2] = { "replay.csv", "turning.csv" };
+    const int nout = 2 * a->ndata;
+    char (*paths)[PATH] = calloc((size_t)nout, sizeof *paths);
+    fu_cli_output *out = calloc((size_t)nout, sizeof *out);
     fu_error err;
     fu_error_clear(&err);
     int opened = 0, ok = 0;
@@ -233,8 +262,9 @@ static int write_outputs(const args *a, const fu_replay_result *r)
         fu_error_code_set(&err, FU_ERR_NOMEM, "out of memory");
         goto cleanup;
     }
-    for (int k = 0; k < a->ndata; k++) {
-        if (output_path(a->dir, a->data[k], paths[k], PATH) != 0) {
+    for (int k = 0; k < nout; k++) {
+        if (output_path(a->dir, a->data[k / 2], suffix[k % 2], paths[k],
+                        PATH) != 0) {
             fu_error_code_set(&err, FU_ERR_OUTPUT, "%s: output path too long",
                               a->dir);
             goto cleanup;
@@ -242,15 +272,17 @@ static int write_outputs(const args *a, const fu_replay_result *r)
         for (int j = 0; j < k; j++)
             if (strcmp(paths[j], paths[k]) == 0) {
                 fu_error_set(&err, "%s and %s would both be written to %s",
-                             display_name(a->data[j]),
-                             display_name(a->data[k]), paths[k]);
+                             display_name(a->data[j / 2]),
+                             display_name(a->data[k / 2]), paths[k]);
                 goto cleanup;
             }
     }
-    for (; opened < a->ndata; opened++) {
+    for (; opened < nout; opened++) {
         if (fu_cli_open_output(&out[opened], paths[opened], &err) != 0)
             goto cleanup;
-        if (write_trajectory(out[opened].fp, &r[opened]) != 0) {
+        const fu_replay_result *rk = &r[opened / 2];
+        if ((opened % 2 ? write_turns(out[opened].fp, rk)
+                        : write_trajectory(out[opened].fp, rk)) != 0) {
             fu_error_code_set(&err, FU_ERR_OUTPUT, "writing %s: %s",
                               out[opened].name, strerror(errno));
             opened++;

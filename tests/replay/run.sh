@@ -32,7 +32,7 @@ below() {
 #    state, fails.
 run exact 0 replay "$here/exact.ini" "$tmp/rec.csv"
 empty exact.err
-has exact.out '^recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta$'
+has exact.out '^recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,tp_max_theta$'
 below exact.max_phi "$(field exact.out "$tmp/rec.csv" open 5)" 1e-9
 below exact.max_theta "$(field exact.out "$tmp/rec.csv" open 7)" 1e-9
 n=$(field exact.out "$tmp/rec.csv" open 3)
