@@ -5,6 +5,9 @@
 # m_p L_p^2/3) gives delta and the pendulum joint's Coulomb friction; the
 # scenario made from them must predict the measured decay clearly better
 # than the published parameters do (delta = m_p g L_p/2, Tc_alpha).
+# Then identify --refine (output error: the replayed trajectory's error
+# minimised) must reproduce the decay's turning points within 2 counts over
+# the 30 s of free motion, at most a third of the published parameters'.
 #   usage: real.sh FURUTA_SIM SOURCE_ROOT
 set -u
 bin=$1 root=$2
@@ -12,6 +15,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$root/tests/check.sh"
 rec=$root/tests/data/qube3/alpha_free_oscillation.csv
+count=0.0030679615757712823   # 2 pi / 2048 rad
 # the free motion: released at 11.004 s, at rest within a count after 41 s
 trim="--trim-start 11.1 --trim-end 6.7"
 
@@ -67,5 +71,55 @@ ratio_below open "$fo" "$po" 0.5
 ratio_below ahead "$f1" "$p1" 0.5
 # ... and in absolute terms, a few counts (one count is 0.00307 rad)
 awk -v a="$fo" 'BEGIN { exit !(a <= 0.02) }' || fail "open loop: $fo rad RMS"
+
+
+# The output-error refinement, with the viscous part free too.
+# shellcheck disable=SC2086
+run refine 0 identify --pendulum-only --fix beta=1.324e-4 \
+    --fit tau_c_theta,b_theta,theta_offset --refine $trim "$rec"
+rvalue() {   # KEY of the refined output, as value()
+    awk -v k="$1" '$1 == k && $2 == "=" { print $3; exit }' "$tmp/refine.out"
+}
+delta=$(rvalue delta) tau_c=$(rvalue tau_c) tau_v=$(rvalue tau_v)
+offset=$(awk '$2 == "theta_offset" && $3 == "=" { print $4; exit }' \
+    "$tmp/refine.out")
+[ -n "$delta" ] && [ -n "$tau_c" ] && [ -n "$tau_v" ] && [ -n "$offset" ] \
+    || fail "identify --refine gave no delta, tau_c, tau_v or theta_offset"
+has refine.out '^# refine.converged = '
+has refine.out '^# refine.stderr.delta = '
+# the recording with the fitted offset applied: the true theta (the
+# published model is replayed against the same, and against the raw log)
+awk -F, -v o="$offset" 'NR == 1 { print; next }
+    { printf "%s,%.17g,%s\n", $1, $2 + o, $3 }' "$rec" >"$tmp/true.csv"
+scenario refined "$delta" "$tau_c"
+awk -v v="$tau_v" '{ print } /^tau_c = / { print "tau_v = " v }' \
+    "$tmp/refined.ini" >"$tmp/r.ini" && mv "$tmp/r.ini" "$tmp/refined.ini"
+for s in refined published; do
+    # shellcheck disable=SC2086
+    run "${s}_true" 0 replay $trim "$tmp/$s.ini" "$tmp/true.csv"
+done
+# shellcheck disable=SC2086
+run published_raw 0 replay $trim "$tmp/published.ini" "$rec"
+# the summary's open line: rms_theta (6), tp_n (8), tp_max_theta (9)
+ro=$(field refined_true.out open 6) rt=$(field refined_true.out open 9)
+po=$(field published_true.out open 6) pt=$(field published_true.out open 9)
+qt=$(field published_raw.out open 9) rn=$(field refined_true.out open 8)
+echo "refined: delta $delta, tau_c $tau_c, tau_v $tau_v, offset $offset"
+echo "refined open-loop RMS $ro rad, turning points max $rt rad ($rn)"
+echo "published: RMS $po rad, turning points $pt rad ($qt on the raw log)"
+# measured here: 0.00361 rad RMS against 0.0470; turning points within
+# 1.56 counts (0.00479 rad) against 5.65 (0.0173) and 5.21 on the raw log
+awk -v a="$rt" -v c="$count" 'BEGIN { exit !(a <= 2 * c) }' \
+    || fail "refined: turning points $rt rad, more than 2 counts"
+[ "$rn" -ge 100 ] || fail "refined: only $rn turning points compared"
+ratio_below turning "$rt" "$pt" 0.34
+ratio_below turning_raw "$rt" "$qt" 0.34
+ratio_below refined_open "$ro" "$po" 0.1
+ratio_below refined_vs_ls "$ro" "$fo" 0.5
+# the per-recording figures identify printed agree with replay's
+r_after=$(awk '$2 == "refine.recording.1.tp_max_theta_after" { print $4 }' \
+    "$tmp/refine.out")
+awk -v a="$r_after" -v b="$rt" 'BEGIN { d = a - b; exit !(d * d <= 1e-18) }' \
+    || fail "identify's tp_max_theta_after $r_after is not replay's $rt"
 
 finish replay-real
