@@ -376,8 +376,8 @@ fu_ident_status fu_oe_refine(const fu_ident_data *d, size_t nd,
             double ss_trial;
             fu_error e2;
             fu_error_clear(&e2);
-            if (evaluate(&e, q, trial_res, &ss_trial, &e2) == 0
-                && ss_trial <= ss) {
+            const int bad = evaluate(&e, q, trial_res, &ss_trial, &e2);
+            if (bad == 0 && ss_trial <= ss) {
                 accepted = 1;
                 memcpy(p, q, sizeof p);
                 memcpy(res, trial_res, m * sizeof *res);
@@ -409,7 +409,8 @@ fu_ident_status fu_oe_refine(const fu_ident_data *d, size_t nd,
                 if (fabs(gn[j]) > ro->xtol * fmax(fabs(p[k]), r->se[k]))
                     tiny = 0;
             }
-            if (worst <= FU_OE_STALL || tiny) {
+            if (worst <= FU_OE_STALL || tiny
+                || sqrt(ss / (double)m) <= FU_OE_FLOOR) {
                 r->converged = 2;
                 break;
             }

@@ -30,8 +30,8 @@
  * simulation fails counts as no decrease. Converged when an accepted step
  * moves every parameter by at most xtol times max(|p|, its standard
  * error), or when no step decreases the sum any more and the undamped
- * step is below FU_OE_STALL of every standard error (the simulation's
- * own error is reached). Standard errors: sqrt(s^2 diag((J^T J)^-1)),
+ * step is below FU_OE_STALL of every standard error, or the RMS error is
+ * below FU_OE_FLOOR (either way the simulation's own error is reached). Standard errors: sqrt(s^2 diag((J^T J)^-1)),
  * s^2 = |r|^2 / (m - free); the residuals of a model error are correlated
  * in time, so these are lower bounds on the real uncertainty.
  *
@@ -53,6 +53,10 @@
  * standard error. */
 #define FU_OE_FD_STEP 1e-4
 #define FU_OE_STALL 1e-2
+
+/* An RMS error [rad] at the simulation's own accuracy (rtol 1e-10 over
+ * seconds to minutes of motion): a model that reproduces the recording. */
+#define FU_OE_FLOOR 1e-8
 
 typedef struct fu_oe_options {
     int max_iter;       /* > 0: Jacobians evaluated at most (default 50) */

@@ -24,3 +24,9 @@ test('ident-real', find_program('sh'),
   args : [files('real.sh'), furuta_exe, meson.project_source_root()],
   suite : 'cli',
   timeout : 900)
+# identify --refine (output error): exact recovery from a furuta-sim
+# recording, its bad uses (refine.sh; python3 writes the input table).
+test('ident-refine', find_program('sh'),
+  args : [files('refine.sh'), furuta_exe, meson.project_source_root()],
+  suite : 'cli',
+  timeout : 300)
