@@ -218,20 +218,29 @@ name one of these commands; each has its own *--help*.
 	*--trim-start* and *--trim-end* (seconds) replay each recording as if
 	it began that much later and ended that much earlier (e.g. to leave
 	out a hand-held start). Printed as CSV on standard output, header
-	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,tp_max_theta*: for each
 	recording a line *open* (one run over the whole recording, compared
 	with the recorded angles at every sample) and one per horizon _H_
 	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
 	restarted from the measured state every _H_ seconds, each compared at
 	its last sample within _H_ of its start, the k-step-ahead prediction
-	error; *n* counts the comparisons, errors are in rad. Then the same
-	pooled over all recordings, recording *all*. *-o* _DIR_ writes each
+	error; *n* counts the comparisons, errors are in rad. *tp_n* and
+	*tp_max_theta* (on *open* lines; empty on horizon lines) compare
+	theta's turning points: the extreme value of each swing that then
+	reverses by more than a band (2 quantisation steps of quantised angles,
+	else 1e-3 rad), the same rule on the recording and the simulation; the
+	k-th measured maximum (minimum) pairs with the k-th simulated one, one
+	without a partner (a trajectory still swinging when the other has
+	stopped) with the other's value at its time; *tp_n* counts them,
+	*tp_max_theta* is the largest difference of paired values [rad]. Then
+	the same pooled over all recordings, recording *all*. *-o* _DIR_ writes each
 	open-loop simulation to _DIR_/_NAME_.replay.csv (_NAME_ the
 	recording's file name without *.csv*) with the columns
 	*t,phi,phidot,theta,thetadot,u,tau_u* at the recording's samples
 	from the start on (angles by cubic Hermite interpolation of the
-	solver's rows); *tools/plot* _NAME_.replay.csv *--overlay* _DATA_
-	draws measured over simulated. Everything is computed before anything
+	solver's rows), and the turning points to _DIR_/_NAME_.turning.csv,
+	*t_meas,theta_meas,t_sim,theta_sim*; *tools/plot* _NAME_.replay.csv
+	*--overlay* _DATA_ draws measured over simulated. Everything is computed before anything
 	is written: on a failure standard output is empty and _DIR_ unchanged.
 	Exit status 2 for a bad command line, scenario or _DATA_ (too short for
 	one rate estimate), 3 when a simulation fails.
@@ -751,6 +760,11 @@ run's).
 *--theta-zero up|hanging*
 	where *theta = 0* is in the logs; *hanging* adds pi (Quanser's convention); default: up
 
+*--refine*
+	then refine the free parameters by output error (*src/ident_oe.c*): from the least-squares estimate, Levenberg-Marquardt minimises the squared error of theta (and phi, for recordings with phi and both equations) of the open-loop simulation against each recording, simulated as *replay* does (from the measured state, the input held, *--delay*, *--trim-start*/*--trim-end*, *--cutoff* alike; *theta_offset* added to the logged theta), with central-difference sensitivities through the simulator. The fragment then holds the refined values; comment lines *refine.iterations*, *refine.evaluations*, *refine.converged* (*step*: the last step below 1e-8 of each value or standard error; *stall*: no step decreases the error and the undamped one is below 0.01 standard errors, or the RMS error is below 1e-8 rad), *refine.samples*, *refine.condition_number*, *refine.rms_before*/*after* (all angles, rad), per recording *refine.recording.N.theta_rms_before*/*after* and *tp_max_theta_before*/*after* (as replay's columns), and per refined parameter *refine.start.P* (the least-squares value) and *refine.stderr.P* (from the Jacobian; the residuals of a model error are correlated in time, so a lower bound). With *--pendulum-only* the arm is simulated locked (gamma 0), so the recordings must have no *phi* column (exit 2). Exit 2 with nothing to refine (every parameter fixed), 3 without convergence
+
+*--refine-iterations N*
+	at most *N* Jacobians for *--refine* (a whole number >= 1; default 50)
 
 The output's *theta_offset* (fitted with *--fit theta_offset*) is the logs'
 error, not a model parameter: the true *theta* is the logged one plus it (an
@@ -999,7 +1013,16 @@ about -1 count". Without the offset the pendulum's residual is 5.5 times
 what the noise explains (warned) and *delta/beta* 1 % lower. Coulomb and
 viscous friction together are not separable in this record (the envelope
 is nearly linear): *b_theta* comes out with a standard error as large as
-itself.
+itself. *--refine* with *--fit tau_c_theta,b_theta,theta_offset* (the
+same otherwise) minimises the replayed error instead: *delta = 0.015957*
+(*delta/beta = 120.52 s^-2*), *tau_c_theta = 4.59e-6*, *b_theta =
+5.04e-6*, *theta_offset = 0.00349 rad*; replayed against the log with
+that offset, RMS theta error 0.0036 rad (0.0096 from the least-squares
+start, 0.047 with the published parameters) and every turning point
+over the 30 s within 1.56 counts (published: 5.65); *tests/replay/real.sh*
+asserts within 2 counts and at most a third of the published error.
+Coulomb + viscous suffice: the turning-point errors stay within +-1.6
+counts with no trend over the decay, the encoder's quantisation.
 
 ## Walk-through: record, identify, re-simulate, compare
 
@@ -1083,7 +1106,7 @@ tools/plot out/rec1.replay.csv --overlay rec1.csv   # measured over simulated
 ```
 
 *replay.csv* has the columns
-*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: a line per
+*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,tp_max_theta*: a line per
 recording and horizon, then the same pooled (*all*). The scenario gives
 the model, friction (both joints), motor and solver; its *[initial]*,
 *[input]* and *[output]* are not used. *tests/replay/run.sh* checks it on a
