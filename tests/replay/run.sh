@@ -102,7 +102,88 @@ worst=$(awk -F, 'NR == FNR { if (FNR > 1) u[$1 + 0] = $4; next }
 [ "$worst" = 0 ] || fail "dir: tau_u differs from the recording's by $worst"
 [ -z "$(ls "$tmp/out" | grep partial)" ] || fail "dir: a .partial file left"
 
-# 5. Errors: exit 2 (command line, scenario, DATA), 3 (a run failed),
+# 5. Turning points against a closed form: a pendulum with Coulomb friction
+#    alone (turning.py: each half swing loses tau_c times its travel) from
+#    theta = pi + 0.3 at rest, recorded at 500 Hz exactly. Replayed with
+#    the same model, the measured turning points are the closed form's (to
+#    the sampling's bound a (w h / 2)^2 / 2 = 1.7e-5 rad) and the simulated
+#    ones the same; replayed without friction, the simulated ones stay at
+#    the initial energy's amplitude, each compared with the measured one of
+#    its rank, and after the recorded pendulum has stuck with the value it
+#    rests at.
+cat >"$tmp/coulomb.ini" <<EOT
+[model]
+alpha = 3e-4
+beta = 1.3e-4
+gamma = 0
+delta = 0.015
+[pendulum_friction]
+model = coulomb
+tau_c = 1e-4
+[initial]
+theta = 3.4415926535897931
+[input]
+type = none
+[solver]
+t_end = 8
+rtol = 1e-12
+atol = 1e-14
+[output]
+dt = 0.002
+columns = t,phi,theta
+precision = 17
+EOT
+"$bin" "$tmp/coulomb.ini" >"$tmp/coulomb.csv" || fail "simulating coulomb.ini"
+python3 "$here/turning.py" 0.3 0.015 1e-4 >"$tmp/closed.txt" \
+    || fail "turning.py"
+mkdir "$tmp/tp"
+run tp_same 0 replay -o "$tmp/tp" "$tmp/coulomb.ini" "$tmp/coulomb.csv"
+sed 's/^tau_c = 1e-4$/tau_c = 0/' "$tmp/coulomb.ini" >"$tmp/free.ini"
+mkdir "$tmp/tp0"
+run tp_free 0 replay -o "$tmp/tp0" "$tmp/free.ini" "$tmp/coulomb.csv"
+# the closed form's amplitudes but the last (the stuck one: no reversal
+# follows it), against |theta_meas - pi| and |theta_sim - pi| in order
+nclosed=$(($(wc -l <"$tmp/closed.txt") - 1))
+[ "$nclosed" -ge 15 ] || fail "turning.py: only $nclosed turning points"
+worst=$(awk -F, -v n="$nclosed" 'NR == FNR { a[FNR] = $1; next }
+    FNR > 1 { k++; pi = 3.141592653589793
+        m = $2 - pi; m = m < 0 ? -m : m; s = $4 - pi; s = s < 0 ? -s : s
+        d = m - a[k]; d = d < 0 ? -d : d; if (d > w) w = d
+        d = s - a[k]; d = d < 0 ? -d : d; if (d > w) w = d }
+    END { if (k != n) { print "count " k " want " n; exit 1 }
+          printf "%.3g\n", w }' "$tmp/closed.txt" "$tmp/tp/coulomb.turning.csv") \
+    || fail "tp_same: $worst"
+below tp_same.closed_form "$worst" 2e-5
+[ "$(field tp_same.out "$tmp/coulomb.csv" open 8)" = "$nclosed" ] \
+    || fail "tp_same: tp_n is not $nclosed"
+below tp_same.tp_max "$(field tp_same.out "$tmp/coulomb.csv" open 9)" 2e-5
+# without friction: every simulated turning point at the same amplitude
+# (to twice the sampling's bound); paired, the errors are that amplitude
+# less the closed form's; unpaired (the recorded pendulum stuck), the
+# recording's value is the one it rests at, the last closed-form amplitude
+awk -F, 'FNR > 1 { s = $4 - 3.141592653589793; s = s < 0 ? -s : s
+        if (FNR == 2) a0 = s; d = s - a0; d = d < 0 ? -d : d
+        if (d > w) w = d }
+    END { exit !(FNR > 25 && w < 4e-5) }' "$tmp/tp0/coulomb.turning.csv" \
+    || fail "tp_free: the frictionless turning points are not constant"
+rest=$(tail -n 1 "$tmp/closed.txt")
+worst=$(awk -F, -v n="$nclosed" -v rest="$rest" 'NR == FNR { a[FNR] = $1; next }
+    FNR > 1 { k++; pi = 3.141592653589793
+        s = $4 - pi; s = s < 0 ? -s : s; m = $2 - pi; m = m < 0 ? -m : m
+        if (k <= n) {
+            want = s - a[k]; want = want < 0 ? -want : want
+            got = $4 - $2; got = got < 0 ? -got : got; d = got - want
+        } else {
+            if ($1 != $3) { print "row " k " paired"; exit 1 }
+            d = (m - rest) * 1000   # exact: held to 4e-8
+        }
+        d = d < 0 ? -d : d; if (d > w) w = d }
+    END { if (k <= n) { print "no unpaired row"; exit 1 }
+          printf "%.3g\n", w }' "$tmp/closed.txt" "$tmp/tp0/coulomb.turning.csv") \
+    || fail "tp_free: $worst"
+below tp_free.errors "$worst" 4e-5
+
+# 6. Errors: exit 2 (command line, scenario, DATA), 3 (a run failed),
 #    4 (output); nothing on stdout, a message naming the culprit.
 run none 2 replay "$here/exact.ini"
 has none.err 'no DATA file given'
