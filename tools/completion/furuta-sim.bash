@@ -189,7 +189,8 @@ _furuta_sim() {
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed --fix --fit
                             --pendulum-only --motor --scenario --input
-                            --delay --rate --degrees --theta-zero -h
+                            --delay --rate --degrees --theta-zero --refine
+                            --refine-iterations -h
                             --help' ;;
             replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
                           -h --help' ;;
