@@ -218,7 +218,7 @@ name one of these commands; each has its own *--help*.
 	*--trim-start* and *--trim-end* (seconds) replay each recording as if
 	it began that much later and ended that much earlier (e.g. to leave
 	out a hand-held start). Printed as CSV on standard output, header
-	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,tp_max_theta*: for each
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta* continued by *,tp_n,tp_max_theta*: for each
 	recording a line *open* (one run over the whole recording, compared
 	with the recorded angles at every sample) and one per horizon _H_
 	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
@@ -1108,7 +1108,7 @@ tools/plot out/rec1.replay.csv --overlay rec1.csv   # measured over simulated
 ```
 
 *replay.csv* has the columns
-*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta,tp_n,tp_max_theta*: a line per
+*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta* continued by *,tp_n,tp_max_theta*: a line per
 recording and horizon, then the same pooled (*all*). The scenario gives
 the model, friction (both joints), motor and solver; its *[initial]*,
 *[input]* and *[output]* are not used. *tests/replay/run.sh* checks it on a
