@@ -71,7 +71,8 @@ static int make_scenario(const oe *e, const double *p, int locked,
                       "[motor]\nR_m = %.17g\nk_t = %.17g\nk_m = %.17g\n",
                       e->o->R_m, e->o->k_t, e->o->k_m);
     n += snprintf(text + n, sizeof text - (size_t)n,
-                  "[input]\ntype = none\n[solver]\nt_end = 1\n");
+                  "[input]\ntype = none\n[solver]\nt_end = 1\nrtol = 1e-12\n"
+                  "atol = 1e-14\n");
     if (n <= 0 || (size_t)n >= sizeof text)
         return fu_error_set(err, "the model's scenario does not fit its "
                             "buffer");

@@ -30,15 +30,17 @@
  * simulation fails counts as no decrease. Converged when an accepted step
  * moves every parameter by at most xtol times max(|p|, its standard
  * error), or when no step decreases the sum any more and the undamped
- * step is below FU_OE_STALL of every standard error, or the RMS error is
- * below FU_OE_FLOOR (either way the simulation's own error is reached). Standard errors: sqrt(s^2 diag((J^T J)^-1)),
+ * step is below FU_OE_STALL of every standard error (a move the data
+ * cannot tell from none), or the RMS error is below FU_OE_FLOOR (the
+ * simulation's own error is reached). Standard errors: sqrt(s^2 diag((J^T J)^-1)),
  * s^2 = |r|^2 / (m - free); the residuals of a model error are correlated
  * in time, so these are lower bounds on the real uncertainty.
  *
  * The simulated model: the lumped set alpha, beta, beta_s, gamma, delta;
  * Coulomb + viscous friction on the arm (tau_c, tau_v) and on the pendulum
- * joint (tau_c_theta, b_theta); the motor of the options for volts; the
- * solver's defaults (rtol 1e-10, atol 1e-12). With the pendulum's equation
+ * joint (tau_c_theta, b_theta); the motor of the options for volts; rtol
+ * 1e-12, atol 1e-14 (a hundred times below the scenario defaults, so that
+ * the difference quotients see the parameters, not the solver's error). With the pendulum's equation
  * alone the arm is locked: gamma = 0 and the arm at rest, so that alpha
  * (then set to beta) does not matter. */
 #ifndef FURUTA_IDENT_OE_H
@@ -52,10 +54,11 @@
 /* Relative finite-difference step; the stall test's fraction of a
  * standard error. */
 #define FU_OE_FD_STEP 1e-4
-#define FU_OE_STALL 1e-2
+#define FU_OE_STALL 0.1
 
-/* An RMS error [rad] at the simulation's own accuracy (rtol 1e-10 over
- * seconds to minutes of motion): a model that reproduces the recording. */
+/* An RMS error [rad] at a simulation's accuracy (that of a recording
+ * simulated at the scenario default rtol 1e-10, over seconds to minutes of
+ * motion): a model that reproduces the recording. */
 #define FU_OE_FLOOR 1e-8
 
 typedef struct fu_oe_options {

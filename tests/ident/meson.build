@@ -7,7 +7,7 @@
 # fragment run as a scenario.
 # The reference values in test_measure.c come from splitmix64 and
 # xoshiro256** written with Python's integers (see the test).
-foreach name : ['lsq', 'measure', 'excitation', 'ident']
+foreach name : ['lsq', 'measure', 'excitation', 'ident', 'oe']
   exe = executable('unit_ident_' + name, 'test_' + name + '.c',
     dependencies : furuta_dep, include_directories : test_inc)
   test('ident-' + name, exe, suite : 'unit')

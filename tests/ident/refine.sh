@@ -61,10 +61,10 @@ has exact.out '^# refine.converged = '
 got=$(awk '$2 == "=" && $1 ~ /^(alpha|beta|gamma|delta|tau_c|tau_v)$/ \
     { printf "%s ", $3 }' "$tmp/exact.out")
 start=$(awk '$2 ~ /^refine\.start\./ { printf "%s ", $4 }' "$tmp/exact.out")
-want="3.3e-4 1.3e-4 1.2e-4 0.015 2e-3 5e-4 5e-6 5e-6"
+truth="3.3e-4 1.3e-4 1.2e-4 0.015 2e-3 5e-4 5e-6 5e-6"
 echo "refined: $got"
 echo "started: $start"
-awk -v g="$got" -v s="$start" -v w="$want" 'BEGIN {
+awk -v g="$got" -v s="$start" -v w="$truth" 'BEGIN {
     n = split(g, G, " "); split(s, S, " "); split(w, W, " ")
     if (n != 8) { print "8 values expected, got " n; exit 1 }
     for (i = 1; i <= 8; i++) {
@@ -80,6 +80,31 @@ awk -v g="$got" -v s="$start" -v w="$want" 'BEGIN {
 rms=$(awk '$2 == "refine.rms_after" { print $4 }' "$tmp/exact.out")
 awk -v r="$rms" 'BEGIN { exit !(r <= 1e-8) }' \
     || fail "refinement: RMS after $rms rad, not the solver's accuracy"
+
+# Two recordings at once, the second a free swing with the arm locked (no
+# phi column: simulated with the arm at rest, gamma's terms vanishing):
+# the same parameters, to 1e-3 now, since that swing's measured initial
+# state is the local fit's estimate (exact only for a start at rest).
+sed -e 's/^gamma = .*/gamma = 0/' -e 's/^theta = .*/theta = 3.4415926535897931/' \
+    -e 's/^type = table/type = none/' -e '/^file = /d' -e '/^interpolation/d' \
+    -e 's/^columns = .*/columns = t,theta/' -e 's/^t_end = 6/t_end = 8/' \
+    "$tmp/true.ini" >"$tmp/locked.ini"
+"$bin" "$tmp/locked.ini" >"$tmp/locked.csv" || fail "simulating locked.ini"
+run mixed 0 identify --fit tau_c_theta,b_theta --refine "$tmp/rec.csv" \
+    "$tmp/locked.csv"
+has mixed.out '^# refine.recording.2.theta_rms_after = '
+got=$(awk '$2 == "=" && $1 ~ /^(alpha|beta|gamma|delta|tau_c|tau_v)$/ \
+    { printf "%s ", $3 }' "$tmp/mixed.out")
+echo "refined from both: $got"
+awk -v g="$got" -v w="$truth" 'BEGIN {
+    n = split(g, G, " "); split(w, W, " ")
+    if (n != 8) exit 1
+    for (i = 1; i <= 8; i++) {
+        e = (G[i] - W[i]) / W[i]; e = e < 0 ? -e : e
+        if (e > 1e-3) bad = 1
+    }
+    exit bad
+}' || fail "mixed: not every parameter within 1e-3 of the truth"
 
 # Bad uses: exit 2 for the command line and what cannot be simulated, 3
 # when the refinement does not converge; stdout empty each time.

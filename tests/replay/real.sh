@@ -96,7 +96,9 @@ awk -v v="$tau_v" '{ print } /^tau_c = / { print "tau_v = " v }' \
     "$tmp/refined.ini" >"$tmp/r.ini" && mv "$tmp/r.ini" "$tmp/refined.ini"
 for s in refined published; do
     # shellcheck disable=SC2086
-    run "${s}_true" 0 replay $trim "$tmp/$s.ini" "$tmp/true.csv"
+    # at the refinement's tolerances (identify --refine's rtol, atol)
+    run "${s}_true" 0 replay $trim --set solver.rtol=1e-12 \
+        --set solver.atol=1e-14 "$tmp/$s.ini" "$tmp/true.csv"
 done
 # shellcheck disable=SC2086
 run published_raw 0 replay $trim "$tmp/published.ini" "$rec"
@@ -116,10 +118,11 @@ ratio_below turning "$rt" "$pt" 0.34
 ratio_below turning_raw "$rt" "$qt" 0.34
 ratio_below refined_open "$ro" "$po" 0.1
 ratio_below refined_vs_ls "$ro" "$fo" 0.5
-# the per-recording figures identify printed agree with replay's
+# the per-recording figures identify printed agree with replay's (to the
+# 9 digits replay prints)
 r_after=$(awk '$2 == "refine.recording.1.tp_max_theta_after" { print $4 }' \
     "$tmp/refine.out")
-awk -v a="$r_after" -v b="$rt" 'BEGIN { d = a - b; exit !(d * d <= 1e-18) }' \
+awk -v a="$r_after" -v b="$rt" 'BEGIN { d = (a - b) / b; exit !(d * d <= 1e-16) }' \
     || fail "identify's tp_max_theta_after $r_after is not replay's $rt"
 
 finish replay-real
