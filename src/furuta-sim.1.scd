@@ -28,7 +28,7 @@ stick-slip friction
 
 *furuta-sim identify* [_OPTIONS_] _DATA_...
 
-*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 
 # DESCRIPTION
 
@@ -203,7 +203,7 @@ name one of these commands; each has its own *--help*.
 	the cutoff does not resolve, angles that look like degrees, jumps) go
 	to standard error and into the output.
 
-*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
 	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
 	input, *tau_u*; with a *[motor]* in the scenario the input is the
@@ -217,7 +217,9 @@ name one of these commands; each has its own *--help*.
 	solver; its *[initial]*, *[input]* and *[output]* are not used.
 	*--trim-start* and *--trim-end* (seconds) replay each recording as if
 	it began that much later and ended that much earlier (e.g. to leave
-	out a hand-held start). Printed as CSV on standard output, header
+	out a hand-held start). *--theta-offset* _RAD_ is added to every
+	recorded theta (identify's *theta_offset*, the logs' zero error;
+	default 0). Printed as CSV on standard output, header
 	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta* continued by *,tp_n,tp_max_theta*: for each
 	recording a line *open* (one run over the whole recording, compared
 	with the recorded angles at every sample) and one per horizon _H_

@@ -22,6 +22,7 @@
 static const char *const usage_text =
     "Usage: furuta-sim replay [--horizon H[,H...]] [--cutoff HZ] [--delay S]\n"
     "                         [--trim-start S] [--trim-end S] [-o DIR]\n"
+    "                         [--theta-offset RAD]\n"
     "                         [--set SECTION.KEY=VALUE]... SCENARIO DATA...\n"
     "\n"
     "Simulates each recording DATA through the model of SCENARIO from the\n"
@@ -46,6 +47,8 @@ static const char *const usage_text =
     "                   (default: the scenario's [input] delay, else 0)\n"
     "  --trim-start S   replay each recording as if it began S s later\n"
     "  --trim-end S     ... and ended S s earlier (defaults 0)\n"
+    "  --theta-offset RAD  added to the recorded theta (identify's\n"
+    "                   theta_offset: the logs' zero error; default 0)\n"
     "  -o DIR           write each simulated trajectory to\n"
     "                   DIR/NAME.replay.csv (NAME: the recording's file name\n"
     "                   without .csv): t,phi,phidot,theta,thetadot,u,tau_u\n"
@@ -66,6 +69,7 @@ typedef struct args {
     const char *dir;
     double delay;
     int delay_given;
+    double theta_offset;
     fu_replay_options o;
 } args;
 
@@ -123,6 +127,8 @@ static int take_argument(args *a, fu_cli_option opt, const char *v)
         return fu_cli_number(FU_CMD_REPLAY, opt, 2, v, &a->o.trim_start);
     case FU_OPT_TRIM_END:
         return fu_cli_number(FU_CMD_REPLAY, opt, 2, v, &a->o.trim_end);
+    case FU_OPT_THETA_OFFSET:
+        return fu_cli_number(FU_CMD_REPLAY, opt, 0, v, &a->theta_offset);
     case FU_OPT_OUTPUT:
         a->dir = v;
         return -1;
@@ -358,6 +364,8 @@ int fu_cli_replay(int argc, char **argv)
             status = fu_cli_report(&err);
             goto cleanup;
         }
+        for (size_t k = 0; k < d[nloaded].n; k++)
+            d[nloaded].theta[k] += a.theta_offset;
     }
     for (; nrun < a.ndata; nrun++) {
         if (fu_replay_run(&sc, &d[nrun], &a.o, &r[nrun], &err) != 0) {

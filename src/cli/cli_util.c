@@ -63,6 +63,8 @@ static const option_spec options[FU_OPT_COUNT] = {
     [FU_OPT_MIN_SPEED] = { "--min-speed", NULL, 1, BIT(FU_CMD_IDENTIFY) },
     [FU_OPT_HORIZON] = { "--horizon", NULL, 1, BIT(FU_CMD_REPLAY) },
     [FU_OPT_DELAY] = { "--delay", NULL, 1, BIT(FU_CMD_REPLAY) },
+    [FU_OPT_THETA_OFFSET] = { "--theta-offset", NULL, 1,
+                              BIT(FU_CMD_REPLAY) },
 };
 
 const char *fu_cli_command_name(fu_cli_command cmd)

@@ -29,7 +29,7 @@ typedef enum fu_cli_option {
     FU_OPT_ZETA2, FU_OPT_PERIOD,
     FU_OPT_CUTOFF, FU_OPT_EQ_CUTOFF, FU_OPT_TRIM_START, FU_OPT_TRIM_END,
     FU_OPT_WEIGHT_THETA, FU_OPT_MIN_SPEED,
-    FU_OPT_HORIZON, FU_OPT_DELAY,
+    FU_OPT_HORIZON, FU_OPT_DELAY, FU_OPT_THETA_OFFSET,
     FU_OPT_COUNT,
     FU_OPT_OPERAND = FU_OPT_COUNT   /* not an option: a file operand */
 } fu_cli_option;

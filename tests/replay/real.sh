@@ -87,18 +87,17 @@ offset=$(awk '$2 == "theta_offset" && $3 == "=" { print $4; exit }' \
     || fail "identify --refine gave no delta, tau_c, tau_v or theta_offset"
 has refine.out '^# refine.converged = '
 has refine.out '^# refine.stderr.delta = '
-# the recording with the fitted offset applied: the true theta (the
-# published model is replayed against the same, and against the raw log)
-awk -F, -v o="$offset" 'NR == 1 { print; next }
-    { printf "%s,%.17g,%s\n", $1, $2 + o, $3 }' "$rec" >"$tmp/true.csv"
+# replayed against the log with the fitted offset applied, the true theta
+# (--theta-offset; the published model against the same, and against the
+# raw log)
 scenario refined "$delta" "$tau_c"
 awk -v v="$tau_v" '{ print } /^tau_c = / { print "tau_v = " v }' \
     "$tmp/refined.ini" >"$tmp/r.ini" && mv "$tmp/r.ini" "$tmp/refined.ini"
 for s in refined published; do
     # shellcheck disable=SC2086
     # at the refinement's tolerances (identify --refine's rtol, atol)
-    run "${s}_true" 0 replay $trim --set solver.rtol=1e-12 \
-        --set solver.atol=1e-14 "$tmp/$s.ini" "$tmp/true.csv"
+    run "${s}_true" 0 replay $trim --theta-offset "$offset" \
+        --set solver.rtol=1e-12 --set solver.atol=1e-14 "$tmp/$s.ini" "$rec"
 done
 # shellcheck disable=SC2086
 run published_raw 0 replay $trim "$tmp/published.ini" "$rec"

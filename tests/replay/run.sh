@@ -182,6 +182,18 @@ worst=$(awk -F, -v n="$nclosed" -v rest="$rest" 'NR == FNR { a[FNR] = $1; next }
           printf "%.3g\n", w }' "$tmp/closed.txt" "$tmp/tp0/coulomb.turning.csv") \
     || fail "tp_free: $worst"
 below tp_free.errors "$worst" 4e-5
+# --theta-offset adds to the recorded theta: the recording less 1 (exact
+# for theta in [2, 4)) replayed with --theta-offset 1 gives the same lines
+awk -F, 'NR == 1 { print; next } { printf "%s,%s,%.17g\n", $1, $2, $3 - 1 }' \
+    "$tmp/coulomb.csv" >"$tmp/low.csv"
+run offset 0 replay --theta-offset 1 "$tmp/coulomb.ini" "$tmp/low.csv"
+sed "s|$tmp/low.csv|REC|" "$tmp/offset.out" >"$tmp/offset.cmp"
+sed "s|$tmp/coulomb.csv|REC|" "$tmp/tp_same.out" >"$tmp/same.cmp"
+cmp -s "$tmp/offset.cmp" "$tmp/same.cmp" \
+    || fail "offset: --theta-offset 1 differs: $(cat "$tmp/offset.cmp")"
+run offset_bad 2 replay --theta-offset 1e400 "$tmp/coulomb.ini" "$tmp/low.csv"
+has offset_bad.err 'theta-offset'
+empty offset_bad.out
 
 # 6. Errors: exit 2 (command line, scenario, DATA), 3 (a run failed),
 #    4 (output); nothing on stdout, a message naming the culprit.

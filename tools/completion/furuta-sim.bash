@@ -192,7 +192,8 @@ _furuta_sim() {
                             --delay --rate --degrees --theta-zero --refine
                             --refine-iterations -h
                             --help' ;;
-            replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
+            replay) opts='--horizon --cutoff --delay --trim-start --trim-end
+                          --theta-offset -o --set
                           -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
