@@ -483,10 +483,11 @@ static void put_refined(const fu_oe_result *oe, const double *start, int k)
 static void put_refine(const args *a, const fu_oe_result *oe)
 {
     puts("# refine: output error, Levenberg-Marquardt on the replayed\n"
-         "# trajectories (furuta-sim replay's open loop); the values below\n"
-         "# are refined, refine.start.P the least-squares values above,\n"
-         "# refine.stderr.P from the Jacobian; rms_* of all angles [rad],\n"
-         "# theta_rms and tp_max_theta (turning points) per recording");
+         "# trajectories (furuta-sim replay's open loop). The values below\n"
+         "# are refined; refine.start.P is the least-squares value, which\n"
+         "# stderr.P and noise_bias.P are about; refine.stderr.P from the\n"
+         "# Jacobian; rms_* of all angles [rad], theta_rms and\n"
+         "# tp_max_theta (turning points) per recording");
     printf("# refine.iterations = %d\n", oe->iterations);
     printf("# refine.evaluations = %d\n", oe->evaluations);
     printf("# refine.converged = %s\n", oe->converged == 1 ? "step" : "stall");
