@@ -189,9 +189,11 @@ _furuta_sim() {
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed --fix --fit
                             --pendulum-only --motor --scenario --input
-                            --delay --rate --degrees --theta-zero -h
+                            --delay --rate --degrees --theta-zero --refine
+                            --refine-iterations -h
                             --help' ;;
-            replay) opts='--horizon --cutoff --delay --trim-start --trim-end -o --set
+            replay) opts='--horizon --cutoff --delay --trim-start --trim-end
+                          --theta-offset -o --set
                           -h --help' ;;
             *) opts='--set -o --events --format --stats --max-rows -h --help
                   --version' ;;
