@@ -2199,6 +2199,12 @@ fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
         return FU_IDENT_BAD_OPTIONS;
     }
     set_roles(&rn);
+    if (r->nfree == 0) {
+        fu_error_set(err, "every parameter this identification uses is "
+                     "fixed (--fix): there is nothing to identify; leave "
+                     "at least one free");
+        return FU_IDENT_BAD_OPTIONS;
+    }
     rn.emf = o->R_m > 0.0 ? o->k_t * o->k_m / o->R_m : 0.0;
     rn.theta_shift = r->role[FU_IDENT_THETA_OFFSET] == FU_IDENT_FIXED
                      ? o->fixed[FU_IDENT_THETA_OFFSET] : 0.0;

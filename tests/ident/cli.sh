@@ -190,6 +190,14 @@ awk 'NR == 7 { print $0 ",1"; next } { print }' "$tmp/short.csv" >"$tmp/ragged.c
 refused ragged 2 "ragged.csv:7: 5 fields, but the header (line 1) names 4" identify "$tmp/ragged.csv"
 : >"$tmp/empty.csv"
 refused empty_file 2 "empty.csv: no header line" identify "$tmp/empty.csv"
+# every parameter the pendulum's equation uses fixed: nothing left to fit
+# (this read out of bounds before it was refused); a swing without phi
+"$bin" $exact --set solver.t_end=2 --set output.columns=t,theta "$scenario" \
+    >"$tmp/swing.csv" || fail "simulating the swing"
+refused all_fixed 2 "every parameter this identification uses is fixed" \
+    identify --pendulum-only --fix beta=1e-4 --fix delta=0.01 "$tmp/swing.csv"
+refused all_fixed_refine 2 "every parameter this identification uses is fixed" \
+    identify --refine --pendulum-only --fix beta=1e-4 --fix delta=0.01 "$tmp/swing.csv"
 
 # ---- the measurement keys ----------------------------------------------------
 # the same seed, the same rows; another seed, other rows
