@@ -16,7 +16,9 @@ lib_sources = files(
   'output.c',
   'nvec.c',
   'replay.c',
-  'scenario.c',
+  'scenario_describe.c',
+  'scenario_keys.c',
+  'scenario_load.c',
   'sim.c',
   'table.c',
 )

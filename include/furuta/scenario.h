@@ -1,9 +1,10 @@
 /* Scenario files: the INI document that describes one simulation run.
  *
- * Sections [model] [friction] [pendulum_friction] [initial] [input] [solver] [output]; see the
- * README for every key with its unit, default and range. Loading validates
- * everything (unknown or duplicate keys, strict numbers, ranges, cross-key
- * rules) and reports the first problem as "FILE:LINE: message". */
+ * Sections [model] [friction] [pendulum_friction] [initial] [input]
+ * [motor] [solver] [output]; furuta-sim-scenario(5) gives every key with
+ * its unit, default and range (src/scenario_keys.c holds them). Loading
+ * validates everything (unknown or duplicate keys, strict numbers, ranges,
+ * cross-key rules) and reports the first problem as "FILE:LINE: message". */
 #ifndef FURUTA_SCENARIO_H
 #define FURUTA_SCENARIO_H
 
