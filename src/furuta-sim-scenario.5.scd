@@ -1,10 +1,12 @@
 furuta-sim-scenario(5) "furuta-sim @VERSION@" "furuta-sim manual"
 
 ; scdoc source of the furuta-sim-scenario(5) man page, built and installed
-; like furuta-sim(1) (src/meson.build). tests/install/install.sh checks that
-; the installed page has an entry under SECTIONS for every key `describe`
-; prints for the shipped scenarios and every key the bash completion knows,
-; and no other key.
+; like furuta-sim(1) (src/meson.build). tests/scenario/keys.py checks
+; SECTIONS against the key table (src/scenario_keys.c): one entry per key
+; under its section (*a*, *b* for several), stating its "Default X" (or
+; "required"), its range and its [unit], and the words a word-valued key
+; takes; tests/install/install.sh checks the installed page holds every
+; key `describe` prints for the shipped scenarios and the completion knows.
 
 # NAME
 
@@ -128,8 +130,8 @@ error (so is *tau_s* with *coulomb*, which breaks away at *tau_c*).
 	*karnopp*.
 
 *tau_s*
-	Breakaway (static) level [N m]. >= *tau_c*; required by *stiction* and
-	*karnopp*.
+	Breakaway (static) level [N m]. >= 0 and >= *tau_c*; required by
+	*stiction* and *karnopp*.
 
 *tau_v*
 	Viscous coefficient [N m s/rad]. >= 0; required by *viscous*, optional
@@ -181,7 +183,7 @@ tau_theta = -F_p.
 	Coulomb level [N m]. >= 0; required by *coulomb* and *stiction*.
 
 *tau_s*
-	Breakaway level [N m]. >= *tau_c*; required by *stiction*.
+	Breakaway level [N m]. >= 0 and >= *tau_c*; required by *stiction*.
 
 *tau_v*
 	Viscous coefficient [N m s/rad], *[model]* *b_theta* in scenarios
@@ -212,9 +214,9 @@ once, each the way its own constraint torque pushes). The derivation is in
 The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *type*
-	*none* (the default: 0), *constant*, *step*, *ramp*, *sine*, *chirp*,
-	*multisine*, *table*, *feedback* or *swingup*. Each type takes only
-	its own keys:
+	*none* (no torque), *constant*, *step*, *ramp*, *sine*, *chirp*,
+	*multisine*, *table*, *feedback* or *swingup*. Default *none*. Each
+	type takes only its own keys:
 
 	- *constant*: *value*.
 	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
@@ -278,10 +280,11 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	scenario file. Required by *table*.
 
 *interpolation*
-	How *table* is read between its stamps: *linear* (default) or *hold*,
-	each value from its stamp until the next (a DAC's zero-order hold):
-	every change of value is a discontinuity where the integrator stops and
+	How *table* is read between its stamps: *linear* or *hold*, each
+	value from its stamp until the next (a DAC's zero-order hold): every
+	change of value is a discontinuity where the integrator stops and
 	restarts, and the row at a stamp shows the value after the jump.
+	Default *linear*.
 
 *delay*
 	The input's latency [s]: the input applied is u(t - delay), and before
@@ -303,7 +306,8 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *omega1*, *zeta1*, *omega2*, *zeta2*
 	The closed-loop poles for eq. (40) (upright) or (41) (hanging):
-	frequencies [rad/s] > 0, damping ratios >= 0. Gains designed from poles
+	frequencies [rad/s] > 0, damping ratios >= 0; all four required by
+	*feedback* and *swingup* without *gains*. Gains designed from poles
 	are turned into volts with the back-EMF compensated when there is a
 	motor, so the closed loop has the designed poles.
 

@@ -8,3 +8,18 @@ test_scenario_exe = executable('test_scenario', 'test_scenario.c',
 test('scenario', test_scenario_exe,
   suite : 'unit',
   workdir : meson.current_source_dir())
+
+# The key table as the single source (suite 'unit'): keys.py checks
+# furuta-sim-scenario(5), the bash completion and the bad-input catalogue
+# against the table that keys_dump prints (src/scenario_keys.c, through its
+# private header), and the binary's describe against its defaults.
+keys_dump_exe = executable('keys_dump', 'keys_dump.c',
+  include_directories : [test_inc, lib_inc],
+  dependencies : furuta_dep)
+keys_python = find_program('/usr/bin/python3', 'python3')
+test('scenario-keys', keys_python,
+  args : [files('keys.py'), keys_dump_exe, furuta_exe,
+          files('../../src/furuta-sim-scenario.5.scd'),
+          files('../../tools/completion/furuta-sim.bash'),
+          files('../bad/generated.txt'), files('../bad/valid.ini')],
+  suite : 'unit')

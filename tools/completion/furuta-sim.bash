@@ -8,9 +8,9 @@
 #     . /path/to/furuta-sim.bash
 # Self-contained: it needs no bash-completion helper functions.
 #
-# The key list follows README.md ("Scenario files") and the man page;
-# tests/install/install.sh checks that every key here is in the man page and
-# that every key the man page describes is here.
+# The key list and the words are those of the key table
+# (src/scenario_keys.c); tests/scenario/keys.py fails when they differ from
+# it or from the words the loader accepts.
 
 _furuta_sim_keys='
 model.m_p model.l_p model.m_a model.l_a model.M model.J model.g
