@@ -10,7 +10,7 @@
  * the same store_value(), replacing what the file said. Last, finish_*()
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
- * keys) and fill in the defaults. Errors name the place a value came from:
+ * keys) and apply the defaults that come from another key. Errors name the place a value came from:
  * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
  *
  * The loader stores what the file says and checks limits cheaply; what
@@ -31,9 +31,6 @@
 #include <string.h>
 
 #define N_ELEMS(a) SC_N_ELEMS(a)
-#define SETS_TEXT "the physical set m_p l_p m_a l_a M J (optional g), the " \
-    "rigid-body set J_arm l_a m_p l_cm J_px (optional J_py J_pz g) or the " \
-    "lumped set alpha beta gamma delta (optional beta_s)"
 
 /* Where a value came from. */
 typedef struct where {
@@ -573,6 +570,31 @@ static int finish_lumped(loader *ld, fu_scenario *sc)
     return 0;
 }
 
+/* "m_p l_p m_a l_a M J (optional g)": a set's keys, the required first. */
+static void set_text(const key_list *set, char *buf, size_t size)
+{
+    char req[128] = "", opt[128] = "";
+    for (size_t i = 0; i < set->n; i++) {
+        char *list = fu_sc_required(set->keys[i]) ? req : opt;
+        const size_t len = strlen(list);
+        snprintf(list + len, sizeof req - len, "%s%s", len ? " " : "",
+                 fu_sc_keys[set->keys[i]].name);
+    }
+    snprintf(buf, size, opt[0] ? "%s (optional %s)" : "%s", req, opt);
+}
+
+/* "give exactly one of " this. */
+static const char *sets_text(char *buf, size_t size)
+{
+    char ph[128], rb[128], lu[128];
+    set_text(&fu_sc_physical_set, ph, sizeof ph);
+    set_text(&fu_sc_rigid_set, rb, sizeof rb);
+    set_text(&fu_sc_lumped_set, lu, sizeof lu);
+    snprintf(buf, size, "the physical set %s, the rigid-body set %s or the "
+             "lumped set %s", ph, rb, lu);
+    return buf;
+}
+
 /* The keys that belong to one set only, and the shared ones. */
 static const key_id physical_only_keys[] = { KEY_L_P, KEY_M_A, KEY_M, KEY_J };
 static const key_id rigid_only_keys[] = {
@@ -596,6 +618,7 @@ static int finish_model(loader *ld, fu_scenario *sc)
         body = rigid;
     if (body < 0 || (shared >= 0 && ld->given[shared].seq < ld->given[body].seq))
         body = shared;
+    char sets[512];
     int x = -1, y = -1;   /* two keys of different sets */
     if (lump >= 0 && body >= 0) {
         x = lump;
@@ -608,15 +631,17 @@ static int finish_model(loader *ld, fu_scenario *sc)
         const int later = ld->given[x].seq > ld->given[y].seq ? x : y;
         const int other = later == x ? y : x;
         return fail(ld, &ld->given[later], "[model] %s given together with "
-                    "%s: give exactly one of " SETS_TEXT,
-                    fu_sc_keys[later].name, fu_sc_keys[other].name);
+                    "%s: give exactly one of %s", fu_sc_keys[later].name,
+                    fu_sc_keys[other].name, sets_text(sets, sizeof sets));
     }
     if (phys < 0 && rigid < 0 && lump < 0) {
         const where w = section_where(ld, SEC_MODEL);
         if (shared >= 0)
             return fail(ld, &w, "[model] incomplete model: %s alone does not "
-                        "say which set; give " SETS_TEXT, fu_sc_keys[shared].name);
-        return fail(ld, &w, "[model] no model parameters: give " SETS_TEXT);
+                        "say which set; give %s", fu_sc_keys[shared].name,
+                        sets_text(sets, sizeof sets));
+        return fail(ld, &w, "[model] no model parameters: give %s",
+                    sets_text(sets, sizeof sets));
     }
     sc->b_theta = real_of(ld, KEY_B_THETA);
     if (phys >= 0)
