@@ -6,7 +6,7 @@
 # 2e6 Hz for 3 s (1.2e7); --max-rows 1 makes a scenario that slips
 # through fail at once, with another message. Written for a mutant of
 # tools/mutants that survived: the product made 2 / f_max * t_end
-# (scenario.c), which never refuses.
+# (scenario_load.c), which never refuses.
 # Usage: multisine_limit.sh FURUTA_SIM DIR   (DIR holds multisine-limit.ini)
 set -u
 bin=$1

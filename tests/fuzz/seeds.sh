@@ -96,7 +96,7 @@ done
         'data/torque.csv'; do
         printf '"%s"\n' "$t"
     done
-    for f in scenario.c input.c friction.c csv.c control.c; do
+    for f in scenario_keys.c scenario_load.c input.c friction.c csv.c control.c; do
         [ -f "$root/src/$f" ] && cat "$root/src/$f"
     done | grep -oE '"[A-Za-z_][A-Za-z0-9_]*"' | tr -d '"' | sort -u |
         while IFS= read -r w; do
