@@ -469,15 +469,22 @@ static int list_missing(const loader *ld, const key_id *ks, size_t n,
     return missing;
 }
 
-static int finish_physical(loader *ld, fu_scenario *sc)
+/* Every required key of a [model] parameter set, or the error naming those
+ * missing. */
+static int require_set(loader *ld, const key_list *set, const char *what)
 {
     char missing[128];
+    if (list_missing(ld, set->keys, set->n, missing, sizeof missing) == 0)
+        return 0;
+    const where w = section_where(ld, SEC_MODEL);
+    return fail(ld, &w, "[model] incomplete %s: missing %s", what, missing);
+}
+
+static int finish_physical(loader *ld, fu_scenario *sc)
+{
     const key_list set = fu_sc_physical_set;
-    if (list_missing(ld, set.keys, set.n, missing, sizeof missing) > 0) {
-        const where w = section_where(ld, SEC_MODEL);
-        return fail(ld, &w, "[model] incomplete physical set: missing %s",
-                    missing);
-    }
+    if (require_set(ld, &set, "physical set") != 0)
+        return -1;
     const where *last = &ld->given[given_at_end(ld, set.keys, set.n, 0)];
     sc->model_set = FU_SET_PHYSICAL;
     sc->ph.m_p = ld->val[KEY_M_P].real;
@@ -500,13 +507,9 @@ static int finish_physical(loader *ld, fu_scenario *sc)
 
 static int finish_rigid(loader *ld, fu_scenario *sc)
 {
-    char missing[128];
     const key_list set = fu_sc_rigid_set;
-    if (list_missing(ld, set.keys, set.n, missing, sizeof missing) > 0) {
-        const where w = section_where(ld, SEC_MODEL);
-        return fail(ld, &w, "[model] incomplete rigid-body set: missing %s",
-                    missing);
-    }
+    if (require_set(ld, &set, "rigid-body set") != 0)
+        return -1;
     const where *last = &ld->given[given_at_end(ld, set.keys, set.n, 0)];
     sc->model_set = FU_SET_RIGID;
     sc->rb.J_arm = ld->val[KEY_J_ARM].real;
@@ -530,13 +533,9 @@ static int finish_rigid(loader *ld, fu_scenario *sc)
 
 static int finish_lumped(loader *ld, fu_scenario *sc)
 {
-    char missing[128];
     const key_list set = fu_sc_lumped_set;
-    if (list_missing(ld, set.keys, set.n, missing, sizeof missing) > 0) {
-        const where w = section_where(ld, SEC_MODEL);
-        return fail(ld, &w, "[model] incomplete lumped set: missing %s",
-                    missing);
-    }
+    if (require_set(ld, &set, "lumped set") != 0)
+        return -1;
     sc->model_set = FU_SET_LUMPED;
     sc->p.alpha = ld->val[KEY_ALPHA].real;
     sc->p.beta = ld->val[KEY_BETA].real;
@@ -547,7 +546,8 @@ static int finish_lumped(loader *ld, fu_scenario *sc)
     if (!(sc->p.alpha + sc->p.beta_s > 0)) {
         /* D11 = alpha + beta_s sin^2(theta) <= 0 at theta = pi/2 */
         static const key_id ab[] = { KEY_ALPHA, KEY_BETA_S };
-        const where *last = &ld->given[given_at_end(ld, ab, 2, 0)];
+        const where *last = &ld->given[given_at_end(ld, ab, N_ELEMS(ab),
+                                                    0)];
         return fail(ld, last, "[model] alpha = %s, beta_s = %s give "
                     "alpha + beta_s = %s: the inertia about the vertical "
                     "axis, alpha + beta_s sin^2(theta), must be > 0 at "
