@@ -10,8 +10,8 @@
  * the same store_value(), replacing what the file said. Last, finish_*()
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
- * keys) and apply the defaults that come from another key. Errors name the place a value came from:
- * "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ * keys) and the defaults taken from another key. Errors name the place a
+ * value came from: "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
  *
  * The loader stores what the file says and checks limits cheaply; what
  * only a run needs is computed when one starts (fu_sim_run): the gains
