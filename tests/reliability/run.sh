@@ -213,12 +213,13 @@ run_describe() {
             sh -c '"$0" describe "$1" >"$2" && exec "$0" - <"$2"' "$bin" "$plain" "$tmp/$name.described"
     done
 
-    # A table whose absolute path holds ' #' or ' ;', which a scenario file
-    # cannot spell (they start comments there). describe must print a
-    # scenario that reads back to the same run, or refuse with a message;
-    # printing one that means another table is the bug.
+    # A table whose absolute path holds ' #', ' ;' or a tab before '#',
+    # which a scenario file cannot spell (they start comments there).
+    # describe must print a scenario that reads back to the same run, or
+    # refuse with a message; printing one that means another table is the
+    # bug.
     ref table.csv "$bin" "$dir/plain-table.ini" || return
-    for odd in 'odd #dir' 'odd ;dir'; do
+    for odd in 'odd #dir' 'odd ;dir' "$(printf 'odd\t#dir')"; do
         d=$tmp/$odd
         mkdir "$d"
         cp "$dir/plain-table.ini" "$dir/torque.csv" "$d/"
