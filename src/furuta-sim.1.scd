@@ -28,7 +28,7 @@ stick-slip friction
 
 *furuta-sim identify* [_OPTIONS_] _DATA_...
 
-*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*furuta-sim replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 
 # DESCRIPTION
 
@@ -203,7 +203,7 @@ name one of these commands; each has its own *--help*.
 	the cutoff does not resolve, angles that look like degrees, jumps) go
 	to standard error and into the output.
 
-*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
+*replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
 	_DATA_ (a CSV read as *identify* reads it: *t*, *phi*, *theta* and the
 	input, *tau_u*; with a *[motor]* in the scenario the input is the
@@ -217,21 +217,32 @@ name one of these commands; each has its own *--help*.
 	solver; its *[initial]*, *[input]* and *[output]* are not used.
 	*--trim-start* and *--trim-end* (seconds) replay each recording as if
 	it began that much later and ended that much earlier (e.g. to leave
-	out a hand-held start). Printed as CSV on standard output, header
-	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: for each
+	out a hand-held start). *--theta-offset* _RAD_ is added to every
+	recorded theta (identify's *theta_offset*, the logs' zero error;
+	default 0). Printed as CSV on standard output, header
+	*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta* continued by *,tp_n,tp_max_theta*: for each
 	recording a line *open* (one run over the whole recording, compared
 	with the recorded angles at every sample) and one per horizon _H_
 	(*--horizon*, seconds, comma-separated, repeatable, at most 16): runs
 	restarted from the measured state every _H_ seconds, each compared at
 	its last sample within _H_ of its start, the k-step-ahead prediction
-	error; *n* counts the comparisons, errors are in rad. Then the same
-	pooled over all recordings, recording *all*. *-o* _DIR_ writes each
+	error; *n* counts the comparisons, errors are in rad. *tp_n* and
+	*tp_max_theta* (on *open* lines; empty on horizon lines) compare
+	theta's turning points: the extreme value of each swing that then
+	reverses by more than a band (2 quantisation steps of quantised angles,
+	else 1e-3 rad), the same rule on the recording and the simulation; the
+	k-th measured maximum (minimum) pairs with the k-th simulated one, one
+	without a partner (a trajectory still swinging when the other has
+	stopped) with the other's value at its time; *tp_n* counts them,
+	*tp_max_theta* is the largest difference of paired values [rad]. Then
+	the same pooled over all recordings, recording *all*. *-o* _DIR_ writes each
 	open-loop simulation to _DIR_/_NAME_.replay.csv (_NAME_ the
 	recording's file name without *.csv*) with the columns
 	*t,phi,phidot,theta,thetadot,u,tau_u* at the recording's samples
 	from the start on (angles by cubic Hermite interpolation of the
-	solver's rows); *tools/plot* _NAME_.replay.csv *--overlay* _DATA_
-	draws measured over simulated. Everything is computed before anything
+	solver's rows), and the turning points to _DIR_/_NAME_.turning.csv,
+	*t_meas,theta_meas,t_sim,theta_sim*; *tools/plot* _NAME_.replay.csv
+	*--overlay* _DATA_ draws measured over simulated. Everything is computed before anything
 	is written: on a failure standard output is empty and _DIR_ unchanged.
 	Exit status 2 for a bad command line, scenario or _DATA_ (too short for
 	one rate estimate), 3 when a simulation fails.
@@ -753,6 +764,11 @@ run's).
 *--theta-zero up|hanging*
 	where *theta = 0* is in the logs; *hanging* adds pi (Quanser's convention); default: up
 
+*--refine*
+	then refine the free parameters by output error (*src/ident_oe.c*): from the least-squares estimate, Levenberg-Marquardt minimises the squared error of theta (and phi, for recordings with phi and both equations) of the open-loop simulation against each recording, simulated as *replay* does (from the measured state, the input held, *--delay*, *--trim-start*/*--trim-end*, *--cutoff* alike; *theta_offset* added to the logged theta), with central-difference sensitivities through the simulator (rtol 1e-12, atol 1e-14). The fragment then holds the refined values; comment lines *refine.iterations*, *refine.evaluations*, *refine.converged* (*step*: the last step below 1e-8 of each value or standard error; *stall*: no step decreases the error and the undamped one is below 0.1 standard errors, or the RMS error is below 1e-8 rad), *refine.samples*, *refine.condition_number*, *refine.rms_before*/*after* (all angles, rad), per recording *refine.recording.N.theta_rms_before*/*after* and *tp_max_theta_before*/*after* (as replay's columns), and per refined parameter *refine.start.P* (the least-squares value) and *refine.stderr.P* (from the Jacobian; the residuals of a model error are correlated in time, so a lower bound). With *--pendulum-only* the arm is simulated locked (gamma 0), so the recordings must have no *phi* column (exit 2). Exit 2 with nothing to refine (every parameter fixed), 3 without convergence
+
+*--refine-iterations N*
+	at most *N* Jacobians for *--refine* (a whole number >= 1; default 50)
 
 The output's *theta_offset* (fitted with *--fit theta_offset*) is the logs'
 error, not a model parameter: the true *theta* is the logged one plus it (an
@@ -802,8 +818,15 @@ and on the input, whatever the motion's content. (With the columns made
 from the fitted derivatives and *u* merely smoothed, an input that
 switches every few samples, whose *phiddot* jumps every few samples, gave
 alpha..delta 1-2 % off and *tau_c* 40 %: the second-derivative filter
-and the value filter differ above *cutoff/4*.) The arm's sign column is
-*sgn(phidot)* itself (row 1's samples have no reversal within a window).
+and the value filter differ above *cutoff/4*.) The velocities inside
+row 2's integrals (*s thetadot phidot*, *c s phidot^2*, the zero
+crossings of *thetadot*) come from fits of half the width, at twice the
+cutoff (but at least 6 samples a side): a product of velocities smoothed
+at the cutoff is not the smoothed product, and with a switching input the
+content near the cutoff made *beta* and *delta* 0.34 % low on exact
+(unquantised) recordings; at twice the cutoff 0.01 %. The arm's sign
+column is *sgn(phidot)* itself (row 1's samples have no reversal within a
+window).
 2. *Exclusion.* A sample is _slow_ when *|phidot| < min_speed* or *phidot*
 changes sign between it and the next. Row 1 is used only where no slow
 sample lies within *W*: *sgn(phidot)* is undefined at rest, a stuck
@@ -830,8 +853,8 @@ valid equation: this filter, unlike step 1's, biases nothing however
 narrow it is, and at *cutoff/5* it cuts the standard deviation of the
 differentiated noise 20 times (with 2048-count encoders and 0.001 rad of
 noise the Lund rig's estimates shrank by 2-3 % with *--eq-cutoff 15*, by
-0.25-0.45 % with the default 3 Hz). Taking equations at twice its cutoff
-leaves the residuals nearly uncorrelated, as the standard errors assume.
+0.25-0.45 % with the default 3 Hz). Equations are taken at twice its
+cutoff; the standard errors allow for what correlation is left (step 4).
 4. *Least squares.* The columns of fixed parameters (and the motor's
 back-EMF, coefficient *k_t k_m / R_m*) times their values move to *y*.
 Each recording's rows are weighted by the inverse of their residual RMS
@@ -839,8 +862,16 @@ in a first, unweighted fit (a free swing's quiet pendulum equations beside
 a driven run's noisy ones), row 2 also by *--weight-theta*; the columns
 are scaled to unit norm, and the problem is solved by Householder QR
 (*src/lsq.c*; never the normal equations, which square the condition
-number). Standard errors: *sqrt(s^2 diag((R^T R)^-1))* with the residual
-variance *s^2 = |r|^2 / (m - free)*, scaled back. The condition number is
+number). Standard errors: neighbouring equations share samples, and
+the noise is uneven (and, with quantised angles, partly alike to the
+columns), so *sqrt(s^2 diag((R^T R)^-1))* understated them 2-3 times on
+2048-count recordings. They are kernel ("HAC", Newey-West) estimates
+instead: with *u_i = (R^T R)^-1 a_i e_i* equation *i*'s influence,
+*var = m / (m - free) sum_ij k(|t_i - t_j| / L) u_i u_j* over pairs of
+the same recording, *k* the triangle kernel, *L = 2 (2 W + W2)* (twice
+the reach of one equation's samples); the largest of three such estimates
+is reported, with *e_i* the residual, the noise of the even/odd split
+(*d P / 2*) and that of the dither (both below). The condition number is
 that of the scaled regressor (so it does not depend on units), from the
 singular values of *R* by one-sided Jacobi rotations.
 *Noise bias.* Noise in the columns biases the estimate by
@@ -1001,7 +1032,16 @@ about -1 count". Without the offset the pendulum's residual is 5.5 times
 what the noise explains (warned) and *delta/beta* 1 % lower. Coulomb and
 viscous friction together are not separable in this record (the envelope
 is nearly linear): *b_theta* comes out with a standard error as large as
-itself.
+itself. *--refine* with *--fit tau_c_theta,b_theta,theta_offset* (the
+same otherwise) minimises the replayed error instead: *delta = 0.015957*
+(*delta/beta = 120.52 s^-2*), *tau_c_theta = 4.59e-6*, *b_theta =
+5.04e-6*, *theta_offset = 0.00349 rad*; replayed against the log with
+that offset, RMS theta error 0.0036 rad (0.0096 from the least-squares
+start, 0.047 with the published parameters) and every turning point
+over the 30 s within 1.56 counts (published: 5.65); *tests/replay/real.sh*
+asserts within 2 counts and at most a third of the published error.
+Coulomb + viscous suffice: the turning-point errors stay within +-1.6
+counts with no trend over the decay, the encoder's quantisation.
 
 ## Walk-through: record, identify, re-simulate, compare
 
@@ -1085,7 +1125,7 @@ tools/plot out/rec1.replay.csv --overlay rec1.csv   # measured over simulated
 ```
 
 *replay.csv* has the columns
-*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta*: a line per
+*recording,horizon,n,rms_phi,max_phi,rms_theta,max_theta* continued by *,tp_n,tp_max_theta*: a line per
 recording and horizon, then the same pooled (*all*). The scenario gives
 the model, friction (both joints), motor and solver; its *[initial]*,
 *[input]* and *[output]* are not used. *tests/replay/run.sh* checks it on a

@@ -7,7 +7,7 @@
 # fragment run as a scenario.
 # The reference values in test_measure.c come from splitmix64 and
 # xoshiro256** written with Python's integers (see the test).
-foreach name : ['lsq', 'measure', 'excitation', 'ident']
+foreach name : ['lsq', 'measure', 'excitation', 'ident', 'oe']
   exe = executable('unit_ident_' + name, 'test_' + name + '.c',
     dependencies : furuta_dep, include_directories : test_inc)
   test('ident-' + name, exe, suite : 'unit')
@@ -24,3 +24,9 @@ test('ident-real', find_program('sh'),
   args : [files('real.sh'), furuta_exe, meson.project_source_root()],
   suite : 'cli',
   timeout : 900)
+# identify --refine (output error): exact recovery from a furuta-sim
+# recording, its bad uses (refine.sh; python3 writes the input table).
+test('ident-refine', find_program('sh'),
+  args : [files('refine.sh'), furuta_exe, meson.project_source_root()],
+  suite : 'cli',
+  timeout : 300)
