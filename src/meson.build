@@ -7,6 +7,7 @@ lib_sources = files(
   'fmt.c',
   'friction.c',
   'ident.c',
+  'ident_oe.c',
   'ident_read.c',
   'ini.c',
   'input.c',
@@ -19,7 +20,9 @@ lib_sources = files(
   'output.c',
   'nvec.c',
   'replay.c',
-  'scenario.c',
+  'scenario_describe.c',
+  'scenario_keys.c',
+  'scenario_load.c',
   'sim.c',
   'table.c',
 )

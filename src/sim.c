@@ -72,12 +72,16 @@ typedef struct driver {
     double last_event;       /* time of the last mode switch */
     long chatter;            /* switches in a row, each close to the last */
     fu_sim_status failure;   /* what a non-zero return means */
+    int nroots[3];           /* root functions now: arm, pendulum, control */
 
     SUNContext ctx;
     void *cvode;
     N_Vector y, dky;
+    const double *dky_data;   /* dky's numbers (a row's state) */
     int open_loop;        /* 1: tau_u is an open-loop input (open_input) */
     int work_on;          /* 1: a column needs work_f or work_u */
+    int col_tau_f;        /* 1: the tau_f column is selected */
+    int col_pend;         /* 1: tau_f_theta or mode_theta is */
     double work[2];       /* work_f, work_u at t_work */
     double t_work;
     char mode_text[64];   /* mode_name()'s */
@@ -122,19 +126,21 @@ static const char *mode_name(driver *d, fu_mode arm)
     return d->mode_text;
 }
 
+/* The root functions CVODE watches (arm_roots counts them at every
+ * (re)start): the arm's, the pendulum's, the controller's. */
 static int arm_nroots(const driver *d)
 {
-    return fu_friction_nroots(&d->sc->fr, d->mode);
+    return d->nroots[0];
 }
 
 static int friction_roots(const driver *d)
 {
-    return arm_nroots(d) + fu_friction_pend_nroots(d->pend);
+    return d->nroots[0] + d->nroots[1];
 }
 
 static int control_roots(const driver *d)
 {
-    return fu_control_nroots(&d->sc->ctl, &d->ctl);
+    return d->nroots[2];
 }
 
 static int has_nan(const double *v, int n)
@@ -145,12 +151,17 @@ static int has_nan(const double *v, int n)
     return 0;
 }
 
+/* The numbers of a vector of the solver's: all are serial (clones of
+ * d->y), so the serial layout's macro, not two calls through the vector's
+ * operations, at every evaluation. */
+#define FU_DATA(v) NV_DATA_S(v)
+
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
     driver *d = user;
-    const double *x = N_VGetArrayPointer(y);
+    const double *x = FU_DATA(y);
     const fu_forces f = actuate(d, t, x, NULL);
-    double *yd = N_VGetArrayPointer(ydot);
+    double *yd = FU_DATA(ydot);
     fu_friction_rhs(&f, d->mode, x, yd);
     /* recoverable: CVODE retries with a smaller step, and fails cleanly
      * (CV_REPTD_RHSFUNC_ERR) if the NaN persists */
@@ -163,9 +174,9 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
     driver *d = user;
-    const double *x = N_VGetArrayPointer(y);
+    const double *x = FU_DATA(y);
     const fu_forces f = actuate(d, t, x, NULL);
-    const int na = arm_nroots(d), np = fu_friction_pend_nroots(d->pend);
+    const int na = arm_nroots(d), np = d->nroots[1];
     const int nf = na + np;
     fu_friction_roots(&f, d->mode, x, g);
     if (np > 0)   /* a smooth pendulum has none */
@@ -249,6 +260,9 @@ static double schedule_time(const schedule *s)
     return s->next > s->n_grid ? s->t_end : (double)s->next * s->dt;
 }
 
+/* The row at (t, y); the friction torques and the pendulum's mode only
+ * when their columns are selected (fu_sample: 0 otherwise), as a row is
+ * written every dt and most runs select neither pendulum column. */
 static void sample_at(const driver *d, double t, const double y[4],
                       fu_sample *s)
 {
@@ -256,10 +270,14 @@ static void sample_at(const driver *d, double t, const double y[4],
     s->t = t;
     memcpy(s->y, y, sizeof s->y);
     s->tau_u = f.tau_u;
-    s->tau_f = fu_friction_torque(&f, d->mode, y);
     s->mode = fu_friction_mode_code(d->mode, y[FU_Y_PHIDOT]);
-    s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
-    s->mode_theta = fu_friction_mode_code(d->pend, y[FU_Y_THETADOT]);
+    s->tau_f = d->col_tau_f ? fu_friction_torque(&f, d->mode, y) : 0.0;
+    s->tau_f_theta = 0.0;
+    s->mode_theta = 0;
+    if (d->col_pend) {
+        s->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
+        s->mode_theta = fu_friction_mode_code(d->pend, y[FU_Y_THETADOT]);
+    }
 }
 
 /* The work integrals at y: friction's (dissipated, both joints) and the
@@ -310,36 +328,33 @@ static int work_increase(driver *d, double b, double inc[2])
         const double ti = mid + half * x[i];
         double rate[2];
         CHECK_FLAG(d, CVodeGetDky(d->cvode, ti, 0, d->dky), "CVodeGetDky", ti);
-        work_rates(d, ti, N_VGetArrayPointer(d->dky), rate);
+        work_rates(d, ti, d->dky_data, rate);
         inc[0] += w[i] * half * rate[0];
         inc[1] += w[i] * half * rate[1];
     }
     return 0;
 }
 
-/* The work integrals at tk in the last step, into w; NULL when they are
- * not integrated (or on failure, with *fail set). */
-static const double *work_at(driver *d, double tk, double w[2], int *fail)
+/* The work integrals at tk in the last step, into w (only when they are
+ * integrated, d->work_on). */
+static int work_at(driver *d, double tk, double w[2])
 {
-    if (!d->work_on)
-        return NULL;
     double inc[2];
-    if (work_increase(d, tk, inc) != 0) {
-        *fail = 1;
-        return NULL;
-    }
+    if (work_increase(d, tk, inc) != 0)
+        return -1;
     w[0] = d->work[0] + inc[0];
     w[1] = d->work[1] + inc[1];
-    return w;
+    return 0;
 }
 
 /* Carries the work integrals to t, the end of the step just taken. */
 static int advance_work(driver *d, double t)
 {
     double w[2];
-    int fail = 0;
-    if (work_at(d, t, w, &fail) == NULL)
-        return fail ? -1 : 0;
+    if (!d->work_on)
+        return 0;
+    if (work_at(d, t, w) != 0)
+        return -1;
     d->work[0] = w[0];
     d->work[1] = w[1];
     d->t_work = t;
@@ -357,10 +372,14 @@ static int emit_rows_before(driver *d, double t)
     while (!schedule_done(&d->out) && schedule_time(&d->out) < t) {
         const double tk = schedule_time(&d->out);
         double w[2];
-        int fail = 0;
-        const double *work = work_at(d, tk, w, &fail);
+        const double *work = NULL;
+        if (d->work_on) {
+            if (work_at(d, tk, w) != 0)
+                return -1;
+            work = w;
+        }
         CHECK_FLAG(d, CVodeGetDky(d->cvode, tk, 0, d->dky), "CVodeGetDky", tk);
-        if (fail || emit(d, tk, N_VGetArrayPointer(d->dky), work) != 0)
+        if (emit(d, tk, d->dky_data, work) != 0)
             return -1;
         d->out.next++;
     }
@@ -395,6 +414,9 @@ static void add_solver_stats(driver *d)
  * friction mode's first, then the controller's. */
 static int arm_roots(driver *d, double t)
 {
+    d->nroots[0] = fu_friction_nroots(&d->sc->fr, d->mode);
+    d->nroots[1] = fu_friction_pend_nroots(d->pend);
+    d->nroots[2] = fu_control_nroots(&d->sc->ctl, &d->ctl);
     const int nf = friction_roots(d), n = nf + control_roots(d);
     CHECK_FLAG(d, CVodeRootInit(d->cvode, n, n > 0 ? roots : NULL),
                "CVodeRootInit", t);
@@ -410,9 +432,14 @@ static int arm_roots(driver *d, double t)
     return 0;
 }
 
-/* Starts a new smooth segment at (t, y): counters kept, history dropped. */
+static int settle_tie(driver *d, double t, int report);
+
+/* Starts a new smooth segment at (t, y): counters kept, history dropped;
+ * a saturation tie at t is decided first (settle_tie). */
 static int restart(driver *d, double t)
 {
+    if (settle_tie(d, t, 1) != 0)
+        return -1;
     add_solver_stats(d);
     d->stats->restarts++;
     CHECK_FLAG(d, CVodeReInit(d->cvode, t, d->y), "CVodeReInit", t);
@@ -490,20 +517,34 @@ static int switch_modes(driver *d, double t, const fu_transition *tr)
                          fu_friction_pend_cause_name(tr->pend_cause));
 }
 
+/* The saturation went from `was` to d->ctl.sat at t: an event. */
+static int record_saturation(driver *d, double t, int was)
+{
+    if (d->ctl.sat == was)
+        return 0;
+    return record_event(d, t, d->mode, fu_control_cause_name(
+        d->ctl.sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE));
+}
+
 /* tau_u may have jumped at t (input discontinuity, sample, controller
  * switch): the friction mode is decided afresh, then a new segment. After
  * a jump of the open-loop input the saturation is decided afresh too
- * (`resaturate`); a controller switch has decided it already, and must not
- * be second-guessed where u_raw sits on the limit to the last bit. */
+ * (`resaturate`; a tie by the direction u_raw moves in the new friction
+ * modes, which a tie leaves as they are, u being the limit either way),
+ * and a change is an event; a controller switch has decided it already. */
 static int on_jump(driver *d, double t, int resaturate)
 {
     double *y = N_VGetArrayPointer(d->y);
+    const int was = d->ctl.sat;
     if (resaturate)
         fu_control_resaturate(&d->sc->ctl, &d->ctl, &d->sc->p,
                               open_input(d, t), y);
     const fu_forces f = actuate(d, t, y, NULL);
     const fu_transition tr = fu_friction_restart_modes(&f, d->mode, y);
     if (switch_modes(d, t, &tr) != 0)
+        return -1;
+    if (resaturate && (settle_tie(d, t, 0) != 0
+                       || record_saturation(d, t, was) != 0))
         return -1;
     return restart(d, t);
 }
@@ -526,6 +567,10 @@ static double next_sample_time(const driver *d)
     return fu_control_sample_time(&d->sc->ctl, d->next_sample);
 }
 
+/* Something of the controller's at (t, y), for rate_along. */
+typedef double (*ctl_probe)(const driver *d, double t, const double y[4],
+                            int which);
+
 /* Controller root `which` at (t, y), the friction roots' count first. */
 static double control_root(const driver *d, double t, const double y[4],
                            int which)
@@ -535,11 +580,20 @@ static double control_root(const driver *d, double t, const double y[4],
     return g[which];
 }
 
-/* d/dt of controller root `which` along the solution at (t, y), by a
- * central difference along the right-hand side: only its sign matters,
- * to tell a crossing from a touch. */
-static double control_root_rate(const driver *d, double t, const double y[4],
-                                int which)
+/* The unsaturated law u_raw at (t, y). */
+static double control_u_raw(const driver *d, double t, const double y[4],
+                            int which)
+{
+    (void)which;
+    return fu_control_u_raw(&d->sc->ctl, &d->ctl, &d->sc->p,
+                            open_input(d, t), y);
+}
+
+/* d/dt of probe(which) along the solution at (t, y), by a central
+ * difference along the right-hand side: only its sign matters, to tell a
+ * crossing from a touch, or which way a tie goes. */
+static double rate_along(const driver *d, double t, const double y[4],
+                         ctl_probe probe, int which)
 {
     const fu_forces f = actuate(d, t, y, NULL);
     double ydot[4], lo[4], hi[4];
@@ -549,8 +603,29 @@ static double control_root_rate(const driver *d, double t, const double y[4],
         lo[i] = y[i] - h * ydot[i];
         hi[i] = y[i] + h * ydot[i];
     }
-    return (control_root(d, t + h, hi, which)
-            - control_root(d, t - h, lo, which)) / (2.0 * h);
+    return (probe(d, t + h, hi, which) - probe(d, t - h, lo, which))
+           / (2.0 * h);
+}
+
+/* A run or a segment starts at t with u_raw exactly on a saturation
+ * limit: its root function is exactly 0 there, which CVODE ignores
+ * (SOLVER.md), so the saturation is decided here by the direction u_raw
+ * moves (fu_control_break_tie), the way the friction modes decide their
+ * ties from the forces. `report`: a change is an event (not at the start,
+ * where it is part of the initial state, as the initial saturation is). */
+static int settle_tie(driver *d, double t, int report)
+{
+    const double *y = N_VGetArrayPointer(d->y);
+    const int side = fu_control_tie(&d->sc->ctl, &d->ctl, &d->sc->p,
+                                    open_input(d, t), y);
+    if (side == 0)
+        return 0;
+    const double rate = rate_along(d, t, y, control_u_raw, 0);
+    const fu_ctl_cause cause = fu_control_break_tie(&d->sc->ctl, &d->ctl, side,
+                                                    rate);
+    if (!report || cause == FU_CTL_NONE)
+        return 0;
+    return record_event(d, t, d->mode, fu_control_cause_name(cause));
 }
 
 /* The controller's roots fired[0..] (of its plan when they fired) at t:
@@ -564,7 +639,7 @@ static int on_control_roots(driver *d, double t, const int *fired)
     fu_ctl_cause causes[FU_CONTROL_MAX_ROOTS];
     for (int i = 0; i < n; i++)
         if (fired[i])
-            rate[i] = control_root_rate(d, t, y, i);
+            rate[i] = rate_along(d, t, y, control_root, i);
     fu_control_switch_all(&d->sc->ctl, &d->ctl, &d->sc->p, fired, rate,
                           open_input(d, t), y, causes);
     d->next_sample = sample_after(d, t);
@@ -669,11 +744,11 @@ static int take_stop_here(driver *d, double *t, double t_stop)
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
 }
 
-/* 1 when a selected column is a work integral. */
-static int needs_work(const fu_scenario *sc)
+/* 1 when column c is selected. */
+static int selected(const fu_scenario *sc, fu_column c)
 {
     for (int i = 0; i < sc->ncols; i++)
-        if (sc->cols[i] == FU_COL_WORK_F || sc->cols[i] == FU_COL_WORK_U)
+        if (sc->cols[i] == c)
             return 1;
     return 0;
 }
@@ -691,6 +766,7 @@ static int setup_solver(driver *d)
         return fu_error_code_set(d->err, FU_ERR_NOMEM,
                                  "N_VNew_Serial failed: out of memory");
     memcpy(N_VGetArrayPointer(d->y), sc->y0, sizeof sc->y0);
+    d->dky_data = N_VGetArrayPointer(d->dky);
     /* one loop instead of a call per term in CVODE's vector combinations
      * (the interpolation of each output row among them): 6 % fewer
      * instructions on the headline case, identical results */
@@ -747,7 +823,12 @@ static int setup_solver(driver *d)
         CHECK_FLAG(d, CVodeSetNonlinearSolver(d->cvode, d->nls),
                    "CVodeSetNonlinearSolver", t0);
     }
-    d->work_on = needs_work(sc);
+    d->work_on = selected(sc, FU_COL_WORK_F) || selected(sc, FU_COL_WORK_U);
+    d->col_tau_f = selected(sc, FU_COL_TAU_F);
+    d->col_pend = selected(sc, FU_COL_TAU_F_THETA)
+                  || selected(sc, FU_COL_MODE_THETA);
+    if (settle_tie(d, t0, 0) != 0)
+        return -1;
     return arm_roots(d, t0);
 }
 

@@ -74,7 +74,12 @@ static const option_spec options[FU_OPT_COUNT] = {
     [FU_OPT_INPUT] = { "--input", NULL, 1, BIT(FU_CMD_IDENTIFY) },
     [FU_OPT_PENDULUM_ONLY] = { "--pendulum-only", NULL, 0,
                                BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_REFINE] = { "--refine", NULL, 0, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_REFINE_ITER] = { "--refine-iterations", NULL, 1,
+                             BIT(FU_CMD_IDENTIFY) },
     [FU_OPT_DEGREES] = { "--degrees", NULL, 0, BIT(FU_CMD_IDENTIFY) },
+    [FU_OPT_THETA_OFFSET] = { "--theta-offset", NULL, 1,
+                              BIT(FU_CMD_REPLAY) },
 };
 
 const char *fu_cli_command_name(fu_cli_command cmd)
