@@ -625,7 +625,7 @@ static int pend_breaks(const fu_forces *f, const double y[4], fu_mode arm,
 static int arm_edge_decides(const fu_forces *f, const double y[4],
                             fu_mode *arm, fu_mode pend)
 {
-    const double v = y[Y_PHIDOT], eps = f->fr->phidot_eps;
+    const double v = y[FU_Y_PHIDOT], eps = f->fr->phidot_eps;
     const int on_edge = is_edge(*arm);
     if (f->fr->model != FU_FRICTION_KARNOPP
         || !(on_edge || (is_band(*arm) && (v == eps || v == -eps))))
