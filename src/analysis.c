@@ -8,27 +8,26 @@
 
 #include "furuta/linalg.h"
 
-static const double pi = 3.14159265358979323846;
+#include "mathconst.h"
+#include "names.h"
 
 void fu_analysis_x0(fu_about about, double x0[4])
 {
-    x0[0] = x0[1] = x0[3] = 0.0;
-    x0[2] = about == FU_ABOUT_HANGING ? pi : 0.0;
+    x0[FU_Y_PHI] = x0[FU_Y_PHIDOT] = x0[FU_Y_THETADOT] = 0.0;
+    x0[FU_Y_THETA] = about == FU_ABOUT_HANGING ? FU_PI : 0.0;
 }
 
 /* ---- equilibria ------------------------------------------------------------ */
 
 const char *fu_analysis_eq_kind_name(fu_eq_kind kind)
 {
-    switch (kind) {
-    case FU_EQ_HANGING:
-        return "hanging";
-    case FU_EQ_UPRIGHT:
-        return "upright";
-    case FU_EQ_SPINNING:
-        return "spinning";
-    }
-    return "?";
+    static const char *const kind_names[] = {
+        [FU_EQ_HANGING] = "hanging",
+        [FU_EQ_UPRIGHT] = "upright",
+        [FU_EQ_SPINNING] = "spinning",
+    };
+    static const fu_names kinds = FU_NAMES(kind_names);
+    return fu_names_of(&kinds, (int)kind);
 }
 
 double fu_analysis_spin_threshold(const fu_params *p)
@@ -41,7 +40,7 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
                            fu_equilibrium eq[4])
 {
     int n = 0;
-    eq[n++] = (fu_equilibrium){ FU_EQ_HANGING, phidot0, pi };
+    eq[n++] = (fu_equilibrium){ FU_EQ_HANGING, phidot0, FU_PI };
     eq[n++] = (fu_equilibrium){ FU_EQ_UPRIGHT, phidot0, 0.0 };
     /* eq. (26) of the general model: cos(theta0) = -delta / (beta_s
      * phidot0^2), |.| <= 1. beta_s > 0 (every physical pendulum): the
@@ -56,9 +55,10 @@ int fu_analysis_equilibria(const fu_params *p, double phidot0,
     if (ratio > 1.0 && ratio <= 1.0 + 4 * DBL_EPSILON)
         ratio = 1.0;
     if (ratio <= 1.0) {
-        const double theta0 = p->beta_s > 0.0 ? pi - acos(ratio) : acos(ratio);
+        const double theta0 = p->beta_s > 0.0 ? FU_PI - acos(ratio)
+                                              : acos(ratio);
         eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, theta0 };
-        if (theta0 < pi && theta0 > 0.0)
+        if (theta0 < FU_PI && theta0 > 0.0)
             eq[n++] = (fu_equilibrium){ FU_EQ_SPINNING, phidot0, -theta0 };
     }
     return n;
@@ -104,9 +104,10 @@ void fu_analysis_linearize(const fu_params *p, fu_about about,
 static void rhs(const fu_params *p, const double x[4], const double u[2],
                 double f[4])
 {
-    f[0] = x[1];
-    f[2] = x[3];
-    fu_model_accel(p, x[1], x[2], x[3], u[0], u[1], &f[1], &f[3]);
+    f[FU_Y_PHI] = x[FU_Y_PHIDOT];
+    f[FU_Y_THETA] = x[FU_Y_THETADOT];
+    fu_model_accel(p, x[FU_Y_PHIDOT], x[FU_Y_THETA], x[FU_Y_THETADOT], u[0],
+                   u[1], &f[FU_Y_PHIDOT], &f[FU_Y_THETADOT]);
 }
 
 /* Central difference of rhs in component j of the joint vector (x, u)
@@ -116,13 +117,13 @@ static void central(const fu_params *p, const double x0[4],
                     const double u0[2], int j, double h, double d[4])
 {
     double xp[6], xm[6], fp[4], fm[4];
-    memcpy(xp, x0, 4 * sizeof *xp);
-    memcpy(xp + 4, u0, 2 * sizeof *xp);
+    memcpy(xp, x0, FU_NSTATE * sizeof *xp);
+    memcpy(xp + FU_NSTATE, u0, 2 * sizeof *xp);
     memcpy(xm, xp, sizeof xm);
     xp[j] += h;
     xm[j] -= h;
-    rhs(p, xp, xp + 4, fp);
-    rhs(p, xm, xm + 4, fm);
+    rhs(p, xp, xp + FU_NSTATE, fp);
+    rhs(p, xm, xm + FU_NSTATE, fm);
     const double dist = xp[j] - xm[j];
     for (int i = 0; i < 4; i++)
         d[i] = (fp[i] - fm[i]) / dist;

@@ -5,6 +5,8 @@
 
 #include "furuta/fmt.h"
 
+#include "names.h"
+
 static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_T] = "t",
     [FU_COL_PHI] = "phi",
@@ -23,21 +25,20 @@ static const char *const column_names[FU_COL_COUNT] = {
     [FU_COL_WORK_U] = "work_u",
 };
 
+static const fu_names columns = FU_NAMES(column_names);
+
 const char *fu_csv_column_name(fu_column c)
 {
-    return column_names[c];
+    return fu_names_of(&columns, (int)c);
 }
 
 static int lookup_column(const char *name, size_t len, fu_column *out)
 {
-    for (int i = 0; i < FU_COL_COUNT; i++) {
-        if (strlen(column_names[i]) == len
-            && strncmp(column_names[i], name, len) == 0) {
-            *out = (fu_column)i;
-            return 0;
-        }
-    }
-    return -1;
+    const int v = fu_names_find(&columns, name, len);
+    if (v < 0)
+        return -1;
+    *out = (fu_column)v;
+    return 0;
 }
 
 int fu_csv_parse_columns(const char *list, fu_column cols[FU_COL_COUNT],
@@ -97,15 +98,19 @@ double fu_csv_value(fu_column c, const fu_params *p, const fu_sample *s)
 {
     switch (c) {
     case FU_COL_T: return s->t;
-    case FU_COL_PHI: return s->y[0];
-    case FU_COL_PHIDOT: return s->y[1];
-    case FU_COL_THETA: return s->y[2];
-    case FU_COL_THETADOT: return s->y[3];
+    case FU_COL_PHI: return s->y[FU_Y_PHI];
+    case FU_COL_PHIDOT: return s->y[FU_Y_PHIDOT];
+    case FU_COL_THETA: return s->y[FU_Y_THETA];
+    case FU_COL_THETADOT: return s->y[FU_Y_THETADOT];
     case FU_COL_TAU_U: return s->tau_u;
     case FU_COL_TAU_F: return s->tau_f;
     case FU_COL_MODE: return s->mode;
-    case FU_COL_ENERGY: return fu_model_energy(p, s->y[1], s->y[2], s->y[3]);
-    case FU_COL_P_PHI: return fu_model_p_phi(p, s->y[1], s->y[2], s->y[3]);
+    case FU_COL_ENERGY:
+        return fu_model_energy(p, s->y[FU_Y_PHIDOT], s->y[FU_Y_THETA],
+                               s->y[FU_Y_THETADOT]);
+    case FU_COL_P_PHI:
+        return fu_model_p_phi(p, s->y[FU_Y_PHIDOT], s->y[FU_Y_THETA],
+                              s->y[FU_Y_THETADOT]);
     case FU_COL_U: return s->u;
     case FU_COL_TAU_F_THETA: return s->tau_f_theta;
     case FU_COL_MODE_THETA: return s->mode_theta;

@@ -40,7 +40,6 @@
  *   condition tests meaningful and costs nothing in accuracy. */
 #include "furuta/ident.h"
 
-#include <errno.h>
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
@@ -48,12 +47,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "furuta/ini.h"
 #include "furuta/linalg.h"
 #include "furuta/lsq.h"
 #include "furuta/model.h"
 
-static const double pi = 3.14159265358979323846;
+#include "names.h"
 
 /* The local fits' polynomial degree (step 1); FU_IDENT_DIFF_NU belongs to
  * it. NCOEF <= FU_LINALG_MAX. */
@@ -75,17 +73,16 @@ static const char *const param_names[FU_IDENT_NPAR] = {
     "tau_c_theta", "b_theta", "theta_offset",
 };
 
+static const fu_names params = FU_NAMES(param_names);
+
 const char *fu_ident_param_name(int k)
 {
-    return k >= 0 && k < FU_IDENT_NPAR ? param_names[k] : "?";
+    return fu_names_of(&params, k);
 }
 
 int fu_ident_param_index(const char *name)
 {
-    for (int k = 0; k < FU_IDENT_NPAR; k++)
-        if (strcmp(name, param_names[k]) == 0)
-            return k;
-    return -1;
+    return fu_names_find(&params, name, strlen(name));
 }
 
 void fu_ident_default_options(fu_ident_options *o)
@@ -110,360 +107,6 @@ void fu_ident_default_read_options(fu_ident_read_options *ro)
     memset(ro, 0, sizeof *ro);
     ro->need_phi = 1;
     ro->need_input = 1;
-}
-
-/* ---- reading DATA.csv ------------------------------------------------- */
-
-enum { COL_T, COL_PHI, COL_THETA, COL_TAU, COL_U, NCOLS };
-static const char *const column_names[NCOLS] = { "t", "phi", "theta",
-                                                 "tau_u", "u" };
-
-typedef struct reader {
-    const char *name;
-    fu_error *err;
-    const fu_ident_read_options *ro;
-    int line;
-    int nfields;              /* from the header; 0 before it */
-    int where[NCOLS];         /* field index of each column, or -1 */
-    int input_col;            /* COL_TAU, COL_U or -1 */
-    size_t cap;
-    fu_ident_data *d;
-} reader;
-
-static int grow(reader *rd)
-{
-    fu_ident_data *d = rd->d;
-    if (d->n < rd->cap)
-        return 0;
-    const size_t cap = rd->cap ? 2 * rd->cap : 1024;
-    double **cols[4] = { &d->t, &d->phi, &d->theta, &d->tau };
-    for (int c = 0; c < 4; c++) {
-        if (c == 3 && rd->input_col < 0)
-            continue;
-        double *p = realloc(*cols[c], cap * sizeof *p);
-        if (p == NULL)
-            return -1;
-        *cols[c] = p;
-    }
-    int *l = realloc(d->line, cap * sizeof *l);
-    if (l == NULL)
-        return -1;
-    d->line = l;
-    rd->cap = cap;
-    return 0;
-}
-
-/* Splits s at commas in place into fields[0..] (trimmed); returns the
- * count, or -1 beyond max. */
-static int split_fields(char *s, char **fields, int max)
-{
-    int n = 0;
-    for (;;) {
-        char *comma = strchr(s, ',');
-        if (comma)
-            *comma = '\0';
-        if (n == max)
-            return -1;
-        fields[n++] = fu_ini_trim(s);
-        if (comma == NULL)
-            return n;
-        s = comma + 1;
-    }
-}
-
-#define MAX_FIELDS 256
-
-static int missing_column(reader *rd, int c)
-{
-    return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
-                       "column '%s' (identify needs t, phi, theta and "
-                       "tau_u, named in the first line)", column_names[c]);
-}
-
-static int read_header(reader *rd, char *s)
-{
-    char *fields[MAX_FIELDS];
-    char q[FU_INI_QUOTE_MAX];
-    const fu_ident_read_options *ro = rd->ro;
-    const int n = split_fields(s, fields, MAX_FIELDS);
-    if (n < 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "the header has "
-                           "more than %d columns", MAX_FIELDS);
-    for (int c = 0; c < NCOLS; c++)
-        rd->where[c] = -1;
-    for (int i = 0; i < n; i++) {
-        for (int j = 0; j < i; j++)
-            if (strcmp(fields[i], fields[j]) == 0 && fields[i][0] != '\0')
-                return fu_error_at(rd->err, rd->name, rd->line, "column "
-                                   "'%s' appears twice in the header",
-                                   fu_ini_quote(fields[i], q));
-        for (int c = 0; c < NCOLS; c++)
-            if (strcmp(fields[i], column_names[c]) == 0)
-                rd->where[c] = i;
-    }
-    if (ro->rate > 0.0 && rd->where[COL_T] >= 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "the header has a "
-                           "column 't', and --rate was given: time stamps "
-                           "or a rate, not both (drop --rate)");
-    if (ro->rate <= 0.0 && rd->where[COL_T] < 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
-                           "column 't' (identify needs t, phi, theta and "
-                           "tau_u, named in the first line; a log without "
-                           "time stamps needs --rate HZ)");
-    if (rd->where[COL_THETA] < 0)
-        return missing_column(rd, COL_THETA);
-    if (rd->where[COL_PHI] < 0 && ro->need_phi)
-        return fu_error_at(rd->err, rd->name, rd->line, "the header has no "
-                           "column 'phi' (identify needs t, phi, theta and "
-                           "tau_u, named in the first line; with the arm "
-                           "locked, --pendulum-only reads phi as 0)");
-    rd->input_col = -1;
-    if (ro->need_input) {
-        if (ro->volts) {
-            if (rd->where[COL_U] < 0)
-                return fu_error_at(rd->err, rd->name, rd->line, "the header "
-                                   "has no column 'u' (the motor's voltage, "
-                                   "which identify reads when the motor is "
-                                   "given)");
-            rd->input_col = COL_U;
-        } else if (rd->where[COL_TAU] < 0) {
-            if (rd->where[COL_U] >= 0)
-                return fu_error_at(rd->err, rd->name, rd->line, "the header "
-                                   "has a column 'u' (the motor's voltage) "
-                                   "but no 'tau_u': give the motor's "
-                                   "constants, --scenario FILE (its [motor] "
-                                   "section) or --motor R_m=OHM,k_t=NM_A,"
-                                   "k_m=VS_RAD, to use u");
-            return missing_column(rd, COL_TAU);
-        } else {
-            rd->input_col = COL_TAU;
-        }
-    } else if (ro->volts && rd->where[COL_U] >= 0) {
-        rd->input_col = COL_U;      /* used if present */
-    } else if (!ro->volts && rd->where[COL_TAU] >= 0) {
-        rd->input_col = COL_TAU;
-    }
-    rd->nfields = n;
-    rd->d->header_line = rd->line;
-    rd->d->no_phi = rd->where[COL_PHI] < 0;
-    rd->d->input = rd->input_col == COL_TAU ? FU_IDENT_IN_TAU
-                   : rd->input_col == COL_U ? FU_IDENT_IN_VOLTS
-                                            : FU_IDENT_IN_NONE;
-    return 0;
-}
-
-static int read_row(reader *rd, char *s)
-{
-    char *fields[MAX_FIELDS];
-    char q[FU_INI_QUOTE_MAX];
-    const int n = split_fields(s, fields, MAX_FIELDS);
-    if (n < 0)
-        return fu_error_at(rd->err, rd->name, rd->line, "more than %d "
-                           "fields, but the header (line %d) names %d",
-                           MAX_FIELDS, rd->d->header_line, rd->nfields);
-    if (n != rd->nfields)
-        return fu_error_at(rd->err, rd->name, rd->line, "%d fields, but the "
-                           "header (line %d) names %d", n,
-                           rd->d->header_line, rd->nfields);
-    double v[NCOLS] = { 0 };
-    for (int c = 0; c < NCOLS; c++) {
-        if (rd->where[c] < 0 || (c >= COL_TAU && c != rd->input_col))
-            continue;
-        const char *text = fields[rd->where[c]];
-        const char *why = fu_ini_parse_real(text, &v[c]);
-        if (why != NULL)
-            return *text == '\0'
-                   ? fu_error_at(rd->err, rd->name, rd->line, "%s: %s",
-                                 column_names[c], why)
-                   : fu_error_at(rd->err, rd->name, rd->line, "%s = %s: %s",
-                                 column_names[c], fu_ini_quote(text, q),
-                                 why);
-    }
-    /* an angle beyond 1e9 rad is no measurement, and unwrapping such
-     * values would overflow to inf (found by tests/fuzz) */
-    for (int c = COL_PHI; c <= COL_THETA; c++) {
-        if (fabs(v[c]) > FU_IDENT_MAX_ANGLE)
-            return fu_error_at(rd->err, rd->name, rd->line, "%s = %s: not an "
-                               "angle (|%s| > %g)", column_names[c],
-                               fu_ini_quote(fields[rd->where[c]], q),
-                               column_names[c], FU_IDENT_MAX_ANGLE);
-    }
-    fu_ident_data *d = rd->d;
-    if (rd->ro->rate > 0.0)
-        v[COL_T] = (double)d->n / rd->ro->rate;
-    else if (d->n > 0 && !(v[COL_T] > d->t[d->n - 1]))
-        return fu_error_at(rd->err, rd->name, rd->line, "t = %s is not "
-                           "after the previous row's t = %.17g (times must "
-                           "increase strictly)", fu_ini_quote(fields[
-                           rd->where[COL_T]], q), d->t[d->n - 1]);
-    if (grow(rd) != 0)
-        return fu_error_code_at(rd->err, FU_ERR_NOMEM, rd->name, rd->line,
-                                "out of memory");
-    d->t[d->n] = v[COL_T];
-    d->phi[d->n] = v[COL_PHI];
-    d->theta[d->n] = v[COL_THETA];
-    if (rd->input_col >= 0)
-        d->tau[d->n] = v[rd->input_col];
-    d->line[d->n] = rd->line;
-    d->n++;
-    return 0;
-}
-
-/* Angles logged modulo 2 pi jump by about 2 pi where they wrap: a jump of
- * more than pi between two rows is taken as one. */
-static long unwrap(size_t n, double *x)
-{
-    long count = 0;
-    double shift = 0.0, prev = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        const double raw = x[i];
-        if (i > 0) {
-            const double jump = raw + shift - prev;
-            if (fabs(jump) > pi) {
-                shift -= 2.0 * pi * nearbyint(jump / (2.0 * pi));
-                count++;
-            }
-        }
-        x[i] = raw + shift;
-        prev = x[i];
-    }
-    return count;
-}
-
-/* The quantisation step of x: the smallest non-zero step between rows,
- * when (nearly) every step is a whole multiple of it; else 0. */
-static double quantum(size_t n, const double *x)
-{
-    double q = INFINITY;
-    for (size_t i = 0; i + 1 < n; i++) {
-        const double s = fabs(x[i + 1] - x[i]);
-        if (s > 0.0 && s < q)
-            q = s;
-    }
-    if (!isfinite(q))
-        return 0.0;
-    size_t off = 0, steps = 0;
-    for (size_t i = 0; i + 1 < n; i++) {
-        const double k = fabs(x[i + 1] - x[i]) / q;
-        if (k == 0.0)
-            continue;
-        steps++;
-        if (fabs(k - nearbyint(k)) > 1e-3)
-            off++;
-    }
-    return steps > 0 && off * 100 <= steps ? q : 0.0;
-}
-
-/* 1 when q is 360 / 2^k for some k in 6..24 (an encoder's step in
- * degrees). */
-static int degrees_step(double q)
-{
-    for (int k = 6; k <= 24; k++)
-        if (fabs(q * ldexp(1.0, k) / 360.0 - 1.0) < 1e-5)
-            return 1;
-    return 0;
-}
-
-int fu_ident_read(FILE *in, const char *name, fu_ident_data *d,
-                  fu_error *err)
-{
-    return fu_ident_read_with(in, name, NULL, d, err);
-}
-
-int fu_ident_read_with(FILE *in, const char *name,
-                       const fu_ident_read_options *ro, fu_ident_data *d,
-                       fu_error *err)
-{
-    fu_ident_read_options defaults;
-    if (ro == NULL) {
-        fu_ident_default_read_options(&defaults);
-        ro = &defaults;
-    }
-    reader rd;
-    memset(&rd, 0, sizeof rd);
-    rd.name = name;
-    rd.err = err;
-    rd.ro = ro;
-    rd.d = d;
-    memset(d, 0, sizeof *d);
-    char *buf = NULL;
-    size_t cap = 0;
-    int rc = -1;
-    for (;;) {
-        const int got = fu_ini_read_line(in, &buf, &cap, name, rd.line + 1,
-                                         err);
-        if (got < 0)
-            goto cleanup;
-        if (got == 0)
-            break;
-        rd.line++;
-        char *s = buf;
-        if (rd.line == 1 && strncmp(s, "\xEF\xBB\xBF", 3) == 0)
-            s += 3;
-        s = fu_ini_trim(s);
-        if (*s == '\0' || *s == '#')
-            continue;
-        if ((rd.nfields == 0 ? read_header(&rd, s) : read_row(&rd, s)) != 0)
-            goto cleanup;
-    }
-    if (rd.nfields == 0) {
-        fu_error_at(err, name, rd.line, "no header line (identify needs a "
-                    "CSV whose first line names the columns t, phi, theta, "
-                    "tau_u)");
-        goto cleanup;
-    }
-    if (d->n < FU_IDENT_MIN_ROWS) {
-        fu_error_at(err, name, rd.line, "%zu data row%s; identify needs at "
-                    "least %d", d->n, d->n == 1 ? "" : "s",
-                    FU_IDENT_MIN_ROWS);
-        goto cleanup;
-    }
-    const double qraw = quantum(d->n, d->theta);
-    d->looks_degrees = !ro->degrees && qraw > 0.0 && degrees_step(qraw);
-    const double f = ro->degrees ? pi / 180.0 : 1.0;
-    for (size_t i = 0; i < d->n; i++) {
-        d->phi[i] *= f;
-        d->theta[i] = d->theta[i] * f + (ro->theta_hanging ? pi : 0.0);
-    }
-    d->step = qraw * f;
-    d->unwrapped = unwrap(d->n, d->phi) + unwrap(d->n, d->theta);
-    rc = 0;
-
-cleanup:
-    free(buf);
-    if (rc != 0)
-        fu_ident_data_free(d);
-    return rc;
-}
-
-int fu_ident_load(const char *path, fu_ident_data *d, fu_error *err)
-{
-    return fu_ident_load_with(path, NULL, d, err);
-}
-
-int fu_ident_load_with(const char *path, const fu_ident_read_options *ro,
-                       fu_ident_data *d, fu_error *err)
-{
-    if (strcmp(path, "-") == 0)
-        return fu_ident_read_with(stdin, "<stdin>", ro, d, err);
-    FILE *f = fopen(path, "r");
-    if (f == NULL) {
-        memset(d, 0, sizeof *d);
-        return fu_error_at(err, path, 0, "cannot open: %s", strerror(errno));
-    }
-    const int rc = fu_ident_read_with(f, path, ro, d, err);
-    fclose(f);
-    return rc;
-}
-
-void fu_ident_data_free(fu_ident_data *d)
-{
-    free(d->t);
-    free(d->phi);
-    free(d->theta);
-    free(d->tau);
-    free(d->line);
-    memset(d, 0, sizeof *d);
 }
 
 /* ---- step 1: local polynomial fits ------------------------------------- */

@@ -8,14 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double pi = 3.14159265358979323846;
+#include "mathconst.h"
+#include "names.h"
 
 /* Sine: pieces are the half periods between extrema, numbered by
  * floor(u) with u = 2 f t + phase/pi - 1/2 (u is an integer at each
  * extremum, where 2 pi f t + phase = pi/2 + k pi). */
 static double sine_half_periods(const fu_input *in, double t)
 {
-    return 2.0 * in->frequency * t + in->phase / pi - 0.5;
+    return 2.0 * in->frequency * t + in->phase / FU_PI - 0.5;
 }
 
 /* Count of x[j] <= t in the increasing array x[0..n-1] (binary search). */
@@ -132,14 +133,14 @@ static double chirp_eval(const fu_input *in, long k, double t)
 {
     const int swept = k <= chirp_extrema_before_end(in);
     return in->offset
-           + in->amplitude * sin(2.0 * pi * chirp_cycles(in, t, swept));
+           + in->amplitude * sin(2.0 * FU_PI * chirp_cycles(in, t, swept));
 }
 
 /* ---- multisine ----------------------------------------------------------- */
 
 double fu_input_schroeder_phase(int k, int n)
 {
-    return -pi * (double)(k + 1) * (double)k / (double)n;
+    return -FU_PI * (double)(k + 1) * (double)k / (double)n;
 }
 
 /* The sum g of the unit components (derivative 0), or g' (1) or g'' (2). */
@@ -147,7 +148,7 @@ static double multisine_sum(const fu_input *in, double t, int derivative)
 {
     double s = 0.0;
     for (int k = 0; k < in->nsines; k++) {
-        const double w = 2.0 * pi * in->freqs[k];
+        const double w = 2.0 * FU_PI * in->freqs[k];
         const double arg = w * t + fu_input_schroeder_phase(k, in->nsines);
         switch (derivative) {
         case 0: s += sin(arg); break;
@@ -236,9 +237,9 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
 {
     extrema_search es = { in, 0, 0, 0, 0, NULL, 0, 0, 0 };
     double m1 = 0.0;
-    const double w_max = 2.0 * pi * in->freqs[in->nsines - 1];
+    const double w_max = 2.0 * FU_PI * in->freqs[in->nsines - 1];
     for (int k = 0; k < in->nsines; k++) {
-        const double w = 2.0 * pi * in->freqs[k];
+        const double w = 2.0 * FU_PI * in->freqs[k];
         m1 += w * (1.0 + w * t_end);
         es.m2 += w * w;
         es.m3 += w * w * w;
@@ -273,7 +274,7 @@ static int multisine_prepare(fu_input *in, double t_end, fu_error *err)
 
 static double sine_piece_end(const fu_input *in, long k)
 {
-    return ((double)(k + 1) + 0.5 - in->phase / pi) / (2.0 * in->frequency);
+    return ((double)(k + 1) + 0.5 - in->phase / FU_PI) / (2.0 * in->frequency);
 }
 
 static long sine_piece(const fu_input *in, double t)
@@ -333,7 +334,8 @@ static double plain_eval(const fu_input *in, long k, double t)
         return k > 0 ? in->slope * (t - in->start) : 0.0;
     case FU_INPUT_SINE:
         return in->offset
-               + in->amplitude * sin(2.0 * pi * in->frequency * t + in->phase);
+               + in->amplitude
+                     * sin(2.0 * FU_PI * in->frequency * t + in->phase);
     case FU_INPUT_TABLE: {
         const size_t n = in->n;
         if (in->interpolation == FU_INTERP_HOLD)
@@ -512,20 +514,20 @@ static const char *const type_names[] = {
     [FU_INPUT_SWINGUP] = "swingup",
 };
 
+static const fu_names types = FU_NAMES(type_names);
+
 const char *fu_input_type_name(fu_input_type type)
 {
-    return type_names[type];
+    return fu_names_of(&types, (int)type);
 }
 
 int fu_input_type_parse(const char *name, fu_input_type *out)
 {
-    for (size_t i = 0; i < sizeof type_names / sizeof type_names[0]; i++) {
-        if (strcmp(name, type_names[i]) == 0) {
-            *out = (fu_input_type)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&types, name, &v) != 0)
+        return -1;
+    *out = (fu_input_type)v;
+    return 0;
 }
 
 int fu_input_is_open_loop(fu_input_type type)
@@ -539,19 +541,18 @@ static const char *const interp_names[] = {
     [FU_INTERP_HOLD] = "hold",
 };
 
+static const fu_names interps = FU_NAMES(interp_names);
+
 const char *fu_input_interp_name(fu_interp interp)
 {
-    return interp_names[interp];
+    return fu_names_of(&interps, (int)interp);
 }
 
 int fu_input_interp_parse(const char *name, fu_interp *out)
 {
-    for (size_t i = 0; i < sizeof interp_names / sizeof interp_names[0];
-         i++) {
-        if (strcmp(name, interp_names[i]) == 0) {
-            *out = (fu_interp)i;
-            return 0;
-        }
-    }
-    return -1;
+    int v;
+    if (fu_names_parse(&interps, name, &v) != 0)
+        return -1;
+    *out = (fu_interp)v;
+    return 0;
 }

@@ -37,10 +37,10 @@ static double real_value(const fu_scenario *sc, key_id k)
     case KEY_PF_TAU_C: return sc->frp.tau_c;
     case KEY_PF_TAU_S: return sc->frp.tau_s;
     case KEY_PF_TAU_V: return sc->b_theta;
-    case KEY_PHI: return sc->y0[0];
-    case KEY_PHIDOT: return sc->y0[1];
-    case KEY_THETA: return sc->y0[2];
-    case KEY_THETADOT: return sc->y0[3];
+    case KEY_PHI: return sc->y0[FU_Y_PHI];
+    case KEY_PHIDOT: return sc->y0[FU_Y_PHIDOT];
+    case KEY_THETA: return sc->y0[FU_Y_THETA];
+    case KEY_THETADOT: return sc->y0[FU_Y_THETADOT];
     case KEY_VALUE: return sc->in.value;
     case KEY_TIME: return sc->in.time;
     case KEY_START: return sc->in.start;

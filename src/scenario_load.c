@@ -30,6 +30,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mathconst.h"
+
 #define N_ELEMS(a) SC_N_ELEMS(a)
 
 /* Where a value came from. */
@@ -171,7 +173,7 @@ static const char *range_why(range r, double x)
     case RANGE_PRECISION:
         return x >= 1 && x <= 17 ? NULL : "must be between 1 and 17";
     case RANGE_ANGLE:
-        return x > 0 && x < 3.14159265358979323846
+        return x > 0 && x < FU_PI
                ? NULL : "must be > 0 and < pi";
     }
     return NULL;
@@ -242,13 +244,17 @@ static const char *parse_name(kind kd, const char *text, long *out)
     }
 }
 
+/* A value parser's reason when an allocation failed: the callers report
+ * it as out of memory (FU_ERR_NOMEM), not as a bad value. */
+static const char nomem[] = "out of memory";
+
 static const char *parse_path(const char *text, value *v)
 {
     if (*text == '\0')
         return "empty value, expected a file name";
     char *copy = malloc(strlen(text) + 1);
     if (copy == NULL)
-        return "out of memory";
+        return nomem;
     strcpy(copy, text);
     free(v->text);
     v->text = copy;
@@ -379,6 +385,11 @@ static int store_value(loader *ld, section sec, const char *name,
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
                     fu_sc_section_names[sec], name, ld->given[k].line);
     const char *why = parse_value(ld, (key_id)k, text);
+    if (why == nomem) {
+        fail(ld, w, "out of memory");
+        fu_error_set_code(ld->err, FU_ERR_NOMEM);
+        return -1;
+    }
     if (why != NULL)
         return bad_value(ld, (key_id)k, text, w, why);
     ld->given[k] = *w;
@@ -756,10 +767,10 @@ static int finish_pendulum_friction(loader *ld, fu_scenario *sc)
 
 static int finish_initial(loader *ld, fu_scenario *sc)
 {
-    sc->y0[0] = real_of(ld, KEY_PHI);
-    sc->y0[1] = real_of(ld, KEY_PHIDOT);
-    sc->y0[2] = real_of(ld, KEY_THETA);
-    sc->y0[3] = real_of(ld, KEY_THETADOT);
+    sc->y0[FU_Y_PHI] = real_of(ld, KEY_PHI);
+    sc->y0[FU_Y_PHIDOT] = real_of(ld, KEY_PHIDOT);
+    sc->y0[FU_Y_THETA] = real_of(ld, KEY_THETA);
+    sc->y0[FU_Y_THETADOT] = real_of(ld, KEY_THETADOT);
     return 0;
 }
 
@@ -1047,6 +1058,8 @@ static int fill_defaults(loader *ld)
         if (key->dflt == NULL)
             continue;
         const char *why = parse_value(ld, (key_id)k, key->dflt);
+        if (why == nomem)
+            return fu_error_code_set(ld->err, FU_ERR_NOMEM, "out of memory");
         if (why != NULL)
             return fu_error_set(ld->err, "internal error: the default [%s] "
                                 "%s = %s: %s", fu_sc_section_names[key->sec],

@@ -116,8 +116,9 @@ static int number_index(fu_cli_option opt)
 }
 
 /* One option or operand; returns -1 to go on, else the exit status. */
-static int take_argument(args *a, fu_cli_option opt, const char *v)
+static int take_argument(void *user, fu_cli_option opt, const char *v)
 {
+    args *a = user;
     static const char *const formats[] = { "csv", "ini" };
     static const char *const abouts[] = { "upright", "hanging" };
     const int k = number_index(opt);
@@ -146,29 +147,17 @@ static int take_argument(args *a, fu_cli_option opt, const char *v)
         a->about = choice == 0 ? FU_ABOUT_UPRIGHT : FU_ABOUT_HANGING;
         return -1;
     case FU_OPT_OPERAND:
-        if (a->scenario != NULL)
-            return fu_cli_usage_error(a->cmd, "more than one scenario "
-                                      "given ('%s')", v);
-        a->scenario = v;
-        return -1;
+        return fu_cli_scenario_operand(a->cmd, &a->scenario, v);
     default:   /* fu_cli_next gives only this command's options */
-        return fu_cli_usage_error(a->cmd, "option '%s' is not handled",
-                                  fu_cli_option_name(opt));
+        return fu_cli_unhandled(a->cmd, opt);
     }
 }
 
 /* Returns -1 to go on, else the exit status to end with. */
 static int parse_args(int argc, char **argv, args *a)
 {
-    fu_cli_args scan;
-    fu_cli_args_init(&scan, a->cmd, argc, argv, 1);
-    fu_cli_option opt;
-    const char *v;
-    int rc;
-    while ((rc = fu_cli_next(&scan, &opt, &v)) < 0)
-        if ((rc = take_argument(a, opt, v)) >= 0)
-            return rc;
-    if (rc > 0)
+    const int rc = fu_cli_scan(a->cmd, argc, argv, 1, take_argument, a);
+    if (rc >= 0)
         return rc;
     if (a->scenario == NULL)
         return fu_cli_usage_error(a->cmd, "no scenario given");
@@ -337,7 +326,7 @@ static int run_linearize(const args *a, const fu_scenario *sc)
     const fu_about about = a->about_given ? a->about : FU_ABOUT_UPRIGHT;
     linear_result cf, jac;
     linear_check ck;
-    double x0[4];
+    double x0[FU_NSTATE];
     const double u0[2] = { 0.0, 0.0 };
     fu_analysis_x0(about, x0);
     fu_analysis_linearize(&sc->p, about, &cf.lin);
@@ -375,7 +364,7 @@ static int run_linearize(const args *a, const fu_scenario *sc)
     put_ignored_note(sc);
     puts("[linearization]");
     printf("about = %s\n", fu_control_about_name(about));
-    put_list("", "x0", x0, 4, 1);
+    put_list("", "x0", x0, FU_NSTATE, 1);
     put_value("", "k", k);
     put_value("", "omega", fu_analysis_omega(&sc->p));
     put_linear_ini("closed_form", &cf);

@@ -24,8 +24,6 @@ set -u
 bin=$1
 sc=$2
 ramp=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "${0%/*}/../check.sh"
 
 # NAME PHI0 PHIDOT0 HELD: HELD is the tau_u every row must have, or

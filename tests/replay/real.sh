@@ -11,8 +11,6 @@
 #   usage: real.sh FURUTA_SIM SOURCE_ROOT
 set -u
 bin=$1 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 . "$root/tests/check.sh"
 rec=$root/tests/data/qube3/alpha_free_oscillation.csv
 count=0.0030679615757712823   # 2 pi / 2048 rad

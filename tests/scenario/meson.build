@@ -9,6 +9,17 @@ test('scenario', test_scenario_exe,
   suite : 'unit',
   workdir : meson.current_source_dir())
 
+# Out of memory in the loader (test_scenario_oom.c): every allocation of
+# its own made to fail in turn, malloc wrapped at link time.
+test_scenario_oom_exe = executable('test_scenario_oom',
+  'test_scenario_oom.c',
+  include_directories : test_inc,
+  dependencies : furuta_dep,
+  link_args : ['-Wl,--wrap=malloc'])
+test('scenario-oom', test_scenario_oom_exe,
+  suite : 'unit',
+  workdir : meson.current_source_dir())
+
 # The key table as the single source (suite 'unit'): keys.py checks
 # furuta-sim-scenario(5), the bash completion and the bad-input catalogue
 # against the table that keys_dump prints (src/scenario_keys.c, through its
