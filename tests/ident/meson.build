@@ -30,3 +30,10 @@ test('ident-refine', find_program('sh'),
   args : [files('refine.sh'), furuta_exe, meson.project_source_root()],
   suite : 'cli',
   timeout : 300)
+# issue 13's target (every parameter within 2 % and 3 standard errors) on
+# furuta-sim's own recordings of the rigid-body QUBE preset with friction
+# on both joints: two 120 s driven runs and 23 free swings (target.sh).
+test('ident-target', find_program('sh'),
+  args : [files('target.sh'), furuta_exe, meson.project_source_root()],
+  suite : 'cli',
+  timeout : 600)
