@@ -205,12 +205,13 @@ name one of these commands; each has its own *--help*.
 
 	What reaches 2 % (tests/ident/target.sh, the QUBE preset, 2048
 	counts, 250 Hz, *--min-speed* 0.5 *--eq-cutoff* 5): two 120 s runs of
-	held ±7 V and ±2 V PRBS (levels held up to 0.1 and 0.24 s) and 23
-	free swings of 15 s from below 1.5 rad give every parameter within
-	0.8 % (standard errors 0.55 % tau_c, 1.1 % b_theta) except the
-	pendulum's Coulomb tau_c_theta: standard error 2.2 %, measured up to
-	2.9 %; it is fixed by the small swings' slow decay, and its standard
-	error falls like one over the square root of the number of swings.
+	held ±7 V and ±2 V PRBS (levels held up to 0.1 and 0.24 s) and 29
+	free swings of 15 s from below 1.5 rad give the inertias within 0.2 %
+	and the arm's friction and b_theta within 1.3 % (standard errors
+	0.55 % tau_c, 1.1 % b_theta); the pendulum's Coulomb tau_c_theta,
+	fixed by the small swings' slow decay, has a standard error of 2 %
+	(falling like one over the square root of the number of swings) and
+	was within 2 % on 7 of 8 seeds.
 
 *replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
