@@ -861,6 +861,11 @@ static const char *const model_names[] = {
 
 static const fu_names models = FU_NAMES(model_names);
 
+const fu_names *fu_friction_model_names(void)
+{
+    return &models;
+}
+
 const char *fu_friction_model_name(fu_friction_model model)
 {
     return fu_names_of(&models, (int)model);

@@ -516,6 +516,11 @@ static const char *const type_names[] = {
 
 static const fu_names types = FU_NAMES(type_names);
 
+const fu_names *fu_input_type_names(void)
+{
+    return &types;
+}
+
 const char *fu_input_type_name(fu_input_type type)
 {
     return fu_names_of(&types, (int)type);
@@ -542,6 +547,11 @@ static const char *const interp_names[] = {
 };
 
 static const fu_names interps = FU_NAMES(interp_names);
+
+const fu_names *fu_input_interp_names(void)
+{
+    return &interps;
+}
 
 const char *fu_input_interp_name(fu_interp interp)
 {

@@ -25,4 +25,13 @@ int fu_names_find(const fu_names *t, const char *name, size_t len);
  * unchanged. */
 int fu_names_parse(const fu_names *t, const char *name, int *out);
 
+/* Writes the names in value order, "a, b, c", into buf (size > 0; cut
+ * short if it does not fit), leaving out value `skip` (-1: none). */
+void fu_names_join(const fu_names *t, int skip, char *buf, size_t size);
+
+/* The modules' tables, for lists of what a key accepts. */
+const fu_names *fu_friction_model_names(void);
+const fu_names *fu_input_type_names(void);
+const fu_names *fu_input_interp_names(void);
+
 #endif

@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "mathconst.h"
+#include "names.h"
 
 #define N_ELEMS(a) SC_N_ELEMS(a)
 
@@ -63,6 +64,7 @@ typedef struct loader {
     double gains[4];               /* KEY_GAINS */
     double freqs[FU_INPUT_MAX_SINES];   /* KEY_FREQUENCIES */
     int nfreqs;
+    char why[256];                 /* a value's message made here */
 } loader;
 
 /* ---- errors ---------------------------------------------------------- */
@@ -179,8 +181,20 @@ static const char *range_why(range r, double x)
     return NULL;
 }
 
+/* "unknown WHAT (known: a, b, c)" from the names table t (less `skip`),
+ * written into ld->why. */
+static const char *unknown_name(loader *ld, const char *what,
+                                const fu_names *t, int skip)
+{
+    char known[200];
+    fu_names_join(t, skip, known, sizeof known);
+    snprintf(ld->why, sizeof ld->why, "unknown %s (known: %s)", what, known);
+    return ld->why;
+}
+
 /* Parses a name of one of the enumerations into *out. */
-static const char *parse_name(kind kd, const char *text, long *out)
+static const char *parse_name(loader *ld, kind kd, const char *text,
+                              long *out)
 {
     switch (kd) {
     case KIND_BOOL:
@@ -189,27 +203,28 @@ static const char *parse_name(kind kd, const char *text, long *out)
             return NULL;
         }
         return "expected true or false";
-    case KIND_METHOD:
-        for (size_t i = 0; i < SC_N_ELEMS(fu_sc_method_names); i++) {
-            if (strcmp(text, fu_sc_method_names[i]) == 0) {
-                *out = (long)i;
-                return NULL;
-            }
-        }
-        return "unknown method (known: adams, bdf)";
+    case KIND_METHOD: {
+        static const fu_names methods = FU_NAMES(fu_sc_method_names);
+        int m;
+        if (fu_names_parse(&methods, text, &m) != 0)
+            return unknown_name(ld, "method", &methods, -1);
+        *out = m;
+        return NULL;
+    }
     case KIND_FRICTION: {
         fu_friction_model m;
         if (fu_friction_model_parse(text, &m) != 0)
-            return "unknown friction model (known: none, viscous, coulomb, "
-                   "stiction, karnopp)";
+            return unknown_name(ld, "friction model",
+                                fu_friction_model_names(), -1);
         *out = (long)m;
         return NULL;
     }
     case KIND_PEND_FRICTION: {
         fu_friction_model m;
         if (fu_friction_model_parse(text, &m) != 0)
-            return "unknown friction model (known: none, viscous, coulomb, "
-                   "stiction)";
+            return unknown_name(ld, "friction model",
+                                fu_friction_model_names(),
+                                FU_FRICTION_KARNOPP);
         if (m == FU_FRICTION_KARNOPP)
             return "karnopp's band model is for the arm joint only; the "
                    "pendulum joint takes none, viscous, coulomb or stiction "
@@ -220,15 +235,15 @@ static const char *parse_name(kind kd, const char *text, long *out)
     case KIND_INPUT: {
         fu_input_type t;
         if (fu_input_type_parse(text, &t) != 0)
-            return "unknown input type (known: none, constant, step, ramp, "
-                   "sine, table, chirp, multisine, feedback, swingup)";
+            return unknown_name(ld, "input type", fu_input_type_names(), -1);
         *out = (long)t;
         return NULL;
     }
     case KIND_INTERP: {
         fu_interp m;
         if (fu_input_interp_parse(text, &m) != 0)
-            return "unknown interpolation (known: linear, hold)";
+            return unknown_name(ld, "interpolation", fu_input_interp_names(),
+                                -1);
         *out = (long)m;
         return NULL;
     }
@@ -364,7 +379,7 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
     case KIND_PATH:
         return parse_path(text, v);
     default:
-        return parse_name(fu_sc_keys[k].kind, text, &v->integer);
+        return parse_name(ld, fu_sc_keys[k].kind, text, &v->integer);
     }
 }
 
