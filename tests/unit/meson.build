@@ -24,6 +24,11 @@ foreach name : ['friction', 'pend_friction', 'control', 'input', 'csv', 'npy',
   test(name, exe, suite : 'unit')
 endforeach
 
+# The private name tables (src/names.h), so the library's include path.
+unit_names = executable('unit_names', 'test_names.c',
+  dependencies : furuta_dep, include_directories : [test_inc, lib_inc])
+test('names', unit_names, suite : 'unit')
+
 # A library caller gets furuta-sim's bytes for the same scenario (the
 # [output] measurement model, .npy, the events file): the test runs the
 # built furuta-sim on the scenario it runs through furuta/output.h.
