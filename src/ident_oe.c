@@ -116,13 +116,13 @@ static int evaluate(oe *e, const double *p, double *res, double *ss,
         for (size_t k = 0; k < rr.n; k++) {
             const double *row = rr.sim + FU_REPLAY_COLS * k;
             const size_t j = rr.first + k;
-            const double rt = row[3] - theta[j];
+            const double rt = row[1 + FU_Y_THETA] - theta[j];
             sth += rt * rt;
             if (res)
                 res[m] = rt;
             m++;
             if (e->with_phi[f]) {
-                const double rp = row[1] - d->phi[j];
+                const double rp = row[1 + FU_Y_PHI] - d->phi[j];
                 sum += rp * rp;
                 if (res)
                     res[m] = rp;
