@@ -43,6 +43,15 @@ furuta_lib = static_library('furuta', lib_sources,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
 
+# libfuruta.so for callers outside the build (the Python binding, a C
+# program linked with pkg-config): the same objects, a versioned soname.
+# The programs built here link the static archive above.
+furuta_shlib = shared_library('furuta',
+  objects : furuta_lib.extract_all_objects(recursive : true),
+  version : meson.project_version(),
+  soversion : meson.project_version().split('.')[0],
+  dependencies : [sundials_dep, m_dep])
+
 furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
   dependencies : [sundials_dep, m_dep])
