@@ -29,7 +29,16 @@ static double limit_of(const fu_control *c)
 
 static int is_sampled(const fu_control *c, const fu_ctl_state *st)
 {
-    return st->law == FU_LAW_FEEDBACK && c->period > 0;
+    return (st->law == FU_LAW_FEEDBACK || st->law == FU_LAW_EXTERNAL)
+           && c->period > 0;
+}
+
+/* A built-in continuous law with a limit: its saturation corners are
+ * roots. An external law is clamped where it is evaluated, no roots. */
+static int has_sat_roots(const fu_control *c, const fu_ctl_state *st)
+{
+    return limit_of(c) > 0 && !is_sampled(c, st)
+           && st->law != FU_LAW_EXTERNAL;
 }
 
 int fu_control_sampled(const fu_control *c, const fu_ctl_state *st)
@@ -131,6 +140,8 @@ static double u_raw(const fu_control *c, const fu_ctl_state *st,
         return c->period > 0 ? st->held : feedback(c, st->wrap, y);
     case FU_LAW_SWINGUP:
         return swingup(c, p, y);
+    case FU_LAW_EXTERNAL:   /* continuous: fu_control_u_at */
+        return c->period > 0 ? st->held : NAN;
     }
     return 0.0;
 }
@@ -154,7 +165,7 @@ static void replan(const fu_control *c, fu_ctl_state *st)
 {
     unsigned char *kind = st->plan;
     int n = 0;
-    if (limit_of(c) > 0 && !is_sampled(c, st)) {
+    if (has_sat_roots(c, st)) {
         if (st->sat == 0) {
             kind[n++] = R_SAT_HI_RISE;
             kind[n++] = R_SAT_LO_FALL;
@@ -183,7 +194,7 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const double y[4])
 {
     st->sat = 0;
-    if (limit_of(c) > 0 && !is_sampled(c, st)) {
+    if (has_sat_roots(c, st)) {
         const double u = u_raw(c, st, p, u_open, y);
         st->sat = u > limit_of(c) ? 1 : u < -limit_of(c) ? -1 : 0;
     }
@@ -200,7 +211,7 @@ int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
                    const fu_params *p, double u_open, const double y[4])
 {
     const double lim = limit_of(c);
-    if (!(lim > 0) || is_sampled(c, st))
+    if (!has_sat_roots(c, st))
         return 0;
     const double u = u_raw(c, st, p, u_open, y);
     return u == lim ? 1 : u == -lim ? -1 : 0;
@@ -220,12 +231,34 @@ fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
+/* An external controller's u clamped at the limit; NaN (a failure) stays
+ * NaN, which fmin would hide. */
+static double external(const fu_control *c, const fu_ctl_state *st,
+                       double t, const double y[4])
+{
+    const double u = fu_extctl_update(st->ext, t, y, 4);
+    return isnan(u) ? u : clamp(u, limit_of(c));
+}
+
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
     st->sample = k;
+    if (st->law == FU_LAW_EXTERNAL) {
+        st->held = external(c, st, fu_control_sample_time(c, k), y);
+        return;
+    }
     st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
                      limit_of(c));
+}
+
+double fu_control_u_at(const fu_control *c, const fu_ctl_state *st,
+                       const fu_params *p, double t, double u_open,
+                       const double y[4])
+{
+    if (st->law == FU_LAW_EXTERNAL && !(c->period > 0))
+        return external(c, st, t, y);
+    return fu_control_u(c, st, p, u_open, y);
 }
 
 double fu_control_sample_time(const fu_control *c, long k)
@@ -244,15 +277,51 @@ static void enter_feedback(const fu_control *c, fu_ctl_state *st,
     fu_control_resaturate(c, st, p, u_open, y);
 }
 
-void fu_control_init(const fu_control *c, fu_ctl_state *st,
-                     const fu_params *p, const double y[4], double u_open)
+static void init_state(const fu_control *c, fu_ctl_state *st,
+                       const fu_params *p, const double y[4], double u_open,
+                       fu_extctl *ext)
 {
     memset(st, 0, sizeof *st);
+    st->ext = ext;
     st->law = c->law;
     st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
     if (is_sampled(c, st))
         fu_control_sample(c, st, 0, y);
     fu_control_resaturate(c, st, p, u_open, y);
+}
+
+void fu_control_init(const fu_control *c, fu_ctl_state *st,
+                     const fu_params *p, const double y[4], double u_open)
+{
+    init_state(c, st, p, y, u_open, NULL);
+}
+
+int fu_control_start(const fu_control *c, fu_ctl_state *st,
+                     const fu_params *p, const double y[4], double u_open,
+                     fu_error *err)
+{
+    fu_extctl *ext = NULL;
+    if (c->law == FU_LAW_EXTERNAL
+        && fu_extctl_open(&c->ext, c->period, c->R_m > 0, &ext, err) != 0) {
+        memset(st, 0, sizeof *st);
+        return -1;
+    }
+    init_state(c, st, p, y, u_open, ext);
+    if (fu_control_check(st, err) == 0)
+        return 0;
+    fu_control_stop(st);
+    return -1;
+}
+
+void fu_control_stop(fu_ctl_state *st)
+{
+    fu_extctl_close(st->ext);
+    st->ext = NULL;
+}
+
+int fu_control_check(const fu_ctl_state *st, fu_error *err)
+{
+    return fu_extctl_check(st->ext, err);
 }
 
 int fu_control_nroots(const fu_control *c, const fu_ctl_state *st)

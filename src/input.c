@@ -325,6 +325,8 @@ static double plain_eval(const fu_input *in, long k, double t)
     case FU_INPUT_NONE:
     case FU_INPUT_FEEDBACK:
     case FU_INPUT_SWINGUP:
+    case FU_INPUT_PLUGIN:
+    case FU_INPUT_PROCESS:
         return 0.0;
     case FU_INPUT_CONSTANT:
         return in->value;
@@ -512,6 +514,8 @@ static const char *const type_names[] = {
     [FU_INPUT_MULTISINE] = "multisine",
     [FU_INPUT_FEEDBACK] = "feedback",
     [FU_INPUT_SWINGUP] = "swingup",
+    [FU_INPUT_PLUGIN] = "plugin",
+    [FU_INPUT_PROCESS] = "process",
 };
 
 static const fu_names types = FU_NAMES(type_names);
@@ -538,7 +542,8 @@ int fu_input_type_parse(const char *name, fu_input_type *out)
 int fu_input_is_open_loop(fu_input_type type)
 {
     return type != FU_INPUT_NONE && type != FU_INPUT_FEEDBACK
-           && type != FU_INPUT_SWINGUP;
+           && type != FU_INPUT_SWINGUP && type != FU_INPUT_PLUGIN
+           && type != FU_INPUT_PROCESS;
 }
 
 static const char *const interp_names[] = {

@@ -4,6 +4,7 @@ lib_sources = files(
   'csvread.c',
   'csv.c',
   'error.c',
+  'extctl.c',
   'fmt.c',
   'friction.c',
   'ident.c',
@@ -19,6 +20,8 @@ lib_sources = files(
   'npy.c',
   'output.c',
   'nvec.c',
+  'plugin.c',
+  'process.c',
   'replay.c',
   'scenario_describe.c',
   'scenario_keys.c',
@@ -39,9 +42,16 @@ lib_sources += fmt_pow10_h
 # (tests/fuzz) that compile lib_sources
 lib_inc = include_directories('.')
 
+# dlopen for controller plugins (src/plugin.c): in libc itself since glibc
+# 2.34; older C libraries keep it in libdl.
+dl_dep = dependency('', required : false)
+if not cc.has_function('dlopen', prefix : '#include <dlfcn.h>')
+  dl_dep = cc.find_library('dl', required : true)
+endif
+
 furuta_lib = static_library('furuta', lib_sources,
   include_directories : inc,
-  dependencies : [sundials_dep, m_dep])
+  dependencies : [sundials_dep, m_dep, dl_dep])
 
 # libfuruta.so for callers outside the build (the Python binding, a C
 # program linked with pkg-config): the same objects, a versioned soname.
@@ -50,11 +60,11 @@ furuta_shlib = shared_library('furuta',
   objects : furuta_lib.extract_all_objects(recursive : true),
   version : meson.project_version(),
   soversion : meson.project_version().split('.')[0],
-  dependencies : [sundials_dep, m_dep])
+  dependencies : [sundials_dep, m_dep, dl_dep])
 
 furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
-  dependencies : [sundials_dep, m_dep])
+  dependencies : [sundials_dep, m_dep, dl_dep])
 
 subdir('cli')
 

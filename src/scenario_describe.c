@@ -61,6 +61,7 @@ static double real_value(const fu_scenario *sc, key_id k)
     case KEY_F1: return sc->in.f1;
     case KEY_DURATION: return sc->in.duration;
     case KEY_DELAY: return sc->in.delay;
+    case KEY_TIMEOUT: return sc->ctl.ext.timeout;
     case KEY_R_M: return sc->ctl.R_m;
     case KEY_K_T: return sc->ctl.k_t;
     case KEY_K_M: return sc->ctl.k_m;
@@ -103,6 +104,18 @@ static const char *word_value(const fu_scenario *sc, key_id k)
     }
 }
 
+/* The value of the text key k in sc (NULL: none). */
+static const char *path_value(const fu_scenario *sc, key_id k)
+{
+    switch (k) {
+    case KEY_FILE: return sc->in.file;
+    case KEY_PLUGIN: return sc->ctl.ext.plugin;
+    case KEY_COMMAND: return sc->ctl.ext.command;
+    case KEY_DIRECTORY: return sc->ctl.ext.directory;
+    default: return NULL;
+    }
+}
+
 /* One "key = value" line, the value as the key's kind writes it (reals
  * with 17 significant digits, so that they read back exactly). */
 static void put_key(FILE *out, const fu_scenario *sc, key_id k)
@@ -129,9 +142,11 @@ static void put_key(FILE *out, const fu_scenario *sc, key_id k)
         for (int i = 0; i < sc->in.nsines; i++)
             fprintf(out, i ? ", %.17g" : "%.17g", sc->in.freqs[i]);
         break;
-    case KIND_PATH:
-        fputs(sc->in.file ? sc->in.file : "", out);
+    case KIND_PATH: {
+        const char *text = path_value(sc, k);
+        fputs(text ? text : "", out);
         break;
+    }
     default:
         fputs(word_value(sc, k), out);
         break;
@@ -188,28 +203,57 @@ static void describe_model(FILE *out, const fu_scenario *sc)
         put_key(out, sc, KEY_B_THETA);
 }
 
-const char *fu_scenario_describable(const fu_scenario *sc)
+/* Why the text f cannot be a scenario's value (what: "the table's
+ * path"), or NULL; the reasons are static, one set per what. */
+static const char *text_describable(const char *f, int what)
 {
-    const char *f = sc->in.type == FU_INPUT_TABLE ? sc->in.file : NULL;
+    static const char *const why[][3] = {
+        { "the table's path begins or ends with a blank, which a "
+          "scenario cannot hold (values are trimmed)",
+          "the table's path holds a control character, which a "
+          "scenario cannot hold",
+          "the table's path holds a blank before '#' or ';', which "
+          "starts a comment in a scenario; move or link the table "
+          "to a path without one" },
+        { "an external controller's path, command or [controller] value "
+          "begins or ends with a blank, which a scenario cannot hold",
+          "an external controller's path, command or [controller] value "
+          "holds a control character, which a scenario cannot hold",
+          "an external controller's path, command or [controller] value "
+          "holds a blank before '#' or ';', which starts a comment in a "
+          "scenario" },
+    };
     if (f == NULL)
         return NULL;
     const size_t n = strlen(f);
     if (n > 0 && (f[0] == ' ' || f[0] == '\t' || f[n - 1] == ' '
                   || f[n - 1] == '\t'))
-        return "the table's path begins or ends with a blank, which a "
-               "scenario cannot hold (values are trimmed)";
+        return why[what][0];
     for (size_t i = 0; i < n; i++) {
         const unsigned char c = (unsigned char)f[i];
         if ((c < 0x20 && c != '\t') || c == 0x7f)
-            return "the table's path holds a control character, which a "
-                   "scenario cannot hold";
+            return why[what][1];
         if ((c == '#' || c == ';') && i > 0 && (f[i - 1] == ' '
                                                 || f[i - 1] == '\t'))
-            return "the table's path holds a blank before '#' or ';', which "
-                   "starts a comment in a scenario; move or link the table "
-                   "to a path without one";
+            return why[what][2];
     }
     return NULL;
+}
+
+const char *fu_scenario_describable(const fu_scenario *sc)
+{
+    const fu_ext_spec *e = &sc->ctl.ext;
+    const char *why = text_describable(sc->in.type == FU_INPUT_TABLE
+                                       ? sc->in.file : NULL, 0);
+    if (why == NULL)
+        why = text_describable(e->plugin, 1);
+    if (why == NULL)
+        why = text_describable(e->command, 1);
+    if (why == NULL)
+        why = text_describable(e->directory, 1);
+    for (int i = 0; why == NULL && i < e->nkeys; i++)
+        why = text_describable(e->values[i], 1);
+    return why;
 }
 
 int fu_scenario_describe(FILE *out, const fu_scenario *sc)
@@ -224,6 +268,12 @@ int fu_scenario_describe(FILE *out, const fu_scenario *sc)
                     fu_sc_pend_friction_uses[sc->frp.model]);
     put_section(out, sc, SEC_INITIAL, KEY_COUNT, NULL);
     put_section(out, sc, SEC_INPUT, KEY_TYPE, fu_sc_input_uses[sc->in.type]);
+    if (sc->ctl.ext.kind != FU_EXT_NONE) {
+        fprintf(out, "\n[%s]\n", fu_sc_section_names[SEC_CONTROLLER]);
+        for (int i = 0; i < sc->ctl.ext.nkeys; i++)
+            fprintf(out, "%s = %s\n", sc->ctl.ext.keys[i],
+                    sc->ctl.ext.values[i]);
+    }
     if (sc->ctl.R_m > 0)
         put_section(out, sc, SEC_MOTOR, KEY_COUNT, NULL);
     put_section(out, sc, SEC_SOLVER, KEY_COUNT, NULL);

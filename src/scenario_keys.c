@@ -14,6 +14,7 @@ const char *const fu_sc_section_names[SEC_COUNT] = {
     [SEC_PENDULUM_FRICTION] = "pendulum_friction",
     [SEC_INITIAL] = "initial",
     [SEC_INPUT] = "input",
+    [SEC_CONTROLLER] = "controller",
     [SEC_MOTOR] = "motor",
     [SEC_SOLVER] = "solver",
     [SEC_OUTPUT] = "output",
@@ -91,6 +92,12 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
     [KEY_INTERPOLATION] = K(INPUT, "interpolation", INTERP, ANY, "linear",
                             ""),
     [KEY_DELAY] = K(INPUT, "delay", REAL, NONNEGATIVE, "0", "s"),
+    /* external controllers (furuta/extctl.h) */
+    [KEY_PLUGIN] = K(INPUT, "plugin", PATH, ANY, NULL, ""),
+    [KEY_COMMAND] = K(INPUT, "command", PATH, ANY, NULL, ""),
+    [KEY_DIRECTORY] = D(INPUT, "directory", PATH, ANY,
+                        "the scenario's directory", ""),
+    [KEY_TIMEOUT] = K(INPUT, "timeout", REAL, POSITIVE, "10", "s"),
     /* [motor] */
     [KEY_R_M] = K(MOTOR, "R_m", REAL, POSITIVE, NULL, "ohm"),
     [KEY_K_T] = K(MOTOR, "k_t", REAL, POSITIVE, NULL, "N m/A"),
@@ -181,6 +188,13 @@ const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
                            [KEY_ZETA2] = O, [KEY_PERIOD] = O,
                            [KEY_LIMIT] = R, [KEY_GAIN] = R,
                            [KEY_CATCH_ANGLE] = O },
+    /* period is required: 0 (a continuous plugin) is not a default to
+     * fall into; the loader refuses 0 for a process */
+    [FU_INPUT_PLUGIN] = { [KEY_PLUGIN] = R, [KEY_PERIOD] = R,
+                          [KEY_LIMIT] = O },
+    [FU_INPUT_PROCESS] = { [KEY_COMMAND] = R, [KEY_DIRECTORY] = O,
+                           [KEY_TIMEOUT] = O, [KEY_PERIOD] = R,
+                           [KEY_LIMIT] = O },
 };
 #undef R
 #undef O

@@ -17,8 +17,12 @@
 /* The sections, in the order describe writes them and messages list them. */
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_PENDULUM_FRICTION, SEC_INITIAL, SEC_INPUT,
-    SEC_MOTOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
+    SEC_CONTROLLER, SEC_MOTOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
 } section;
+
+/* [controller] is free-form: its keys are an external controller's
+ * (furuta/controller.h), stored as text in the order given; the table
+ * below has none of them. */
 
 /* The keys; within a section in the order of the "known: ..." lists and of
  * describe (but for [model], which describe writes set by set). */
@@ -34,6 +38,7 @@ typedef enum key_id {
     KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
     KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
     KEY_INTERPOLATION, KEY_DELAY,
+    KEY_PLUGIN, KEY_COMMAND, KEY_DIRECTORY, KEY_TIMEOUT,
     KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX,
     KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
     KEY_MAX_EVENTS,
@@ -89,7 +94,7 @@ extern const char *const fu_sc_method_names[2];   /* by fu_method */
  * not say what the run does. */
 enum { UNUSED, OPTIONAL, REQUIRED };
 #define SC_N_FRICTION_MODELS (FU_FRICTION_KARNOPP + 1)
-#define SC_N_INPUT_TYPES (FU_INPUT_SWINGUP + 1)
+#define SC_N_INPUT_TYPES (FU_INPUT_PROCESS + 1)
 extern const unsigned char fu_sc_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_pend_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT];

@@ -29,6 +29,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mathconst.h"
 #include "names.h"
@@ -64,6 +65,10 @@ typedef struct loader {
     double gains[4];               /* KEY_GAINS */
     double freqs[FU_INPUT_MAX_SINES];   /* KEY_FREQUENCIES */
     int nfreqs;
+    /* [controller], free-form: keys and values owned, in order given */
+    char **ckeys, **cvals;
+    where *cwhere;
+    int nc, ccap;
     char why[256];                 /* a value's message made here */
 } loader;
 
@@ -383,11 +388,89 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
     }
 }
 
+static int out_of_memory(loader *ld, const where *w)
+{
+    fail(ld, w, "out of memory");
+    fu_error_set_code(ld->err, FU_ERR_NOMEM);
+    return -1;
+}
+
+/* A [controller] key's name: what an environment variable's name may
+ * hold (a process controller gets the keys as FURUTA_CONTROLLER_<key>). */
+static int controller_name_ok(const char *name)
+{
+    if (*name == '\0' || (*name >= '0' && *name <= '9'))
+        return 0;
+    for (const char *c = name; *c; c++)
+        if (!(*c == '_' || (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z')
+              || (*c >= '0' && *c <= '9')))
+            return 0;
+    return 1;
+}
+
+/* A key of the free-form [controller]: kept as text, checked by the
+ * controller. Duplicates in the file are errors; --set replaces or adds. */
+static int store_controller_key(loader *ld, const char *name,
+                                const char *text, const where *w)
+{
+    char q[FU_INI_QUOTE_MAX];
+    if (!controller_name_ok(name))
+        return fail(ld, w, "[controller] key '%s': a controller key is a "
+                    "name of letters, digits and '_', not starting with a "
+                    "digit", fu_ini_quote(name, q));
+    int i = 0;
+    while (i < ld->nc && strcmp(ld->ckeys[i], name) != 0)
+        i++;
+    if (i < ld->nc && w->set == NULL)
+        return fail(ld, w, "[controller] duplicate key %s (first given on "
+                    "line %d)", name, ld->cwhere[i].line);
+    char *value = malloc(strlen(text) + 1);
+    if (value == NULL)
+        return out_of_memory(ld, w);
+    strcpy(value, text);
+    if (i < ld->nc) {
+        free(ld->cvals[i]);
+        ld->cvals[i] = value;
+        ld->cwhere[i] = *w;
+        return 0;
+    }
+    if (ld->nc == ld->ccap) {
+        const int cap = ld->ccap ? 2 * ld->ccap : 8;
+        char **k = realloc(ld->ckeys, (size_t)cap * sizeof *k);
+        if (k != NULL)
+            ld->ckeys = k;
+        char **v = realloc(ld->cvals, (size_t)cap * sizeof *v);
+        if (v != NULL)
+            ld->cvals = v;
+        where *wh = realloc(ld->cwhere, (size_t)cap * sizeof *wh);
+        if (wh != NULL)
+            ld->cwhere = wh;
+        if (k == NULL || v == NULL || wh == NULL) {
+            free(value);
+            return out_of_memory(ld, w);
+        }
+        ld->ccap = cap;
+    }
+    char *key = malloc(strlen(name) + 1);
+    if (key == NULL) {
+        free(value);
+        return out_of_memory(ld, w);
+    }
+    strcpy(key, name);
+    ld->ckeys[ld->nc] = key;
+    ld->cvals[ld->nc] = value;
+    ld->cwhere[ld->nc] = *w;
+    ld->nc++;
+    return 0;
+}
+
 /* The one way a value enters: from the file (w->set == NULL), where a
  * second occurrence is an error, or from --set, which replaces. */
 static int store_value(loader *ld, section sec, const char *name,
                        const char *text, const where *w)
 {
+    if (sec == SEC_CONTROLLER)
+        return store_controller_key(ld, name, text, w);
     const int k = fu_sc_find_key(sec, name);
     if (k < 0) {
         char known[256];
@@ -928,11 +1011,101 @@ static int finish_gains(loader *ld, fu_control *c, const char *type)
     return 0;
 }
 
+/* A copy of s into *out, or -1 (out of memory, reported at w). */
+static int dup_text(loader *ld, const where *w, const char *s, char **out)
+{
+    *out = malloc(strlen(s) + 1);
+    if (*out == NULL)
+        return out_of_memory(ld, w);
+    strcpy(*out, s);
+    return 0;
+}
+
+/* The absolute path of key k's file (relative to the scenario's
+ * directory), into *out; a directory when want_dir. */
+static int resolve_file(loader *ld, key_id k, const char *file, int want_dir,
+                        char **out)
+{
+    const where *w = &ld->given[k];
+    char q[FU_INI_QUOTE_MAX];
+    char *path = table_path(ld->table_base, file);
+    if (path == NULL)
+        return out_of_memory(ld, w);
+    *out = realpath(path, NULL);
+    struct stat st;
+    const int is_dir = *out != NULL && stat(*out, &st) == 0
+                       && S_ISDIR(st.st_mode);
+    int rc = 0;
+    if (*out == NULL)
+        rc = fail(ld, w, "[input] %s = %s: cannot open %s: %s",
+                  fu_sc_keys[k].name, fu_ini_quote(file, q), path,
+                  strerror(errno));
+    else if (is_dir != want_dir)
+        rc = fail(ld, w, "[input] %s = %s: %s is %sa directory",
+                  fu_sc_keys[k].name, fu_ini_quote(file, q), path,
+                  want_dir ? "not " : "");
+    free(path);
+    return rc;
+}
+
+/* [input] type = plugin or process, and its [controller] keys. */
+static int finish_external(loader *ld, fu_scenario *sc)
+{
+    fu_control *c = &sc->ctl;
+    fu_ext_spec *e = &c->ext;
+    const int plugin = sc->in.type == FU_INPUT_PLUGIN;
+    const key_id k = plugin ? KEY_PLUGIN : KEY_COMMAND;
+    const where *w = &ld->given[k];
+    c->law = FU_LAW_EXTERNAL;
+    c->period = real_of(ld, KEY_PERIOD);
+    c->limit = real_of(ld, KEY_LIMIT);
+    if (!plugin && !(c->period > 0))
+        return fail(ld, &ld->given[KEY_PERIOD], "[input] period = 0: a "
+                    "process controller is sampled, its period must be > 0 "
+                    "(only a plugin runs continuously)");
+    e->kind = plugin ? FU_EXT_PLUGIN : FU_EXT_PROCESS;
+    e->timeout = real_of(ld, KEY_TIMEOUT);
+    char q[FU_INI_QUOTE_MAX], text[FU_INI_QUOTE_MAX + 64];
+    if (w->set != NULL)
+        snprintf(text, sizeof text, "--set %s", fu_ini_quote(w->set, q));
+    else
+        snprintf(text, sizeof text, "%s:%d", ld->name, w->line);
+    if (dup_text(ld, w, text, &e->where) != 0)
+        return -1;
+    snprintf(text, sizeof text, "[input] %s = %s", fu_sc_keys[k].name,
+             fu_ini_quote(ld->val[k].text, q));
+    if (dup_text(ld, w, text, &e->label) != 0
+        || dup_text(ld, w, ld->name, &e->scenario) != 0)
+        return -1;
+    if (plugin
+        && resolve_file(ld, KEY_PLUGIN, ld->val[KEY_PLUGIN].text, 0,
+                        &e->plugin) != 0)
+        return -1;
+    if (!plugin
+        && (dup_text(ld, w, ld->val[KEY_COMMAND].text, &e->command) != 0
+            || resolve_file(ld, KEY_DIRECTORY, is_given(ld, KEY_DIRECTORY)
+                            ? ld->val[KEY_DIRECTORY].text : ".", 1,
+                            &e->directory) != 0))
+        return -1;
+    e->keys = ld->ckeys;
+    e->values = ld->cvals;
+    e->nkeys = ld->nc;
+    ld->ckeys = ld->cvals = NULL;
+    ld->nc = 0;
+    return 0;
+}
+
 /* The controller of a closed-loop input type (after finish_model). */
 static int finish_control(loader *ld, fu_scenario *sc)
 {
     fu_control *c = &sc->ctl;
     const fu_input_type type = sc->in.type;
+    if (type == FU_INPUT_PLUGIN || type == FU_INPUT_PROCESS)
+        return finish_external(ld, sc);
+    if (ld->nc > 0)
+        return fail(ld, &ld->cwhere[0], "[controller] %s: the section is "
+                    "read only by [input] type = plugin or process (here "
+                    "type = %s)", ld->ckeys[0], fu_input_type_name(type));
     if (type != FU_INPUT_FEEDBACK && type != FU_INPUT_SWINGUP) {
         c->law = FU_LAW_OPEN;
         return 0;
@@ -1106,7 +1279,16 @@ int fu_scenario_load_stream(FILE *in, const char *name,
     rc = 0;
 
 cleanup:
-    free(ld.val[KEY_FILE].text);
+    for (int k = 0; k < KEY_COUNT; k++)
+        if (fu_sc_keys[k].kind == KIND_PATH)
+            free(ld.val[k].text);
+    for (int i = 0; i < ld.nc; i++) {
+        free(ld.ckeys[i]);
+        free(ld.cvals[i]);
+    }
+    free(ld.ckeys);
+    free(ld.cvals);
+    free(ld.cwhere);
     if (rc != 0) {
         fu_scenario_free(sc);
         memset(sc, 0, sizeof *sc);
@@ -1133,4 +1315,5 @@ int fu_scenario_load(const char *path, const char *const *sets, int nsets,
 void fu_scenario_free(fu_scenario *sc)
 {
     fu_input_free(&sc->in);
+    fu_ext_spec_free(&sc->ctl.ext);
 }

@@ -105,8 +105,8 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
                          double *u)
 {
     const fu_scenario *sc = d->sc;
-    const double signal = fu_control_u(&sc->ctl, &d->ctl, &sc->p,
-                                       open_input(d, t), y);
+    const double signal = fu_control_u_at(&sc->ctl, &d->ctl, &sc->p, t,
+                                          open_input(d, t), y);
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
@@ -213,6 +213,9 @@ static void on_cvode_error(int code, const char *module, const char *func,
 /* Records a failed SUNDIALS call "what" with flag and CVODE's message. */
 static int cvode_failed(driver *d, const char *what, int flag, double t)
 {
+    /* a continuous external controller that failed: its NaN failed CVODE */
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     char *name = CVodeGetReturnFlagName(flag);
     char nan[128] = "";
     if (d->nan_in)
@@ -296,6 +299,8 @@ static int emit(driver *d, double t, const double y[4], const double *w)
 {
     fu_sample s;
     sample_at(d, t, y, &s);
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     s.work_f = w ? w[0] : 0.0;
     s.work_u = w ? w[1] : 0.0;
     d->stats->rows++;
@@ -707,6 +712,8 @@ static int on_stop(driver *d, double t, double t_stop)
     if (t_stop >= next_sample_time(d)) {
         fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample,
                           N_VGetArrayPointer(d->y));
+        if (fu_control_check(&d->ctl, d->err) != 0)
+            return -1;
         d->next_sample = sample_after(d, t_stop);
         jump = 1;
     }
@@ -928,7 +935,11 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     double t = 0.0;
     d.piece = fu_input_piece(&sc->in, t) - 1;
     next_piece(&d, t);
-    fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
+    if (fu_control_start(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t),
+                         err) != 0) {
+        free_run(&run);
+        return FU_SIM_SOLVER;
+    }
     d.next_sample = sample_after(&d, t);
     const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
     const fu_transition modes = fu_friction_initial_modes(&f0, sc->y0);
@@ -942,6 +953,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
         rc = advance(&d, &t);
     d.stats->t_reached = t;
     free_solver(&d);
+    fu_control_stop(&d.ctl);
     free_run(&run);
     return rc == 0 ? FU_SIM_OK : d.failure;
 }

@@ -16,6 +16,8 @@
 #ifndef FURUTA_CONTROL_H
 #define FURUTA_CONTROL_H
 
+#include "furuta/error.h"
+#include "furuta/extctl.h"
 #include "furuta/friction.h"
 #include "furuta/model.h"
 
@@ -24,7 +26,9 @@ typedef enum fu_about { FU_ABOUT_UPRIGHT, FU_ABOUT_HANGING } fu_about;
 typedef enum fu_law {
     FU_LAW_OPEN,       /* u = the open-loop input */
     FU_LAW_FEEDBACK,   /* u = -L (x - x0) */
-    FU_LAW_SWINGUP     /* u = k E_p w / w_ref (control.c), then catch */
+    FU_LAW_SWINGUP,    /* u = k E_p w / w_ref (control.c), then catch */
+    FU_LAW_EXTERNAL    /* u from a plugin or a process (furuta/extctl.h),
+                        * sampled at k * period, or continuous (plugin) */
 } fu_law;
 
 typedef struct fu_control {
@@ -48,6 +52,8 @@ typedef struct fu_control {
     /* motor: present when R_m > 0 */
     double R_m, k_t, k_m;
     double u_max;         /* the motor's voltage limit; 0: none */
+    /* external: what to start (fu_control_start) */
+    fu_ext_spec ext;
 } fu_control;
 
 #define FU_CONTROL_MAX_ROOTS 4
@@ -59,6 +65,7 @@ typedef struct fu_ctl_state {
     long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
     double held;          /* sampled feedback: u held since the last sample */
     long sample;          /* index of the last sample taken */
+    fu_extctl *ext;       /* external: the running controller, or NULL */
     /* the root functions this state watches, kept by every function below
      * that changes the state (the roots are evaluated at every step) */
     int nroots;
@@ -78,6 +85,29 @@ typedef enum fu_ctl_cause {
  * open-loop input at t = 0. */
 void fu_control_init(const fu_control *c, fu_ctl_state *st,
                      const fu_params *p, const double y[4], double u_open);
+
+/* fu_control_init for any law, an external one too: starts the external
+ * controller (fu_extctl_open) and takes its first sample at t = 0.
+ * Returns 0, or -1 with err set (fu_extctl_open's codes; FU_ERR_SOLVER
+ * when the first sample fails) and nothing left to stop. */
+int fu_control_start(const fu_control *c, fu_ctl_state *st,
+                     const fu_params *p, const double y[4], double u_open,
+                     fu_error *err);
+
+/* Ends what fu_control_start started (fu_extctl_close); st->ext NULL
+ * after. Nothing to do for the built-in laws. */
+void fu_control_stop(fu_ctl_state *st);
+
+/* 0, or -1 with err set once an external controller has failed (an error,
+ * a non-finite u, a process that died, timed out or answered garbage):
+ * the run stops there (fu_extctl_check). */
+int fu_control_check(const fu_ctl_state *st, fu_error *err);
+
+/* The actuator signal at time t: fu_control_u, but for a continuous
+ * external law the controller's u(t, y) (saturated at limit). */
+double fu_control_u_at(const fu_control *c, const fu_ctl_state *st,
+                       const fu_params *p, double t, double u_open,
+                       const double y[4]);
 
 /* The actuator signal u at state y in state st (saturated as st says). */
 double fu_control_u(const fu_control *c, const fu_ctl_state *st,
@@ -112,7 +142,8 @@ void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
                            const double y[4], fu_ctl_cause *causes);
 
 /* The time of sampling instant k (k * period), and taking the sample k at
- * y: u held from now on. Only for a sampled feedback law. */
+ * y: u held from now on. Only for a sampled feedback or external law (an
+ * external one's failure: fu_control_check). */
 int fu_control_sampled(const fu_control *c, const fu_ctl_state *st);
 double fu_control_sample_time(const fu_control *c, long k);
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,

@@ -29,7 +29,10 @@ typedef enum fu_input_type {
     /* closed loop (furuta/control.h): no open-loop signal, tau_u from the
      * state */
     FU_INPUT_FEEDBACK,
-    FU_INPUT_SWINGUP
+    FU_INPUT_SWINGUP,
+    /* an external controller (furuta/extctl.h): a plugin, a process */
+    FU_INPUT_PLUGIN,
+    FU_INPUT_PROCESS
 } fu_input_type;
 
 /* How a table is read between its time stamps. */
