@@ -402,13 +402,13 @@ static int parse_answer(process *p, char *line, double *u, char *msg,
             c++;
     }
     if (fields > 1)
-        return violation(p, msg, size, "answered %s: more than one value "
+        return violation(p, msg, size, "answered '%s': more than one value "
                          "on the line, expected one number", text);
     const char *why = fu_ini_parse_real(text, u);
     if (why != NULL) {
         char fmt[256];
-        snprintf(fmt, sizeof fmt, "answered %%s: %s, expected one number",
-                 why);
+        snprintf(fmt, sizeof fmt, "answered '%%s': %s (one number u per "
+                 "line)", why);
         return violation(p, msg, size, fmt, text);
     }
     return 0;
@@ -427,7 +427,7 @@ int fu_process_update(void *impl, double t, const double *y, int n,
             take_line(p, line);
         else
             snprintf(line, sizeof line, "%.*s", (int)p->len, p->buf);
-        return violation(p, msg, size, "wrote %s before being asked: one "
+        return violation(p, msg, size, "wrote '%s' before being asked: one "
                          "line per sample, holding one number", line);
     }
     char out[32 * (FU_CONTROLLER_NSTATE + 1) + 2];
