@@ -215,8 +215,8 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *type*
 	*none* (no torque), *constant*, *step*, *ramp*, *sine*, *chirp*,
-	*multisine*, *table*, *feedback* or *swingup*. Default *none*. Each
-	type takes only its own keys:
+	*multisine*, *table*, *feedback*, *swingup*, *plugin* or *process*.
+	Default *none*. Each type takes only its own keys:
 
 	- *constant*: *value*.
 	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
@@ -234,6 +234,10 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	  *zeta2*; *about*, *period*, *limit*.
 	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
 	  *gains* or poles and *period*.
+	- *plugin*: *plugin*, *period*, *limit*: a controller in a shared
+	  object (CONTROLLERS FROM OUTSIDE).
+	- *process*: *command*, *directory*, *timeout*, *period*, *limit*: a
+	  controller in another process (CONTROLLERS FROM OUTSIDE).
 
 *value*
 	The constant or step level [N m, or V with a motor]. Required by
@@ -314,11 +318,12 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 *period*
 	The sampling period [s]. Default 0: continuous; > 0: the controller reads
 	the state at every k\*period and holds u until the next sample
-	(zero-order hold); >= 0.
+	(zero-order hold); >= 0. Required by *plugin* (0: continuous) and
+	*process* (> 0).
 
 *limit*
-	The saturation of u at ±limit [N m, or V]. *feedback*: default 0 (none),
-	>= 0; *swingup*: required, > 0.
+	The saturation of u at ±limit [N m, or V]. *feedback*, *plugin*,
+	*process*: default 0 (none), >= 0; *swingup*: required, > 0.
 
 *gain*
 	The swing-up gain [rad/s^2 per J]. Required by *swingup*; > 0.
@@ -326,6 +331,24 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 *catch_angle*
 	Where the swing-up hands over to the balancing law: when |theta|
 	(wrapped) falls to it (a *catch* event) [rad]. Default 0.3; in (0, pi).
+
+*plugin*
+	The controller plugin, a shared object (*.so*) implementing
+	*furuta/controller.h*; the path is relative to the scenario file.
+	Required by *plugin*.
+
+*command*
+	The controller process's command line, run by */bin/sh -c* in
+	*directory*. Required by *process*.
+
+*directory*
+	The working directory of *command*, relative to the scenario file.
+	Default the scenario's directory (the working directory for a scenario
+	read from standard input).
+
+*timeout*
+	The longest wait [s] for a process's answer, and for its exit after
+	the run. Default 10; > 0.
 
 Continuous feedback's saturation corners and the wrap of the angle error at
 ±pi are roots located by CVODE (*saturate*, *desaturate* events). The
@@ -343,6 +366,14 @@ time, a ramp's start and every table breakpoint it stops exactly there and
 restarts; with a *delay* these instants move by *delay* exactly, and
 t = delay is one more where the input was already changing at t = 0. A sine is also cut at its extrema, so that within one solver step
 tau_u is monotonic.
+
+## [controller]
+
+Free-form: the keys of an external controller (*type = plugin* or
+*process*), handed to it as text in the order given (a plugin's create
+receives them; a process gets each as the environment variable
+FURUTA_CONTROLLER_KEY). A key is a name of letters, digits and \_; the
+controller checks the values. Other input types refuse the section.
 
 ## [motor]
 
@@ -673,6 +704,71 @@ changes sign, then found by bisection to the last bit), or the cell is
 halved; so no extremum is missed, even in the close pairs of a beat
 (*tests/ident/test_excitation.c* checks against a brute-force search). Up to
 *2 f_max t_end = 1e7* extrema.
+
+# CONTROLLERS FROM OUTSIDE
+
+*[input] type = plugin* and *type = process* put the user's own controller
+in the loop. It is sampled like the built-in sampled *feedback*: the
+integrator stops at every *t = k \* period* (computed as that product),
+hands the controller the time and the measured state there (today the exact
+state *phi phidot theta thetadot*, *theta* not wrapped), and holds the *u*
+it returns until the next instant; *limit* and the motor's *u_max* then
+saturate it. Calls come once per instant, in increasing *t*, so the
+controller may keep state. There is no sample at *t_end* (as for the
+built-in law).
+
+*Plugins.* A shared object exporting *const fu_controller
+\*furuta_controller(void)*, declared with the rest of the interface
+(create, update, destroy, the ABI version) in the installed header
+*furuta/controller.h*, which is its documentation. It needs nothing else of
+furuta-sim: *cc -shared -fPIC -o ctl.so ctl.c*. It is loaded with
+*dlopen* when the run starts (not by *describe*), its *abi_version* checked
+first: a plugin built for another version of the interface is refused,
+naming both versions. *create* receives the *[controller]* keys as strings,
+the period and whether *u* is a voltage. With *period = 0* a plugin is
+continuous: *update* is called wherever the integrator evaluates the
+right-hand side or its root functions, at trial states off the final
+trajectory and at times that repeat or go back, so it must be a pure,
+smooth function of *(t, state)*; a kink or jump inside it is no event (the
+solver's error control steps through it at a lower accuracy), unlike the
+built-in continuous law's saturation corners.
+
+*Processes.* *command* runs under */bin/sh -c* in *directory*, in its own
+process group, its standard input and output pipes to furuta-sim (standard
+error is furuta-sim's). The environment holds *FURUTA_PROTOCOL=1*,
+*FURUTA_PERIOD* and *FURUTA_CONTROLLER_*KEY for each *[controller]* key.
+The line protocol, version 1:
+
+- at each sampling instant furuta-sim writes one line, *t phi phidot theta
+  thetadot*, blank-separated, each with 17 significant digits (reading
+  them back as doubles gives the exact values);
+- the process answers with one line holding one plain decimal number, *u*
+  (blanks around it allowed; *nan*, *inf* and hex are refused); it must
+  flush its output after each line;
+- at the end furuta-sim closes the process's input (end of file) and waits
+  up to *timeout* for it to exit, then kills its process group.
+
+Each answer must come within *timeout*. A process that exits or closes its
+output, answers anything but one number, writes a line it was not asked for
+(detected at the latest one sample later) or does not answer in time is
+killed (its process group, SIGKILL) and reaped, and the run stops. Writing
+to a process that is gone gives an error, never a SIGPIPE.
+
+*Failures.* A plugin that does not load, lacks *furuta_controller*, was
+built for another interface version or whose create fails, and a
+directory or plugin that does not exist, stop before the run with exit
+status 2 (*FILE:LINE* of the *plugin* or *command* key); a failed update,
+a *u* that is NaN or infinite, and any failure of a process stop the run at
+that sample with exit status 3, the rows before it kept, as for a solver
+failure (*t = T: [input] plugin = ...: why*).
+
+*Examples.* *scenarios/controllers/* holds *lund_balance.c* (a plugin) and
+*lund_balance.py* (a process, Python's standard library only), each the
+balancing law of the built-in sampled *feedback*, with
+*scenarios/controllers/lund-balance-plugin.ini* and
+*scenarios/controllers/lund-balance-process.ini*: both give the trajectory
+of *scenarios/lund-balance-sampled.ini* exactly (*tests/ctl* checks it to
+1e-12, and the continuous plugin against *lund-balance.ini*).
 
 # SHIPPED SCENARIOS
 

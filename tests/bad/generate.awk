@@ -14,7 +14,9 @@
 
 BEGIN {
     FS = "|"
-    nsec = split("model friction initial input motor solver output pendulum_friction", SECTIONS, " ")
+    # [controller] is free-form (any key is the controller's), written
+    # after [input]; it is never the section a key is moved to
+    nsec = split("model friction initial input controller motor solver output pendulum_friction", SECTIONS, " ")
     for (i = 1; i <= nsec; i++)
         SECNO[SECTIONS[i]] = i
     for (i = 0; i < 256; i++)
@@ -254,6 +256,8 @@ function gen_values(name,    sec, key, ncls, cls, c, j, v, why, f, n, other) {
          name " as " flip_case(key), "")
 
     other = SECTIONS[SECNO[sec] % nsec + 1]
+    if (other == "controller")
+        other = SECTIONS[SECNO[other] % nsec + 1]
     context(KEYCTX[name])
     extra("[" other "]")
     extra(key " = " KEYGOOD[name])

@@ -25,7 +25,8 @@ input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
 input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
-input.interpolation input.delay
+input.interpolation input.delay input.plugin input.command input.directory
+input.timeout
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
@@ -42,7 +43,7 @@ _furuta_sim_values() {
         friction.model) echo none viscous coulomb stiction karnopp ;;
         pendulum_friction.model) echo none viscous coulomb stiction ;;
         input.type) echo none constant step ramp sine chirp multisine table \
-                         feedback swingup ;;
+                         feedback swingup plugin process ;;
         input.about) echo upright hanging ;;
         input.interpolation) echo linear hold ;;
         solver.method) echo adams bdf ;;
@@ -91,7 +92,7 @@ _furuta_sim() {
                 local key=${word%%=*}
                 value=${word#*=}
                 case $key in
-                    input.file)
+                    input.file|input.plugin|input.directory)
                         mapfile -t cand < <(compgen -f -- "$value")
                         COMPREPLY=("${cand[@]/#/"$key="}")
                         COMPREPLY=("${COMPREPLY[@]#"$cut"}")
