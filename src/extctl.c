@@ -84,7 +84,9 @@ double fu_extctl_update(fu_extctl *x, double t, const double *y, int n)
 {
     if (x == NULL || x->failed)
         return NAN;
-    char msg[1024] = "";
+    char msg[1024];   /* not zeroed: this runs at every evaluation of a
+                       * continuous plugin */
+    msg[0] = '\0';
     double u = NAN;
     const int rc = x->kind == FU_EXT_PLUGIN
                    ? fu_plugin_update(x->impl, t, y, n, &u, msg, sizeof msg)

@@ -101,7 +101,8 @@ int fu_plugin_update(void *impl, double t, const double *y, int n,
                      double *u, char *msg, size_t size)
 {
     plugin *pl = impl;
-    char text[1024] = "";
+    char text[1024];
+    text[0] = '\0';
     if (pl->api->update(pl->self, t, y, n, u, text, sizeof text) == 0)
         return 0;
     snprintf(msg, size, "update failed: %s", plugin_text(text, sizeof text));
