@@ -61,6 +61,15 @@ if command -v python3 >/dev/null 2>&1; then
 else
     skip "the Python process controller" "no python3"
 fi
+# the saturation done by furuta-sim ([input] limit) instead of the plugin
+run plimit 0 --set "input.plugin=$mods/lund_balance.so" --set controller.limit=0 \
+    --set input.limit=0.1 "$ex/lund-balance-plugin.ini"
+"$csvcmp" --rtol 0 --atol 1e-12 "$tmp/builtin.out" "$tmp/plimit.out" \
+    || fail "the plugin saturated by [input] limit differs from the built-in law"
+run pnolimit 0 --set "input.plugin=$mods/lund_balance.so" --set controller.limit=0 \
+    "$ex/lund-balance-plugin.ini"
+cmp -s "$tmp/builtin.out" "$tmp/pnolimit.out" \
+    && fail "without a limit the plugin gives the saturated run"
 # the example plugin in continuous mode (period = 0), against the
 # continuous law of lund-balance.ini (the same model, poles and initial
 # state, no limit, t_end = 5): the same right-hand side
