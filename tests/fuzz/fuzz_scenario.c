@@ -152,7 +152,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fu_error err;
     if (load(in.text, in.text_len, (const char *const *)in.sets, in.nsets,
              &sc, &err) == 0) {
-        check_round_trip(&sc);
+        /* what describe refuses (a --set value no scenario can spell,
+         * such as a [controller] value with " #") is not round-tripped */
+        if (fu_scenario_describable(&sc) == NULL)
+            check_round_trip(&sc);
         fu_scenario_free(&sc);
     }
     split_free(&in);
