@@ -403,13 +403,19 @@ behaviour, which no finite run resolves), and once more than
 
 *2*
 	Bad command line or scenario: a message on standard error (*FILE:LINE:
-	message* for scenario errors), nothing on standard output.
+	message* for scenario errors), nothing on standard output. Also an
+	external controller that cannot start: a plugin that does not load,
+	lacks its entry point, was built for another interface version or whose
+	create fails (furuta-sim-scenario(5), CONTROLLERS FROM OUTSIDE; the CSV
+	header may already be on standard output).
 
 *3*
 	Solver failure: standard error says at which time, in which friction
 	mode and why (CVODE's flag and message, a NaN met in the right-hand side
 	or a root function, the *max_steps* or *max_events* bound, or
-	chattering); the rows already written stay on standard output (with
+	chattering), or an external controller that failed during the run (an
+	error, a NaN or infinite *u*, a process that exited, timed out or
+	answered garbage); the rows already written stay on standard output (with
 	*-o*, in _FILE_*.partial*). *linearize* and *gains*: an eigenvalue
 	iteration did not converge. *identify*: the data do not determine the
 	parameters.
