@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "furuta/measure.h"
 #include "mathconst.h"
 #include "names.h"
 
@@ -220,12 +221,60 @@ fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
+double fu_control_amplify(const fu_control *c, double u)
+{
+    if (c->resolution > 0)   /* + 0: a DAC has one zero, not -0 */
+        u = fu_measure_quantise(u, c->resolution) + 0.0;
+    if (c->dead_zone > 0)
+        u = fabs(u) <= c->dead_zone ? 0.0 : u - copysign(c->dead_zone, u);
+    return clamp(u, limit_of(c));
+}
+
+/* The delay in whole sampling periods, and in *between whether it leaves a
+ * fraction (then the floor). */
+static long delay_periods(const fu_control *c, int *between)
+{
+    *between = 0;
+    if (!(c->period > 0))
+        return 0;
+    const double r = c->delay / c->period, n = nearbyint(r);
+    *between = !(fabs(r - n) <= 1e-9);
+    return *between ? (long)floor(r) : (long)n;
+}
+
+int fu_control_apply_between(const fu_control *c)
+{
+    int between;
+    delay_periods(c, &between);
+    return c->period > 0 && between;
+}
+
+double fu_control_apply_time(const fu_control *c, long j)
+{
+    return (double)j * c->period + c->delay;
+}
+
+void fu_control_apply(const fu_control *c, fu_ctl_state *st, long j)
+{
+    (void)c;
+    st->held = st->queue[j % FU_CONTROL_QUEUE];
+}
+
+void fu_control_hold(const fu_control *c, fu_ctl_state *st, long k,
+                     double u)
+{
+    int between;
+    const long n = delay_periods(c, &between);
+    st->sample = k;
+    st->queue[k % FU_CONTROL_QUEUE] = fu_control_amplify(c, u);
+    if (!between)
+        st->held = k >= n ? st->queue[(k - n) % FU_CONTROL_QUEUE] : 0.0;
+}
+
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
-    st->sample = k;
-    st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
-                     limit_of(c));
+    fu_control_hold(c, st, k, feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y));
 }
 
 double fu_control_sample_time(const fu_control *c, long k)

@@ -1,7 +1,12 @@
-/* Simulated encoder measurements (see furuta/measure.h). */
+/* Simulated encoder measurements, for the rows and the loop (see
+ * furuta/measure.h). */
 #include "furuta/measure.h"
 
 #include <math.h>
+#include <string.h>
+
+#include "furuta/model.h"
+#include "names.h"
 
 static const double two_pi = 6.28318530717958647692;
 
@@ -86,4 +91,86 @@ void fu_measure_apply(fu_measure_state *st, double *phi, double *theta)
         *phi = fu_measure_quantise(*phi, st->step);
         *theta = fu_measure_quantise(*theta, st->step);
     }
+}
+
+/* ---- the loop's sensor ------------------------------------------------ */
+
+int fu_sensor_active(const fu_sensor *s)
+{
+    return fu_measure_active(&s->enc) || s->velocity != FU_VEL_EXACT;
+}
+
+void fu_sensor_init(fu_sensor_state *st, const fu_sensor *s, double period)
+{
+    memset(st, 0, sizeof *st);
+    fu_measure_init(&st->enc, &s->enc);
+    st->velocity = s->velocity;
+    st->period = period;
+    const double wT = s->cutoff * period;
+    switch (s->velocity) {
+    case FU_VEL_EXACT:
+    case FU_VEL_DIFFERENCE:
+        break;
+    case FU_VEL_TUSTIN:
+        st->a = (2.0 - wT) / (2.0 + wT);
+        st->b = 2.0 * s->cutoff / (2.0 + wT);
+        break;
+    case FU_VEL_BACKWARD_EULER:
+        st->a = 1.0 / (1.0 + wT);
+        st->b = s->cutoff / (1.0 + wT);
+        break;
+    }
+}
+
+/* The velocity estimate of one joint from its new measured angle q. */
+static double estimate(fu_sensor_state *st, int joint, double q)
+{
+    const double dq = st->reads > 0 ? q - st->q[joint] : 0.0;
+    double v;
+    if (st->velocity == FU_VEL_DIFFERENCE)
+        v = dq / st->period;
+    else
+        v = st->a * st->v[joint] + st->b * dq;
+    st->q[joint] = q;
+    st->v[joint] = v;
+    return v;
+}
+
+void fu_sensor_read(fu_sensor_state *st, const double y[4], double m[4])
+{
+    memcpy(m, y, 4 * sizeof *m);
+    fu_measure_apply(&st->enc, &m[FU_Y_PHI], &m[FU_Y_THETA]);
+    if (st->velocity != FU_VEL_EXACT) {
+        m[FU_Y_PHIDOT] = estimate(st, 0, m[FU_Y_PHI]);
+        m[FU_Y_THETADOT] = estimate(st, 1, m[FU_Y_THETA]);
+    }
+    st->reads++;
+}
+
+static const char *const velocity_names[] = {
+    [FU_VEL_EXACT] = "exact",
+    [FU_VEL_DIFFERENCE] = "difference",
+    [FU_VEL_TUSTIN] = "tustin",
+    [FU_VEL_BACKWARD_EULER] = "backward_euler",
+};
+
+static const fu_names velocities = FU_NAMES(velocity_names);
+
+const fu_names *fu_measure_velocity_names(void)
+{
+    return &velocities;
+}
+
+const char *fu_measure_velocity_name(fu_velocity v)
+{
+    return fu_names_of(&velocities, (int)v);
+}
+
+int fu_measure_velocity_parse(const char *name, fu_velocity *out)
+{
+    int v;
+    if (fu_names_parse(&velocities, name, &v) != 0)
+        return -1;
+    *out = (fu_velocity)v;
+    return 0;
 }

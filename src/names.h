@@ -33,5 +33,6 @@ void fu_names_join(const fu_names *t, int skip, char *buf, size_t size);
 const fu_names *fu_friction_model_names(void);
 const fu_names *fu_input_type_names(void);
 const fu_names *fu_input_interp_names(void);
+const fu_names *fu_measure_velocity_names(void);
 
 #endif

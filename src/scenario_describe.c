@@ -60,7 +60,12 @@ static double real_value(const fu_scenario *sc, key_id k)
     case KEY_F0: return sc->in.f0;
     case KEY_F1: return sc->in.f1;
     case KEY_DURATION: return sc->in.duration;
-    case KEY_DELAY: return sc->in.delay;
+    case KEY_DELAY: return sc->ctl.law == FU_LAW_FEEDBACK ? sc->ctl.delay
+                                                        : sc->in.delay;
+    case KEY_RESOLUTION: return sc->ctl.resolution;
+    case KEY_DEAD_ZONE: return sc->ctl.dead_zone;
+    case KEY_S_NOISE_STD: return sc->sensor.enc.noise_std;
+    case KEY_S_CUTOFF: return sc->sensor.cutoff;
     case KEY_R_M: return sc->ctl.R_m;
     case KEY_K_T: return sc->ctl.k_t;
     case KEY_K_M: return sc->ctl.k_m;
@@ -84,6 +89,8 @@ static long integer_value(const fu_scenario *sc, key_id k)
     case KEY_PRECISION: return sc->precision;
     case KEY_ENCODER_COUNTS: return sc->meas.encoder_counts;
     case KEY_SEED: return sc->meas.seed;
+    case KEY_S_ENCODER_COUNTS: return sc->sensor.enc.encoder_counts;
+    case KEY_S_SEED: return sc->sensor.enc.seed;
     default: return 0;
     }
 }
@@ -99,6 +106,7 @@ static const char *word_value(const fu_scenario *sc, key_id k)
     case KEY_INTERPOLATION: return fu_input_interp_name(sc->in.interpolation);
     case KEY_METHOD: return fu_sc_method_names[sc->method];
     case KEY_EVENTS: return sc->events ? "true" : "false";
+    case KEY_S_VELOCITY: return fu_measure_velocity_name(sc->sensor.velocity);
     default: return "";
     }
 }
@@ -226,6 +234,9 @@ int fu_scenario_describe(FILE *out, const fu_scenario *sc)
     put_section(out, sc, SEC_INPUT, KEY_TYPE, fu_sc_input_uses[sc->in.type]);
     if (sc->ctl.R_m > 0)
         put_section(out, sc, SEC_MOTOR, KEY_COUNT, NULL);
+    if (sc->ctl.law == FU_LAW_FEEDBACK && sc->ctl.period > 0)
+        put_section(out, sc, SEC_SENSOR, KEY_S_VELOCITY,
+                    fu_sc_velocity_uses[sc->sensor.velocity]);
     put_section(out, sc, SEC_SOLVER, KEY_COUNT, NULL);
     put_section(out, sc, SEC_OUTPUT, KEY_COUNT, NULL);
     return ferror(out) ? -1 : 0;

@@ -15,6 +15,7 @@ const char *const fu_sc_section_names[SEC_COUNT] = {
     [SEC_INITIAL] = "initial",
     [SEC_INPUT] = "input",
     [SEC_MOTOR] = "motor",
+    [SEC_SENSOR] = "sensor",
     [SEC_SOLVER] = "solver",
     [SEC_OUTPUT] = "output",
 };
@@ -125,6 +126,17 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
                        "N m"),
     [KEY_PF_TAU_V] = K(PENDULUM_FRICTION, "tau_v", REAL, NONNEGATIVE, "0",
                        "N m s/rad"),
+    /* [input]: a sampled law's amplifier (its saturation is limit) */
+    [KEY_RESOLUTION] = K(INPUT, "resolution", REAL, NONNEGATIVE, "0", "N m"),
+    [KEY_DEAD_ZONE] = K(INPUT, "dead_zone", REAL, NONNEGATIVE, "0", "N m"),
+    /* [sensor]: what a sampled law reads ([output]'s keys: the rows) */
+    [KEY_S_ENCODER_COUNTS] = K(SENSOR, "encoder_counts", LONG, NONNEGATIVE,
+                               "0", ""),
+    [KEY_S_NOISE_STD] = K(SENSOR, "noise_std", REAL, NONNEGATIVE, "0",
+                          "rad"),
+    [KEY_S_SEED] = K(SENSOR, "seed", LONG, NONNEGATIVE, "1", ""),
+    [KEY_S_VELOCITY] = K(SENSOR, "velocity", VELOCITY, ANY, "exact", ""),
+    [KEY_S_CUTOFF] = K(SENSOR, "cutoff", REAL, POSITIVE, "50", "rad/s"),
 };
 #undef K
 #undef D
@@ -155,8 +167,8 @@ const unsigned char fu_sc_pend_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT] = 
 
 /* Every open-loop type also takes a delay. feedback and swingup take
  * either `gains` or the four design keys omega1 zeta1 omega2 zeta2 (the
- * loader checks that rule); a delay of a feedback law is refused (the
- * loader says why). */
+ * loader checks that rule); a delay of a swing-up is refused (the loader
+ * says why). */
 const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
     [FU_INPUT_NONE] = { 0 },
     [FU_INPUT_CONSTANT] = { [KEY_VALUE] = R, [KEY_DELAY] = O },
@@ -172,16 +184,28 @@ const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
                          [KEY_DELAY] = O },
     [FU_INPUT_MULTISINE] = { [KEY_AMPLITUDE] = R, [KEY_OFFSET] = O,
                              [KEY_FREQUENCIES] = R, [KEY_DELAY] = O },
+    /* delay, resolution and dead_zone need period > 0 (the loader) */
     [FU_INPUT_FEEDBACK] = { [KEY_ABOUT] = O, [KEY_GAINS] = O,
                             [KEY_OMEGA1] = O, [KEY_ZETA1] = O,
                             [KEY_OMEGA2] = O, [KEY_ZETA2] = O,
-                            [KEY_PERIOD] = O, [KEY_LIMIT] = O },
+                            [KEY_PERIOD] = O, [KEY_LIMIT] = O,
+                            [KEY_DELAY] = O, [KEY_RESOLUTION] = O,
+                            [KEY_DEAD_ZONE] = O },
     [FU_INPUT_SWINGUP] = { [KEY_GAINS] = O, [KEY_OMEGA1] = O,
                            [KEY_ZETA1] = O, [KEY_OMEGA2] = O,
                            [KEY_ZETA2] = O, [KEY_PERIOD] = O,
                            [KEY_LIMIT] = R, [KEY_GAIN] = R,
                            [KEY_CATCH_ANGLE] = O },
 };
+/* [sensor]: the encoders with every estimator, the filters' cutoff */
+#define ENC [KEY_S_ENCODER_COUNTS] = O, [KEY_S_NOISE_STD] = O, [KEY_S_SEED] = O
+const unsigned char fu_sc_velocity_uses[SC_N_VELOCITIES][KEY_COUNT] = {
+    [FU_VEL_EXACT] = { ENC },
+    [FU_VEL_DIFFERENCE] = { ENC },
+    [FU_VEL_TUSTIN] = { ENC, [KEY_S_CUTOFF] = O },
+    [FU_VEL_BACKWARD_EULER] = { ENC, [KEY_S_CUTOFF] = O },
+};
+#undef ENC
 #undef R
 #undef O
 

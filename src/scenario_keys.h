@@ -13,11 +13,12 @@
 
 #include "furuta/friction.h"
 #include "furuta/input.h"
+#include "furuta/measure.h"
 
 /* The sections, in the order describe writes them and messages list them. */
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_PENDULUM_FRICTION, SEC_INITIAL, SEC_INPUT,
-    SEC_MOTOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
+    SEC_MOTOR, SEC_SENSOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
 } section;
 
 /* The keys; within a section in the order of the "known: ..." lists and of
@@ -40,6 +41,9 @@ typedef enum key_id {
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
     KEY_ENCODER_COUNTS, KEY_NOISE_STD, KEY_SEED,
     KEY_PF_MODEL, KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
+    KEY_RESOLUTION, KEY_DEAD_ZONE,
+    KEY_S_ENCODER_COUNTS, KEY_S_NOISE_STD, KEY_S_SEED, KEY_S_VELOCITY,
+    KEY_S_CUTOFF,
     KEY_COUNT
 } key_id;
 
@@ -56,7 +60,8 @@ typedef enum kind {
     KIND_GAINS,      /* four strict reals, comma-separated */
     KIND_FREQS,      /* 1..FU_INPUT_MAX_SINES increasing reals > 0 */
     KIND_INTERP,     /* fu_input_interp_parse */
-    KIND_PATH        /* non-empty text */
+    KIND_PATH,       /* non-empty text */
+    KIND_VELOCITY    /* fu_measure_velocity_parse */
 } kind;
 
 typedef enum range {
@@ -93,6 +98,8 @@ enum { UNUSED, OPTIONAL, REQUIRED };
 extern const unsigned char fu_sc_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_pend_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT];
+#define SC_N_VELOCITIES (FU_VEL_BACKWARD_EULER + 1)
+extern const unsigned char fu_sc_velocity_uses[SC_N_VELOCITIES][KEY_COUNT];
 
 /* The three parameter sets of [model], in the order describe writes them;
  * a key of a set without a default (fu_sc_required) is required. */

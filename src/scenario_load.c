@@ -247,6 +247,14 @@ static const char *parse_name(loader *ld, kind kd, const char *text,
         *out = (long)m;
         return NULL;
     }
+    case KIND_VELOCITY: {
+        fu_velocity v;
+        if (fu_measure_velocity_parse(text, &v) != 0)
+            return unknown_name(ld, "velocity", fu_measure_velocity_names(),
+                                -1);
+        *out = (long)v;
+        return NULL;
+    }
     case KIND_ABOUT: {
         fu_about a;
         if (fu_control_about_parse(text, &a) != 0)
@@ -839,12 +847,12 @@ cleanup:
     return rc;
 }
 
-/* A delay given to a feedback law: refused with the rule check_uses
- * states, and why. */
+/* A delay given to a swing-up: refused with the rule check_uses states,
+ * and why. */
 static int refuse_delay(loader *ld, fu_input_type type)
 {
     if (!is_given(ld, KEY_DELAY) || type == FU_INPUT_NONE
-        || fu_input_is_open_loop(type))
+        || fu_input_is_open_loop(type) || type == FU_INPUT_FEEDBACK)
         return 0;
     char used[256] = "";
     for (int k = 0; k < KEY_COUNT; k++) {
@@ -854,9 +862,9 @@ static int refuse_delay(loader *ld, fu_input_type type)
     return fail(ld, &ld->given[KEY_DELAY], "[input] delay: key not used by "
                 "type = %s (it uses %s): a delay applies to the open-loop "
                 "types constant, step, ramp, sine, table, chirp and "
-                "multisine; a feedback law's latency (a delayed measurement "
-                "or actuation, with memory) is not modelled",
-                fu_input_type_name(type), used);
+                "multisine and to a sampled feedback law; a continuous "
+                "law's latency (a delay differential equation) is not "
+                "modelled", fu_input_type_name(type), used);
 }
 
 static int finish_input(loader *ld, fu_scenario *sc)
@@ -886,7 +894,8 @@ static int finish_input(loader *ld, fu_scenario *sc)
     in->nsines = type == FU_INPUT_MULTISINE ? ld->nfreqs : 0;
     memcpy(in->freqs, ld->freqs, sizeof in->freqs);
     in->interpolation = (fu_interp)integer_of(ld, KEY_INTERPOLATION);
-    in->delay = real_of(ld, KEY_DELAY);
+    /* a feedback law's delay is its own (finish_control) */
+    in->delay = fu_input_is_open_loop(type) ? real_of(ld, KEY_DELAY) : 0.0;
     return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
 }
 
@@ -945,7 +954,93 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->gain = real_of(ld, KEY_GAIN);
     c->catch_angle = real_of(ld, KEY_CATCH_ANGLE);
     c->b_theta = sc->b_theta;
+    if (type == FU_INPUT_FEEDBACK) {
+        c->delay = real_of(ld, KEY_DELAY);
+        c->resolution = real_of(ld, KEY_RESOLUTION);
+        c->dead_zone = real_of(ld, KEY_DEAD_ZONE);
+    }
     return finish_gains(ld, c, fu_input_type_name(type));
+}
+
+/* 1 when the law reads the state at sampling instants only: it may see
+ * it measured ([sensor]), late and through an amplifier. */
+static int sampled_law(const fu_control *c)
+{
+    return c->law == FU_LAW_FEEDBACK && c->period > 0;
+}
+
+/* A feedback law's delay, resolution and dead zone act on what a sampled
+ * law holds; a continuous law's would jump or bend between samples. */
+static int finish_loop(loader *ld, const fu_control *c)
+{
+    static const struct {
+        key_id key;
+        const char *why;
+    } needs_period[] = {
+        { KEY_DELAY, "a sampled law's u_k acts from k period + delay; a "
+          "continuous law's latency (a delay differential equation) is not "
+          "modelled" },
+        { KEY_RESOLUTION, "the DAC rounds what a sampled law holds; a "
+          "continuous law through it would jump at every step of u" },
+        { KEY_DEAD_ZONE, "the dead zone acts on what a sampled law holds; "
+          "a continuous law's corners at +-dead_zone are not located" },
+    };
+    char a[32], b[32];
+    if (c->law != FU_LAW_FEEDBACK)
+        return 0;
+    for (size_t i = 0; i < N_ELEMS(needs_period); i++) {
+        const key_id k = needs_period[i].key;
+        if (!sampled_law(c) && real_of(ld, k) > 0)
+            return fail(ld, &ld->given[k], "[input] %s = %s needs period "
+                        "> 0: %s", fu_sc_keys[k].name,
+                        real_text(real_of(ld, k), a), needs_period[i].why);
+    }
+    if (sampled_law(c) && c->delay > (FU_CONTROL_QUEUE - 1) * c->period)
+        return fail(ld, &ld->given[KEY_DELAY], "[input] delay = %s is more "
+                    "than %d sampling periods (period = %s)",
+                    real_text(c->delay, a), FU_CONTROL_QUEUE - 1,
+                    real_text(c->period, b));
+    return 0;
+}
+
+static const key_id sensor_keys[] = {
+    KEY_S_ENCODER_COUNTS, KEY_S_NOISE_STD, KEY_S_SEED, KEY_S_VELOCITY,
+    KEY_S_CUTOFF,
+};
+
+/* [sensor] (after finish_control): only a sampled law reads it. */
+static int finish_sensor(loader *ld, fu_scenario *sc)
+{
+    const int first = given_at_end(ld, sensor_keys, N_ELEMS(sensor_keys), 1);
+    if (first < 0)
+        return 0;
+    if (!sampled_law(&sc->ctl)) {
+        const char *type = fu_input_type_name(sc->in.type);
+        char why[160];
+        if (sc->ctl.law == FU_LAW_OPEN)
+            snprintf(why, sizeof why, "type = %s is open loop ([output] "
+                     "encoder_counts, noise_std, seed measure the rows)",
+                     type);
+        else
+            snprintf(why, sizeof why, "type = %s%s is continuous: a "
+                     "measured state would make u jump at every count "
+                     "change", type, sc->ctl.law == FU_LAW_FEEDBACK
+                     ? " with period = 0" : "'s energy law");
+        return fail(ld, &ld->given[first], "[sensor] %s: key not used: the "
+                    "sensor is read by a sampled law ([input] type = "
+                    "feedback with period > 0); %s",
+                    fu_sc_keys[first].name, why);
+    }
+    const fu_velocity v = (fu_velocity)integer_of(ld, KEY_S_VELOCITY);
+    if (check_uses(ld, fu_sc_velocity_uses[v], KEY_S_VELOCITY,
+                   fu_measure_velocity_name(v)) != 0)
+        return -1;
+    sc->sensor.enc.encoder_counts = integer_of(ld, KEY_S_ENCODER_COUNTS);
+    sc->sensor.enc.noise_std = real_of(ld, KEY_S_NOISE_STD);
+    sc->sensor.enc.seed = integer_of(ld, KEY_S_SEED);
+    sc->sensor.velocity = v;
+    sc->sensor.cutoff = real_of(ld, KEY_S_CUTOFF);
+    return 0;
 }
 
 static const key_id motor_keys[] = { KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX };
@@ -1056,6 +1151,7 @@ static int finish(loader *ld, fu_scenario *sc)
         || finish_pendulum_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
+        || finish_loop(ld, &sc->ctl) != 0 || finish_sensor(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
         || finish_limits(ld, sc) != 0)
         return -1;

@@ -62,7 +62,9 @@ typedef struct driver {
     fu_mode mode;         /* the arm joint's friction mode */
     fu_mode pend;         /* the pendulum joint's */
     fu_ctl_state ctl;     /* the controller's hybrid state */
+    fu_sensor_state sensor;   /* what a sampled law reads */
     long next_sample;     /* index of the next sampling instant (sampled law) */
+    long next_apply;      /* the next u_j to act between samples (a delay) */
     long piece;           /* current piece of the input */
     double piece_end;     /* where it ends */
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
@@ -567,6 +569,26 @@ static double next_sample_time(const driver *d)
     return fu_control_sample_time(&d->sc->ctl, d->next_sample);
 }
 
+/* The first u_j to act after t, when u_j acts between samples (a delay
+ * that is no whole number of periods; LONG_MAX: none). */
+static long apply_after(const driver *d, double t)
+{
+    const fu_control *c = &d->sc->ctl;
+    if (!fu_control_sampled(c, &d->ctl) || !fu_control_apply_between(c))
+        return LONG_MAX;
+    long j = (long)fmax(0.0, floor((t - c->delay) / c->period));
+    while (fu_control_apply_time(c, j) <= t)
+        j++;
+    return j;
+}
+
+static double next_apply_time(const driver *d)
+{
+    if (d->next_apply == LONG_MAX)
+        return INFINITY;
+    return fu_control_apply_time(&d->sc->ctl, d->next_apply);
+}
+
 /* Something of the controller's at (t, y), for rate_along. */
 typedef double (*ctl_probe)(const driver *d, double t, const double y[4],
                             int which);
@@ -705,9 +727,15 @@ static int on_stop(driver *d, double t, double t_stop)
         next_piece(d, t_stop);
     }
     if (t_stop >= next_sample_time(d)) {
-        fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample,
-                          N_VGetArrayPointer(d->y));
+        double m[4];   /* the state as the controller reads it */
+        fu_sensor_read(&d->sensor, N_VGetArrayPointer(d->y), m);
+        fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample, m);
         d->next_sample = sample_after(d, t_stop);
+        jump |= !fu_control_apply_between(&d->sc->ctl);
+    }
+    if (t_stop >= next_apply_time(d)) {
+        fu_control_apply(&d->sc->ctl, &d->ctl, d->next_apply);
+        d->next_apply = apply_after(d, t_stop);
         jump = 1;
     }
     /* a turning point only: the solver goes on */
@@ -717,7 +745,8 @@ static int on_stop(driver *d, double t, double t_stop)
 /* The next time the solver must stop at. */
 static double next_stop(const driver *d)
 {
-    return fmin(fmin(d->piece_end, next_sample_time(d)), d->out.t_end);
+    return fmin(fmin(fmin(d->piece_end, next_sample_time(d)),
+                     next_apply_time(d)), d->out.t_end);
 }
 
 /* Stops closer together than this are one instant: no integration can
@@ -928,8 +957,14 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     double t = 0.0;
     d.piece = fu_input_piece(&sc->in, t) - 1;
     next_piece(&d, t);
-    fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
+    double m0[4];   /* y0 as a sampled law reads it (else y0 itself) */
+    memcpy(m0, sc->y0, sizeof m0);
+    fu_sensor_init(&d.sensor, &sc->sensor, sc->ctl.period);
+    if (sc->ctl.law == FU_LAW_FEEDBACK && sc->ctl.period > 0)
+        fu_sensor_read(&d.sensor, sc->y0, m0);
+    fu_control_init(&sc->ctl, &d.ctl, &sc->p, m0, open_input(&d, t));
     d.next_sample = sample_after(&d, t);
+    d.next_apply = apply_after(&d, -INFINITY);
     const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
     const fu_transition modes = fu_friction_initial_modes(&f0, sc->y0);
     d.mode = modes.arm;

@@ -39,6 +39,10 @@ typedef struct fu_control {
     double w1, zeta1, w2, zeta2;
     double period;        /* 0: continuous; > 0: sampled, zero-order hold */
     double limit;         /* |u| <= limit; 0: none (u_max also applies) */
+    /* a sampled law's latency and amplifier (fu_control_hold) */
+    double delay;         /* u_k acts from k period + delay [s] */
+    double resolution;    /* u rounded to a multiple of it; 0: none */
+    double dead_zone;     /* |u| <= dead_zone gives 0; 0: none */
     /* swing-up */
     double gain;          /* k [rad/s^2 per J]: arm acceleration per joule
                            * of pendulum energy error (control.c) */
@@ -52,6 +56,10 @@ typedef struct fu_control {
 
 #define FU_CONTROL_MAX_ROOTS 4
 
+/* A sampled law's outputs waiting for their instant: the delay may be up to
+ * FU_CONTROL_QUEUE - 1 sampling periods. */
+#define FU_CONTROL_QUEUE 1024
+
 /* The controller's hybrid state. */
 typedef struct fu_ctl_state {
     fu_law law;           /* the law acting now (a swing-up becomes FEEDBACK) */
@@ -59,6 +67,8 @@ typedef struct fu_ctl_state {
     long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
     double held;          /* sampled feedback: u held since the last sample */
     long sample;          /* index of the last sample taken */
+    double queue[FU_CONTROL_QUEUE];   /* u_k at k % FU_CONTROL_QUEUE, from
+                           * its sample until it acts (a delay) */
     /* the root functions this state watches, kept by every function below
      * that changes the state (the roots are evaluated at every step) */
     int nroots;
@@ -112,11 +122,35 @@ void fu_control_switch_all(const fu_control *c, fu_ctl_state *st,
                            const double y[4], fu_ctl_cause *causes);
 
 /* The time of sampling instant k (k * period), and taking the sample k at
- * y: u held from now on. Only for a sampled feedback law. */
+ * y, the state as the controller reads it (fu_sensor_read): the law's
+ * u_k = -L (y - x0) through fu_control_hold. Only for a sampled feedback
+ * law. */
 int fu_control_sampled(const fu_control *c, const fu_ctl_state *st);
 double fu_control_sample_time(const fu_control *c, long k);
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4]);
+
+/* The amplifier: u rounded to the nearest multiple of c->resolution (a
+ * DAC), then the dead zone (0 where |u| <= dead_zone, else u - dead_zone
+ * sgn u), then saturated at the limit (limit and u_max, the tighter). */
+double fu_control_amplify(const fu_control *c, double u);
+
+/* A sampled law's output u for sample k: through fu_control_amplify, then
+ * held from k period + delay on. A delay of a whole number n of periods
+ * (within 1e-9 of a period) makes the sample apply u_{k-n} at once (0 while
+ * k < n: no command has arrived); any other delay applies u_k at its own
+ * instant by fu_control_apply (fu_control_apply_between). For a law
+ * outside this module that a driver samples at k period. */
+void fu_control_hold(const fu_control *c, fu_ctl_state *st, long k,
+                     double u);
+
+/* 1 when the delay is no whole number of periods: u_j then acts from
+ * fu_control_apply_time(c, j) = j period + delay, strictly between two
+ * samples, where the driver stops and calls fu_control_apply (u jumps);
+ * the samples themselves change nothing the integrator sees. */
+int fu_control_apply_between(const fu_control *c);
+double fu_control_apply_time(const fu_control *c, long j);
+void fu_control_apply(const fu_control *c, fu_ctl_state *st, long j);
 
 /* Saturation state matching u_raw (used at restarts, where u may jump):
  * saturated where u_raw is strictly beyond a limit. A u_raw exactly on a

@@ -1,7 +1,7 @@
 /* Scenario files: the INI document that describes one simulation run.
  *
  * Sections [model] [friction] [pendulum_friction] [initial] [input]
- * [motor] [solver] [output]; furuta-sim-scenario(5) gives every key with
+ * [motor] [sensor] [solver] [output]; furuta-sim-scenario(5) gives every key with
  * its unit, default and range (src/scenario_keys.c holds them). Loading
  * validates everything (unknown or duplicate keys, strict numbers, ranges,
  * cross-key rules) and reports the first problem as "FILE:LINE: message". */
@@ -43,6 +43,8 @@ typedef struct fu_scenario {
     /* [input] (open-loop types) and [motor] */
     fu_input in;
     fu_control ctl;           /* law FU_LAW_OPEN for open-loop inputs */
+    /* [sensor]: what a sampled law reads (inactive for any other input) */
+    fu_sensor sensor;
     /* [solver] */
     double t_end;
     fu_method method;
