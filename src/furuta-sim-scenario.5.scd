@@ -231,7 +231,8 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	  phi_k = -pi k (k - 1) / N.
 	- *table*: *file*, *interpolation*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
-	  *zeta2*; *about*, *period*, *limit*.
+	  *zeta2*; *about*, *period*, *limit*; sampled also *delay*,
+	  *resolution*, *dead_zone* (and *[sensor]*).
 	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
 	  *gains* or poles and *period*.
 
@@ -291,8 +292,11 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	t = delay u(0-), its value just before the run began (its value at 0
 	for an input continuous there; 0 for a *step* at *time* = 0). Default 0;
 	>= 0. For the open-loop types *constant*, *step*, *ramp*, *sine*,
-	*table*, *chirp*, *multisine*; *feedback* and *swingup* refuse it (a
-	delayed measurement or actuation has memory, which is not modelled).
+	*table*, *chirp*, *multisine*, and for a sampled *feedback* (*period*
+	> 0): the u computed at k\*period acts from k\*period + delay, 0 before
+	the first arrives (see *Measurements in the loop*); at most 1023
+	periods. A continuous *feedback* and *swingup* refuse it (a delayed
+	continuous law is a delay differential equation, not modelled).
 
 *about*
 	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
@@ -322,6 +326,16 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *gain*
 	The swing-up gain [rad/s^2 per J]. Required by *swingup*; > 0.
+
+*resolution*
+	A sampled *feedback*'s DAC [N m, or V]: the u it holds is rounded to
+	the nearest multiple of resolution, before the dead zone and *limit*.
+	Default 0 (none); >= 0; needs *period* > 0.
+
+*dead_zone*
+	A sampled *feedback*'s amplifier dead zone [N m, or V]: u becomes 0
+	where |u| <= dead_zone and u - dead_zone sgn(u) beyond, before *limit*.
+	Default 0 (none); >= 0; needs *period* > 0.
 
 *catch_angle*
 	Where the swing-up hands over to the balancing law: when |theta|
@@ -363,6 +377,35 @@ columns gain *u*.
 	Voltage limit [V], 0 for none. Default 0; >= 0. With a controller's
 	*limit* the tighter one applies; its corners are located like the
 	controller's.
+
+## [sensor]
+
+What a sampled *feedback* law (*period* > 0) reads at its sampling
+instants; any other input refuses the section (a continuous law would see
+every count change as a jump of u). The rows are measured by *[output]*'s
+keys of the same names, independently.
+
+*encoder_counts*
+	Counts per revolution of the encoders the controller reads: phi and
+	theta rounded to the nearest multiple of 2 pi / encoder_counts. Default
+	0 (not quantised); integer >= 0.
+
+*noise_std*
+	Standard deviation [rad] of Gaussian noise added to the angles the
+	controller reads, before quantising. Default 0; >= 0.
+
+*seed*
+	The loop's noise seed (its own stream). Default 1; integer >= 0.
+
+*velocity*
+	The velocities the controller reads: *exact*, *difference* (backward
+	differences of the measured angles), *tustin* or *backward_euler* (the
+	filter cutoff s/(s + cutoff) of the measured angles discretised at
+	*period* by that rule). Default *exact*.
+
+*cutoff*
+	The filter's corner [rad/s] for *tustin* and *backward_euler*.
+	Default 50 (the common 50 s/(s + 50)); > 0.
 
 ## [solver]
 
@@ -424,7 +467,8 @@ columns gain *u*.
 	The noise's seed: the same seed, the same noise (xoshiro256**,
 	Marsaglia's polar method). Default 1; integer >= 0.
 
-The integration is exact; only the rows are measured.
+The integration is exact; these keys measure only the rows (the
+controller's view is *[sensor]*).
 
 # NOTES
 
@@ -542,9 +586,10 @@ Every open-loop type (not *none*, *feedback*, *swingup*) also takes
 rigs) is modelled when a recording is replayed. Before *t = delay* it is
 *u(0-)*, the input's value just before the run began: its value at 0 for an
 input continuous there, and 0 for a *step* at *time = 0* (the step comes
-late too); for a table from *t = 0*, its first value. A feedback law
-refuses *delay* (a delayed measurement or actuation has memory, which is
-not modelled); its *period* is the zero-order hold of a sampled law.
+late too); for a table from *t = 0*, its first value. A sampled feedback
+law takes *delay* as its latency (*Measurements in the loop*, below); a
+continuous law and *swingup* refuse it (a delay differential equation,
+not modelled).
 
 A held table replays a recording's input column exactly: each change of
 value is a discontinuity where the integrator stops and restarts (a stamp
@@ -558,7 +603,7 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
 *(-pi, pi]*):
 
 *feedback*
-	keys: *gains = l_phi, l_phidot, l_theta, l_thetadot*, or the poles *omega1 zeta1 omega2 zeta2* (rad/s, *omega > 0*, *zeta >= 0*) for the continuous design of eq. (40) (upright) / (41) (hanging) — also when sampled; for the discrete design paste the *[input]* that *furuta-sim gains --period H* prints; *about* (*upright*); *period* [s] (0: continuous; *> 0*: sampled with zero-order hold); *limit* (0: none); *u*: *-L (x - x0)*, saturated at *±limit*
+	keys: *gains = l_phi, l_phidot, l_theta, l_thetadot*, or the poles *omega1 zeta1 omega2 zeta2* (rad/s, *omega > 0*, *zeta >= 0*) for the continuous design of eq. (40) (upright) / (41) (hanging) — also when sampled; for the discrete design paste the *[input]* that *furuta-sim gains --period H* prints; *about* (*upright*); *period* [s] (0: continuous; *> 0*: sampled with zero-order hold); *limit* (0: none); sampled: *delay*, *resolution*, *dead_zone* and *[sensor]* (*Measurements in the loop*); *u*: *-L (x - x0)*, saturated at *±limit*
 
 *swingup*
 	keys: *gain* [rad/s² per J] *> 0*, *limit* *> 0*, *catch_angle* [rad] (0.3, in *(0, pi)*), and the balancing law's *gains* or poles, *period*; *u*: energy control, then *feedback* about upright
@@ -643,12 +688,58 @@ To produce realistic recordings from the simulator:
 	integer *>= 0*: the same seed gives the same noise; default: 1
 
 
-Only the output rows are measured; the integration is exact (the velocity
+These keys measure the output rows only (what a sampled controller reads
+is *[sensor]*, below); the integration is exact (the velocity
 columns, *tau_u* and the events are those of the exact run; *energy* and
 *p_phi* are computed from the row as written, i.e. from the measured
 *theta*). The noise comes from xoshiro256\*\* (Blackman and Vigna) seeded
 through splitmix64, Gaussian pairs by Marsaglia's polar method, one pair
 (*phi*, *theta*) per row: deterministic on every platform, unlike *rand()*.
+
+## Measurements in the loop: [sensor], and a sampled law's delay, resolution, dead_zone
+
+A sampled *feedback* law sees what a real controller sees when the scenario
+says so. At each sampling instant *t_k = k period* it reads the state
+through *[sensor]*: the angles through the encoders, by the same
+definition as the rows (noise of *noise_std*, then rounding to
+*2 pi / encoder_counts*; its own stream from *[sensor] seed*), and the
+velocities as *velocity* says, each joint from its measured angle *q_k*:
+
+*exact*
+	the exact *phidot*, *thetadot* (the default)
+
+*difference*
+	*v_k = (q_k - q_(k-1)) / period*
+
+*tustin*
+	*v_k = a v_(k-1) + b (q_k - q_(k-1))*, *a = (2 - w period)/(2 + w period)*, *b = 2 w/(2 + w period)*: *w s/(s + w)* with *s = (2/period)(1 - 1/z)/(1 + 1/z)*, the bilinear rule (MATLAB's *c2d(..., 'tustin')*), stable for every *w period*
+
+*backward_euler*
+	the same with *a = 1/(1 + w period)*, *b = w/(1 + w period)*: *s = (1 - 1/z)/period*, the "dirty derivative" of embedded code
+
+
+(*w* is *cutoff*.) Before the first sample there is no earlier count:
+*q_(-1) = q_0*, *v_(-1) = 0*, so every estimator reads 0 at *t = 0*. The law
+computes *u_k = -L (x_k - x0)* from this measured *x_k* (the angle error
+wrapped from the measured *theta*), and its output goes through the
+amplifier: rounded to a multiple of *resolution*, then the dead zone
+(*0* where *|u| <= dead_zone*, else *u - dead_zone sgn(u)*), then saturated at
+*limit* (and *u_max*). It acts from *k period + delay* until the next one
+acts; before the first, u = 0. A *delay* within *1e-9* periods of a whole
+number *n* of periods is exactly *n* samples (*u_(k-n)* from *t_k*); any
+other delay adds the instants *k period + delay* as solver stops, where u
+jumps (the samples themselves then change nothing the integrator sees). So
+the integrator never steps across a change of u: measurement, delay and
+amplifier only change the value held.
+
+The output rows show the exact run (*tau_u*, *u* the value applied);
+*[output] encoder_counts*, *noise_std*, *seed* measure the rows
+independently. With the same three keys in both sections and *dt =
+period* (and no *events* rows, which draw noise too), the rows' *phi* and
+*theta* are exactly the angles the controller read. Continuous laws
+(*feedback* with *period = 0*, *swingup*) refuse *[sensor]*, *delay*,
+*resolution* and *dead_zone*: quantised angles would make u jump at every
+count change, which only a sampled law turns into held values.
 
 ## Exciting inputs: chirp and multisine
 

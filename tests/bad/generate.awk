@@ -14,7 +14,7 @@
 
 BEGIN {
     FS = "|"
-    nsec = split("model friction initial input motor solver output pendulum_friction", SECTIONS, " ")
+    nsec = split("model friction initial input motor sensor solver output pendulum_friction", SECTIONS, " ")
     for (i = 1; i <= nsec; i++)
         SECNO[SECTIONS[i]] = i
     for (i = 0; i < 256; i++)

@@ -44,7 +44,7 @@ def table(dump):
 
 
 WORD_KINDS = {'bool', 'method', 'friction', 'pfriction', 'input', 'about',
-              'interp'}
+              'interp', 'velocity'}
 
 
 def accepted_words(exe, valid, sec, name):

@@ -17,6 +17,7 @@ static const char *const kind_names[] = {
     [KIND_COLUMNS] = "columns", [KIND_ABOUT] = "about",
     [KIND_GAINS] = "gains", [KIND_FREQS] = "freqs",
     [KIND_INTERP] = "interp", [KIND_PATH] = "path",
+    [KIND_VELOCITY] = "velocity",
 };
 
 static const char *const range_names[] = {

@@ -25,8 +25,10 @@ input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
 input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
-input.interpolation input.delay
+input.interpolation input.delay input.resolution input.dead_zone
 motor.R_m motor.k_t motor.k_m motor.u_max
+sensor.encoder_counts sensor.noise_std sensor.seed sensor.velocity
+sensor.cutoff
 solver.t_end solver.method solver.rtol solver.atol solver.max_step
 solver.max_steps solver.max_events
 output.dt output.columns output.precision output.events
@@ -45,6 +47,7 @@ _furuta_sim_values() {
                          feedback swingup ;;
         input.about) echo upright hanging ;;
         input.interpolation) echo linear hold ;;
+        sensor.velocity) echo exact difference tustin backward_euler ;;
         solver.method) echo adams bdf ;;
         output.events) echo true false ;;
     esac
