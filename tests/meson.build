@@ -16,6 +16,7 @@ subdir('install')  # install, man page, completion; tools/plot, tools/sweep
 subdir('reliability')
 subdir('ident')      # identify (eqs. 44-46), measurements, chirp/multisine
 subdir('replay')     # replay: a scenario's model against recordings
+subdir('loop')       # measurements in the loop: [sensor], delay, amplifier
 if get_option('fuzz')
   subdir('fuzz')   # libFuzzer harnesses (clang only)
 endif
