@@ -99,9 +99,16 @@ delta = 0.097624828125
 [solver]
 t_end = 1
 EOT
-run fbdelay 2 "$tmp/fb.ini"
-has fbdelay.err "fb.ini:2: \[input\] delay: key not used by type = feedback"
-has fbdelay.err "a delay applies to the open-loop types constant, step, ramp, sine, table, chirp and multisine"
-empty fbdelay.out
+# a sampled feedback law takes a delay, its latency (tests/loop); a
+# continuous one and a swing-up refuse it
+run fbdelay 0 "$tmp/fb.ini"
+run ctdelay 2 --set input.period=0 "$tmp/fb.ini"
+has ctdelay.err "fb.ini:2: \[input\] delay = 0.001 needs period > 0: a sampled law's u_k acts from k period + delay; a continuous law's latency (a delay differential equation) is not modelled"
+empty ctdelay.out
+sed 's/^type = feedback$/type = swingup\ngain = 100\nlimit = 0.1/' "$tmp/fb.ini" >"$tmp/sw.ini"
+run swdelay 2 "$tmp/sw.ini"
+has swdelay.err "sw.ini:2: \[input\] delay: key not used by type = swingup"
+has swdelay.err "a delay applies to the open-loop types constant, step, ramp, sine, table, chirp and multisine and to a sampled feedback law"
+empty swdelay.out
 
 finish held

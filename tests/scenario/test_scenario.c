@@ -450,10 +450,14 @@ static void test_input_rules(void)
            "delay = nan\n",
            "case.ini:12: [input] delay = nan: expected a plain decimal number");
     REJECT(LUMPED SOLVER "[input]\ntype = feedback\ngains = 1, 2, 3, 4\n"
-           "period = 0.001\ndelay = 0.001\n",
-           "case.ini:12: [input] delay: key not used by type = feedback (it "
-           "uses about, gains, omega1, zeta1, omega2, zeta2, period, limit): "
-           "a delay applies to the open-loop types");
+           "delay = 0.001\n",
+           "case.ini:11: [input] delay = 0.001 needs period > 0: a sampled "
+           "law's u_k acts from k period + delay");
+    REJECT(LUMPED SOLVER "[input]\ntype = swingup\ngains = 1, 2, 3, 4\n"
+           "gain = 100\nlimit = 0.1\nperiod = 0.001\ndelay = 0.001\n",
+           "case.ini:14: [input] delay: key not used by type = swingup (it "
+           "uses gains, omega1, zeta1, omega2, zeta2, period, limit, gain, "
+           "catch_angle): a delay applies to the open-loop types");
     REJECT(LUMPED SOLVER "[input]\ntype = sine\namplitude = 1\n"
            "frequency = 1\ninterpolation = hold\n",
            "case.ini:12: [input] interpolation: key not used by type = sine");
