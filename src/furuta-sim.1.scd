@@ -283,7 +283,7 @@ Their options:
 
 A scenario is an INI file of *[section]* headers and *key = value* lines:
 *[model]*, *[friction]*, *[pendulum_friction]*, *[initial]*, *[input]*,
-*[motor]*, *[solver]* and *[output]*. Its format, every key with its unit,
+*[motor]*, *[sensor]*, *[solver]* and *[output]*. Its format, every key with its unit,
 default and range, and the shipped scenarios are in
 *furuta-sim-scenario*(5).
 

@@ -62,7 +62,9 @@ zero-order hold and `limit`); a [motor] with an open-loop input
 (tau_u = k_t (u - k_m phidot) / R_m) while u stays within u_max. Not
 supported (exit 2, saying so): multisine, swingup, feedback through a
 motor, continuous feedback with a limit, a motor's voltage reaching u_max,
-[output] encoder_counts and noise_std. [solver] method, max_steps and max_events are ignored.
+[output] encoder_counts and noise_std, [sensor] noise_std. A sampled law's
+[sensor] (encoders, velocity estimators), delay, resolution and dead_zone
+are supported. [solver] method, max_steps and max_events are ignored.
 Exit status: 0 ok, 2 bad scenario or command line, 3 solver failure.
 """
 
@@ -391,6 +393,25 @@ class Scenario:
         self.limit = self.num("input", "limit", "0")
         if self.period == 0 and self.limit > 0:
             raise ScenarioError("continuous feedback with a limit is not supported here")
+        # a sampled law's latency and amplifier, and what it reads
+        # ([sensor]), from furuta-sim-scenario(5), Measurements in the loop
+        self.delay = self.num("input", "delay", "0")
+        self.resolution = self.num("input", "resolution", "0")
+        self.dead_zone = self.num("input", "dead_zone", "0")
+        counts = int(self.get("sensor", "encoder_counts", "0"))
+        self.step = 2.0 * math.pi / counts if counts > 0 else 0.0
+        if self.num("sensor", "noise_std", "0") != 0:
+            raise ScenarioError("[sensor] noise_std is not supported here")
+        self.get("sensor", "seed", "1")
+        self.velocity = self.get("sensor", "velocity", "exact")
+        self.cutoff = self.num("sensor", "cutoff", "50")
+        if self.period == 0 and any(s == "sensor" for s, _ in self.given):
+            raise ScenarioError("[sensor] needs a sampled law")
+        r = self.delay / self.period if self.period > 0 else 0.0
+        self.delay_n = round(r)
+        self.delay_between = abs(r - self.delay_n) > 1e-9
+        if self.delay_between:
+            self.delay_n = math.floor(r)
 
 
 def pole_gains(sc, about, w1, z1, w2, z2):
@@ -470,13 +491,48 @@ class Model:
         """The k with e - 2 pi k in (-pi, pi]."""
         return math.ceil((e - math.pi) / (2.0 * math.pi))
 
-    def sample(self, y):
+    def measure(self, y):
+        """The state as the sampled law reads it ([sensor])."""
         sc = self.sc
-        e = y[2] - sc.theta0
-        u = self.law(y, self.wrap_branch(e))
+        q = [y[0], y[2]]
+        if sc.step > 0:
+            q = [round(x / sc.step) * sc.step for x in q]
+        v = [y[1], y[3]]
+        if sc.velocity != "exact":
+            T, w = sc.period, sc.cutoff
+            last = getattr(self, "q_last", None)
+            dq = [0.0, 0.0] if last is None else [q[0] - last[0], q[1] - last[1]]
+            vl = getattr(self, "v_last", [0.0, 0.0])
+            if sc.velocity == "difference":
+                v = [dq[0] / T, dq[1] / T]
+            else:
+                if sc.velocity == "tustin":
+                    a, b = (2 - w * T) / (2 + w * T), 2 * w / (2 + w * T)
+                else:   # backward_euler
+                    a, b = 1 / (1 + w * T), w / (1 + w * T)
+                v = [a * vl[0] + b * dq[0], a * vl[1] + b * dq[1]]
+            self.q_last, self.v_last = q, v
+        return [q[0], v[0], q[1], v[1]]
+
+    def sample(self, y):
+        """The sample k = self.k: u_k into the queue, held at once unless
+        the delay falls between samples (then apply())."""
+        sc = self.sc
+        m = self.measure(y)
+        u = self.law(m, self.wrap_branch(m[2] - sc.theta0))
+        if sc.resolution > 0:
+            u = round(u / sc.resolution) * sc.resolution + 0.0
+        if sc.dead_zone > 0:
+            u = 0.0 if abs(u) <= sc.dead_zone else u - math.copysign(sc.dead_zone, u)
         if sc.limit > 0:
             u = min(max(u, -sc.limit), sc.limit)
-        self.held = u
+        self.queue = getattr(self, "queue", []) + [u]
+        if not sc.delay_between:
+            k = len(self.queue) - 1
+            self.held = self.queue[k - sc.delay_n] if k >= sc.delay_n else 0.0
+
+    def apply(self, j):
+        self.held = self.queue[j]
 
     # ---------------------------------------------------- the mechanics
     def parts(self, t, y):
@@ -978,10 +1034,14 @@ def simulate(sc, out, events_out, method="DOP853"):
     model = Model(sc)
     times, t_stop = output_times(sc.t_end, sc.dt)
     samples = set()
+    applies = {}             # k period + delay -> k, a delay between samples
     if sc.period > 0:
         n = int(math.floor(sc.t_end / sc.period))
         samples = set(float(k) * sc.period for k in range(1, n + 1))
-    breaks = sorted(set(sc.breaks) | set(v for v in samples if v < sc.t_end))
+        if sc.delay_between:
+            applies = {float(k) * sc.period + sc.delay: k for k in range(n + 1)}
+    breaks = sorted(set(sc.breaks) | set(v for v in samples if v < sc.t_end)
+                    | set(v for v in applies if v < sc.t_end))
     writer = Writer(sc, model, out)
     y = list(map(float, sc.y0)) + ([0.0, 0.0] if model.works else [])
     t = 0.0
@@ -1069,6 +1129,8 @@ def simulate(sc, out, events_out, method="DOP853"):
                 break
             if t in samples:
                 model.sample(y)
+            if t in applies:
+                model.apply(applies[t])
             mode, logs = model.restart_all(mode, t, y)
             log_all(t, logs, y)
         else:

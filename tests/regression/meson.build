@@ -36,6 +36,7 @@ test_scenarios = [
   'karnopp-pendulum-stiction',
   'karnopp-sine-events',
   'karnopp-viscous-edges',
+  'loop-measured',
   'lumped-upright-fall',
   'pendulum-coulomb-decay',
   'step-coulomb',
