@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "furuta/measure.h"
 #include "mathconst.h"
 #include "names.h"
 
@@ -231,8 +232,8 @@ fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
-/* An external controller's u clamped at the limit; NaN (a failure) stays
- * NaN, which fmin would hide. */
+/* An external controller's u clamped at the limit (a continuous one);
+ * NaN (a failure) stays NaN, which fmin would hide. */
 static double external(const fu_control *c, const fu_ctl_state *st,
                        double t, const double y[4])
 {
@@ -240,16 +241,72 @@ static double external(const fu_control *c, const fu_ctl_state *st,
     return isnan(u) ? u : clamp(u, limit_of(c));
 }
 
+double fu_control_amplify(const fu_control *c, double u)
+{
+    if (c->resolution > 0)   /* + 0: a DAC has one zero, not -0 */
+        u = fu_measure_quantise(u, c->resolution) + 0.0;
+    if (c->dead_zone > 0)
+        u = fabs(u) <= c->dead_zone ? 0.0 : u - copysign(c->dead_zone, u);
+    return clamp(u, limit_of(c));
+}
+
+/* The delay in whole sampling periods, and in *between whether it leaves a
+ * fraction (then the floor). */
+static long delay_periods(const fu_control *c, int *between)
+{
+    *between = 0;
+    if (!(c->period > 0))
+        return 0;
+    const double r = c->delay / c->period, n = nearbyint(r);
+    *between = !(fabs(r - n) <= 1e-9);
+    return *between ? (long)floor(r) : (long)n;
+}
+
+int fu_control_apply_between(const fu_control *c)
+{
+    int between;
+    delay_periods(c, &between);
+    return c->period > 0 && between;
+}
+
+double fu_control_apply_time(const fu_control *c, long j)
+{
+    return (double)j * c->period + c->delay;
+}
+
+void fu_control_apply(const fu_control *c, fu_ctl_state *st, long j)
+{
+    (void)c;
+    st->held = st->queue[j % FU_CONTROL_QUEUE];
+}
+
+void fu_control_hold(const fu_control *c, fu_ctl_state *st, long k,
+                     double u)
+{
+    int between;
+    const long n = delay_periods(c, &between);
+    st->sample = k;
+    st->queue[k % FU_CONTROL_QUEUE] = fu_control_amplify(c, u);
+    if (!between)
+        st->held = k >= n ? st->queue[(k - n) % FU_CONTROL_QUEUE] : 0.0;
+}
+
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
-    st->sample = k;
     if (st->law == FU_LAW_EXTERNAL) {
-        st->held = external(c, st, fu_control_sample_time(c, k), y);
+        /* a failure (NaN) is held as it is: the driver stops there */
+        const double u = fu_extctl_update(st->ext, fu_control_sample_time(c, k),
+                                          y, 4);
+        if (isnan(u)) {
+            st->sample = k;
+            st->held = u;
+        } else {
+            fu_control_hold(c, st, k, u);
+        }
         return;
     }
-    st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
-                     limit_of(c));
+    fu_control_hold(c, st, k, feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y));
 }
 
 double fu_control_u_at(const fu_control *c, const fu_ctl_state *st,

@@ -16,7 +16,7 @@ BEGIN {
     FS = "|"
     # [controller] is free-form (any key is the controller's), written
     # after [input]; it is never the section a key is moved to
-    nsec = split("model friction initial input controller motor solver output pendulum_friction", SECTIONS, " ")
+    nsec = split("model friction initial input controller motor sensor solver output pendulum_friction", SECTIONS, " ")
     for (i = 1; i <= nsec; i++)
         SECNO[SECTIONS[i]] = i
     for (i = 0; i < 256; i++)

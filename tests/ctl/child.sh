@@ -6,7 +6,7 @@
 #   exit         answers 2 samples, then exits with status 3
 #   garbage      answers "hello"
 #   two_values   answers "1 2"
-#   two_lines    answers "0" twice per sample
+#   two_lines    answers "0" twice per sample, in one write
 #   nan          answers "nan"
 #   banner       writes a line before the first sample
 #   sleep        never answers (sleeps)
@@ -25,7 +25,7 @@ case $mode in
     exit) read -r line; echo 0; read -r line; echo 0; exit 3 ;;
     garbage) read -r line; echo hello ;;
     two_values) read -r line; echo "1 2" ;;
-    two_lines) while read -r line; do echo 0; echo 0; done ;;
+    two_lines) while read -r line; do printf '0\n0\n'; done ;;
     nan) read -r line; echo nan ;;
     banner) echo "controller ready"; while read -r line; do echo 0; done ;;
     sleep) exec sleep 1000 ;;

@@ -70,6 +70,20 @@ run pnolimit 0 --set "input.plugin=$mods/lund_balance.so" --set controller.limit
     "$ex/lund-balance-plugin.ini"
 cmp -s "$tmp/builtin.out" "$tmp/pnolimit.out" \
     && fail "without a limit the plugin gives the saturated run"
+# the loop's measurements apply to an external law as to the built-in one:
+# encoders, Tustin velocities, a 2.5-period delay, a DAC and a dead zone
+loop="--set sensor.encoder_counts=1024 --set sensor.velocity=tustin
+      --set input.delay=0.0025 --set input.resolution=0.001
+      --set input.dead_zone=0.002"
+# shellcheck disable=SC2086
+run mbuiltin 0 $loop "$root/scenarios/lund-balance-sampled.ini"
+# shellcheck disable=SC2086
+run mplugin 0 $loop --set "input.plugin=$mods/lund_balance.so" \
+    --set controller.limit=0 --set input.limit=0.1 "$ex/lund-balance-plugin.ini"
+"$csvcmp" --rtol 0 --atol 1e-12 "$tmp/mbuiltin.out" "$tmp/mplugin.out" \
+    || fail "measured in the loop, the plugin differs from the built-in law"
+cmp -s "$tmp/mbuiltin.out" "$tmp/builtin.out" \
+    && fail "the loop's measurements changed nothing"
 # the example plugin in continuous mode (period = 0), against the
 # continuous law of lund-balance.ini (the same model, poles and initial
 # state, no limit, t_end = 5): the same right-hand side
@@ -151,10 +165,8 @@ hasf garbage.err "t = 0: $label: answered 'hello': expected a plain decimal numb
 run two_values 3 --set controller.mode=two_values "$ssc"
 hasf two_values.err "t = 0: $label: answered '1 2': more than one value on the line, expected one number"
 run two_lines 3 --set controller.mode=two_lines "$ssc"
-# (the second line of sample k may come after sample k + 1 is sent, and
-# answer it: the one after shows; at 1 or 2 ms)
-hasf two_lines.err ": $label: wrote '0' before being asked: one line per sample, holding one number"
-grep -q '^furuta-sim: t = 0.00[12]: ' "$tmp/two_lines.err" || fail "two_lines: not at 1 or 2 ms"
+# (both lines in one write: the second is waiting at the next sample)
+hasf two_lines.err "t = 0.001: $label: wrote '0' before being asked: one line per sample, holding one number"
 run pnan 3 --set controller.mode=nan "$ssc"
 hasf pnan.err "t = 0: $label: answered 'nan': expected a plain decimal number"
 # (a banner that comes after the first sample is sent is that sample's
@@ -191,6 +203,10 @@ sed '/^period = /d' "$ssc" >"$tmp/noperiod.ini"
 refusedf noperiod 2 "$tmp/noperiod.ini:13: [input] type = process needs period" "$tmp/noperiod.ini"
 refusedf nodir 2 "[input] directory = no/such: cannot open $dir/no/such" --set input.directory=no/such "$ssc"
 refusedf filedir 2 "[input] directory = child.sh: $dir/child.sh is not a directory" --set input.directory=child.sh "$ssc"
+refusedf csensor 2 "[sensor] encoder_counts: key not used: the sensor is read by a sampled law ([input] type = feedback, plugin or process with period > 0); type = plugin with period = 0 is continuous" \
+    --set input.period=0 --set sensor.encoder_counts=1024 "$psc"
+refusedf cdelay 2 "[input] delay = 0.001 needs period > 0" \
+    --set input.period=0 --set input.delay=0.001 "$psc"
 refusedf ctlkey 2 "[controller] key 'a-b': a controller key is a name of letters, digits and '_'" --set controller.a-b=1 "$ssc"
 refusedf ctlunused 2 "[controller] x: the section is read only by [input] type = plugin or process (here type = feedback)" \
     --set controller.x=1 "$root/scenarios/lund-balance.ini"
