@@ -12,6 +12,7 @@ m_dep = cc.find_library('m', required : true)
 # for the libraries and headers directly, and say what to install if absent.
 sundials_link = get_option('sundials_link')
 sundials_libs = []
+sundials_names = []   # found, for libfuruta.a's users (pkg-config Libs.private)
 # SUNDIALS 7 moved the context and error handling into sundials_core.
 foreach name : ['sundials_cvode', 'sundials_nvecserial', 'sundials_core']
   lib = dependency('', required : false)
@@ -28,6 +29,7 @@ foreach name : ['sundials_cvode', 'sundials_nvecserial', 'sundials_core']
   endif
   if lib.found()
     sundials_libs += lib
+    sundials_names += name
   endif
 endforeach
 if not cc.has_header('cvode/cvode.h')
@@ -43,7 +45,13 @@ add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
 add_project_arguments(cc.get_supported_arguments('-ffp-contract=off'),
                       language : 'c')
 
+# The library's version (include/furuta/version.h) and its ABI version, the
+# shared library's soname (libfuruta.so.N).
+furuta_version = meson.project_version().split('.')
+furuta_abi_version = furuta_version[0]
+
 inc = include_directories('include')
+subdir('include/furuta')   # the installed headers, version.h
 subdir('src')
 subdir('tools')
 

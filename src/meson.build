@@ -25,6 +25,7 @@ lib_sources = files(
   'scenario_load.c',
   'sim.c',
   'table.c',
+  'version.c',
 )
 
 # The formatter's table of powers of ten, computed exactly at build time
@@ -39,18 +40,41 @@ lib_sources += fmt_pow10_h
 # (tests/fuzz) that compile lib_sources
 lib_inc = include_directories('.')
 
+# Installed, libfuruta.a is a real archive (meson makes the uninstalled
+# ones thin: lists of the build tree's object files).
 furuta_lib = static_library('furuta', lib_sources,
   include_directories : inc,
-  dependencies : [sundials_dep, m_dep])
+  dependencies : [sundials_dep, m_dep],
+  install : true)
 
 # libfuruta.so for callers outside the build (the Python binding, a C
-# program linked with pkg-config): the same objects, a versioned soname.
-# The programs built here link the static archive above.
+# program linked with pkg-config): the same objects, a versioned soname,
+# and only the public API exported (libfuruta.map). The programs built
+# here link the static archive above.
+furuta_map = files('libfuruta.map')
 furuta_shlib = shared_library('furuta',
   objects : furuta_lib.extract_all_objects(recursive : true),
   version : meson.project_version(),
-  soversion : meson.project_version().split('.')[0],
-  dependencies : [sundials_dep, m_dep])
+  soversion : furuta_abi_version,
+  link_args : ['-Wl,--version-script=' +
+               meson.current_source_dir() / 'libfuruta.map'],
+  link_depends : furuta_map,
+  dependencies : [sundials_dep, m_dep],
+  install : true)
+
+# furuta.pc: `pkg-config --cflags --libs furuta` (the shared library), and
+# with --static the libraries libfuruta.a needs. Debian's SUNDIALS has no
+# .pc files to require, so its libraries are plain -l flags.
+furuta_libs_private = []
+foreach name : sundials_names + ['m']
+  furuta_libs_private += '-l' + name
+endforeach
+pkg = import('pkgconfig')
+pkg.generate(furuta_shlib,
+  name : 'furuta',
+  filebase : 'furuta',
+  description : 'Furuta pendulum simulator library (exact stick-slip, CVODE)',
+  libraries_private : furuta_libs_private)
 
 furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
