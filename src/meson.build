@@ -23,6 +23,7 @@ lib_sources = files(
   'scenario_describe.c',
   'scenario_keys.c',
   'scenario_load.c',
+  'scenario_text.c',
   'sim.c',
   'table.c',
   'version.c',

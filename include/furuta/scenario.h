@@ -82,6 +82,17 @@ int fu_scenario_load_stream(FILE *in, const char *name,
                             const char *const *sets, int nsets,
                             fu_scenario *sc, fu_error *err);
 
+/* fu_scenario_load for a scenario held in memory: the len bytes at text
+ * (no terminating NUL needed; a NUL byte among them is an error), named
+ * `name` in messages ("NAME:LINE: message"; NULL: "<text>"). Relative table
+ * paths resolve against the directory part of name, as for
+ * fu_scenario_load_stream: name a text after the file it stands for to
+ * find that file's data/. Same overrides, results and failure contract as
+ * fu_scenario_load. */
+int fu_scenario_load_text(const char *text, size_t len, const char *name,
+                          const char *const *sets, int nsets,
+                          fu_scenario *sc, fu_error *err);
+
 /* Frees what sc owns. */
 void fu_scenario_free(fu_scenario *sc);
 
