@@ -1,6 +1,7 @@
 # Suite 'install': `meson install` into a DESTDIR, then the installed
 # binary on an installed scenario, `man -l` on the installed page and the
-# bash completion. Suite 'tools': tools/plot, tools/sweep, tools/bench
+# bash completion (install.sh), and a program built against the installed
+# libfuruta (library.sh). Suite 'tools': tools/plot, tools/sweep, tools/bench
 # (that it runs, not how fast) on the built binary, and tools/mutants
 # (mutants.sh: generation and a run on a fixture). The scripts install
 # what they lack (man-db, gnuplot-nox, parallel, GNU time) through
@@ -16,6 +17,17 @@ test('install', bash,
           meson.project_build_root(), meson.project_source_root(),
           furuta_exe],
   depends : [furuta_man],
+  env : tools_env,
+  suite : 'install',
+  timeout : 300)
+
+# libfuruta installed: a C program built against the staged tree with
+# pkg-config (shared and static), the headers, the exports, the version.
+test('library', bash,
+  args : [files('library.sh'), meson_prog.full_path(),
+          meson.project_build_root(), meson.project_source_root(),
+          furuta_exe],
+  depends : [furuta_shlib, furuta_lib, furuta_man],
   env : tools_env,
   suite : 'install',
   timeout : 300)

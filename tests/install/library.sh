@@ -1,0 +1,293 @@
+#!/usr/bin/env bash
+# Test 'library' (suite install): libfuruta as a program outside the build
+# sees it. `meson install` into a DESTDIR, then, with nothing but the
+# installed tree and pkg-config (PKG_CONFIG_PATH, PKG_CONFIG_SYSROOT_DIR):
+#  - the files: libfuruta.so -> .so.N -> .so.VERSION with soname
+#    libfuruta.so.N, N = FU_ABI_VERSION = the version's major; libfuruta.a a
+#    real archive (not the build tree's thin one); furuta.pc; the headers;
+#  - the headers: the private ones (fmt.h, npy.h, nvec.h) not installed;
+#    every installed one compiles on its own, included twice, as C11 with
+#    -Wall -Wextra -Werror -pedantic; furuta.h includes every one, and
+#    compiles and links as C++ (extern "C");
+#  - the exports: libfuruta.so's dynamic symbols are exactly the functions
+#    the installed headers declare (no SUNDIALS, no private fu_ function);
+#  - tests/install/libcheck.c, built with `pkg-config --cflags --libs
+#    furuta` (shared, run with LD_LIBRARY_PATH) and with `--static` (-static,
+#    no libfuruta.so needed): the version macros agree with fu_version(),
+#    fu_abi_version(), the project's version and `furuta-sim --version`;
+#    shipped scenarios loaded from their installed files and as text in
+#    memory (named after the file, so that a table's data/ is found), with
+#    and without --set overrides, run through row/event callbacks, give
+#    the trajectory and events bytes furuta-sim gives; bad scenarios (an
+#    unknown key, a NUL byte, a bad --set) come back as error values,
+#    "NAME:LINE: message" naming the text's name, status 2;
+#  - the README's "C library" example, compiled the same way, writes
+#    furuta-sim's bytes.
+# pkg-config and g++ are installed when missing (tools/lib/setup.sh); when
+# pkg-config cannot be, the test is skipped (77); without g++ only the C++
+# check is, and the test reports SKIP at the end.
+#
+# Usage: library.sh MESON BUILD_DIR SOURCE_DIR FURUTA_SIM
+set -euo pipefail
+
+meson=$1 build=$2 src=$3 exe=$4
+# meson test points LD_LIBRARY_PATH at the build tree: only the installed
+# library may be found here, where a run names it.
+unset LD_LIBRARY_PATH
+
+fail=0
+say() { printf '%s\n' "$*" >&2; }
+bad() { say "FAIL: $*"; fail=1; }
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/furuta-library.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+dest=$tmp/dest
+
+# shellcheck source=tools/lib/setup.sh
+. "$src/tools/lib/setup.sh"
+FU_REQUIREMENTS=()   # not the build's packages: only what this test adds
+fu_require "pkgconf|pkg-config"
+if ! (fu_with_lock fu_install_missing); then
+    say "SKIP: pkg-config could not be installed (see above)"
+    exit 77
+fi
+# shellcheck disable=SC2034  # read by fu_require and fu_install_missing
+FU_REQUIREMENTS=()
+fu_require "g++|g++"
+cxx_skip=
+if ! (fu_with_lock fu_install_missing); then
+    cxx_skip="g++ could not be installed (see above): furuta.h not tried as C++"
+fi
+
+# --- meson install into DESTDIR -------------------------------------------
+if ! "$meson" install -C "$build" --no-rebuild --destdir "$dest" \
+        >"$tmp/install.log" 2>&1; then
+    cat "$tmp/install.log" >&2
+    say "FAIL: meson install --destdir failed"
+    exit 1
+fi
+dirs=$("$meson" introspect "$build" --buildoptions --projectinfo | python3 -c '
+import json, sys
+intro = json.load(sys.stdin)
+opts = {o["name"]: o["value"] for o in intro["buildoptions"]}
+prefix = opts["prefix"]
+for name in ("libdir", "includedir", "datadir"):
+    d = opts[name]
+    print(d if d.startswith("/") else prefix.rstrip("/") + "/" + d)
+print(intro["projectinfo"]["version"])
+')
+{ read -r libdir; read -r includedir; read -r datadir; read -r version; } <<<"$dirs"
+lib=$dest$libdir
+hdr=$dest$includedir/furuta
+share=$dest$datadir/furuta-sim/scenarios
+major=${version%%.*}
+
+# --- the files ------------------------------------------------------------
+for f in "$lib/libfuruta.so.$version" "$lib/libfuruta.a" \
+         "$lib/pkgconfig/furuta.pc" "$hdr/furuta.h" "$hdr/version.h"; do
+    [ -f "$f" ] || bad "not installed: ${f#"$dest"}"
+done
+[ "$(readlink "$lib/libfuruta.so" 2>/dev/null)" = "libfuruta.so.$major" ] ||
+    bad "libfuruta.so does not point to libfuruta.so.$major"
+[ "$(readlink "$lib/libfuruta.so.$major" 2>/dev/null)" = "libfuruta.so.$version" ] ||
+    bad "libfuruta.so.$major does not point to libfuruta.so.$version"
+soname=$(readelf -d "$lib/libfuruta.so.$version" 2>/dev/null |
+    sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
+[ "$soname" = "libfuruta.so.$major" ] ||
+    bad "soname is '$soname', want libfuruta.so.$major"
+abi=$(sed -n 's/^#define FU_ABI_VERSION \([0-9]*\)$/\1/p' "$hdr/version.h")
+[ "$abi" = "$major" ] || bad "FU_ABI_VERSION is '$abi', want $major (the soname's)"
+[ "$(head -c 8 "$lib/libfuruta.a" 2>/dev/null)" = '!<arch>' ] ||
+    bad "libfuruta.a is not a real archive (thin: $(head -c 7 "$lib/libfuruta.a"))"
+[ "$fail" -eq 0 ] || exit 1
+
+# --- pkg-config, on the staged tree only ----------------------------------
+export PKG_CONFIG_PATH=$lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$dest
+cflags=$(pkg-config --cflags furuta) || bad "pkg-config --cflags furuta failed"
+libs=$(pkg-config --libs furuta) || bad "pkg-config --libs furuta failed"
+slibs=$(pkg-config --static --libs furuta) || bad "pkg-config --static --libs failed"
+[ "$(pkg-config --modversion furuta)" = "$version" ] ||
+    bad "pkg-config --modversion furuta: $(pkg-config --modversion furuta)"
+case " $cflags " in *" -I$dest$includedir "*) ;; *) bad "--cflags: $cflags" ;; esac
+for l in -lsundials_cvode -lsundials_nvecserial -lm; do
+    case " $slibs " in *" $l "*) ;; *) bad "--static --libs lacks $l: $slibs" ;; esac
+done
+[ "$fail" -eq 0 ] || exit 1
+# shellcheck disable=SC2086  # the flags are words
+cc_shared() { gcc -std=c11 -Wall -Wextra -Werror -pedantic "$@" $cflags $libs; }
+# shellcheck disable=SC2086
+cc_static() { gcc -std=c11 -Wall -Wextra -Werror -pedantic -static "$@" $cflags $slibs; }
+
+# --- the headers ----------------------------------------------------------
+for h in fmt.h npy.h nvec.h; do
+    [ -e "$hdr/$h" ] && bad "the private header $h is installed"
+done
+headers=$(cd "$hdr" && ls -- *.h)
+[ "$(wc -w <<<"$headers")" -ge 15 ] || bad "only $(wc -w <<<"$headers") headers installed"
+for h in $headers; do
+    printf '#include <furuta/%s>\n#include <furuta/%s>\n' "$h" "$h" >"$tmp/one.c"
+    # shellcheck disable=SC2086
+    gcc -std=c11 -Wall -Wextra -Werror -pedantic $cflags -c "$tmp/one.c" \
+        -o "$tmp/one.o" 2>"$tmp/one.err" ||
+        bad "furuta/$h does not compile on its own: $(head -5 "$tmp/one.err")"
+    [ "$h" = furuta.h ] && continue
+    grep -qx "#include \"furuta/$h\"" "$hdr/furuta.h" ||
+        bad "furuta/furuta.h does not include furuta/$h"
+done
+if [ -z "$cxx_skip" ]; then
+    cat >"$tmp/cxx.cc" <<'EOF'
+#include <furuta/furuta.h>
+#include <cstdio>
+int main()
+{
+    fu_error err;
+    fu_error_clear(&err);
+    std::printf("%s %d\n", fu_version(), fu_abi_version());
+    return err.set;
+}
+EOF
+    # shellcheck disable=SC2086
+    if g++ -std=c++11 -Wall -Wextra -Werror -pedantic -o "$tmp/cxx" "$tmp/cxx.cc" \
+            $cflags $libs 2>"$tmp/cxx.err"; then
+        [ "$(LD_LIBRARY_PATH=$lib "$tmp/cxx")" = "$version $major" ] ||
+            bad "the C++ program says: $(LD_LIBRARY_PATH=$lib "$tmp/cxx" 2>&1)"
+    else
+        bad "furuta.h as C++ does not compile or link: $(head -5 "$tmp/cxx.err")"
+    fi
+fi
+
+# --- the exports ----------------------------------------------------------
+# shellcheck disable=SC2086
+gcc -E -P $cflags "$hdr/furuta.h" | grep -oE '\bfu_[a-z0-9_]+ *\(' |
+    tr -d ' (' | sort -u >"$tmp/declared"
+nm -D --defined-only "$lib/libfuruta.so.$version" | awk '{ print $NF }' |
+    sed 's/@.*//' | sort -u >"$tmp/exported"
+[ "$(wc -l <"$tmp/declared")" -ge 100 ] || bad "few functions declared: $(wc -l <"$tmp/declared")"
+if ! cmp -s "$tmp/declared" "$tmp/exported"; then
+    bad "libfuruta.so exports other than the installed headers' functions:
+  exported, not declared: $(comm -13 "$tmp/declared" "$tmp/exported" | head -20 | tr '\n' ' ')
+  declared, not exported: $(comm -23 "$tmp/declared" "$tmp/exported" | head -20 | tr '\n' ' ')"
+fi
+
+# --- a program against the installed library ------------------------------
+cc_shared -o "$tmp/libcheck" "$src/tests/install/libcheck.c" 2>"$tmp/cc.err" ||
+    bad "libcheck.c (shared) does not build: $(head -5 "$tmp/cc.err")"
+cc_static -o "$tmp/libcheck-static" "$src/tests/install/libcheck.c" 2>"$tmp/cc.err" ||
+    bad "libcheck.c (--static) does not build: $(head -5 "$tmp/cc.err")"
+[ "$fail" -eq 0 ] || exit 1
+# (grep reads files here: with pipefail, `cmd | grep -q` fails when grep
+# stops reading first)
+readelf -d "$tmp/libcheck" >"$tmp/dynamic"
+readelf -d "$tmp/libcheck-static" >"$tmp/dynamic-static"
+LD_LIBRARY_PATH=$lib ldd "$tmp/libcheck" >"$tmp/ldd"
+grep -qF "[libfuruta.so.$major]" "$tmp/dynamic" ||
+    bad "the shared libcheck does not need libfuruta.so.$major"
+grep -q 'libfuruta' "$tmp/dynamic-static" &&
+    bad "the static libcheck needs a shared libfuruta"
+grep -qF "$lib/libfuruta.so.$major " "$tmp/ldd" ||
+    bad "the shared libcheck does not load the installed libfuruta: $(cat "$tmp/ldd")"
+
+cli_version=$("$exe" --version | awk 'NR == 1 { print $2 }')
+for prog in libcheck libcheck-static; do
+    run=("$tmp/$prog")
+    [ "$prog" = libcheck ] && run=(env "LD_LIBRARY_PATH=$lib" "$tmp/$prog")
+    got=$("${run[@]}" version) || bad "$prog version: status $?: $got"
+    [ "$got" = "$version $version $major $major $version" ] ||
+        bad "$prog version: '$got', want '$version $version $major $major $version'"
+    [ "$cli_version" = "$version" ] || bad "furuta-sim --version says $cli_version"
+
+    # run HOW SCENARIO NAME [SET...]: libcheck and furuta-sim give the
+    # same trajectory and events bytes.
+    check_run() {
+        local how=$1 scen=$2 name=$3 tag
+        shift 3
+        tag=$prog-$how-${scen##*/}
+        local sets=() s
+        for s in "$@"; do sets+=(--set "$s"); done
+        local status=0
+        "${run[@]}" run "$how" "$scen" "$name" "$tmp/$tag.csv" \
+            "$tmp/$tag.events" "$@" >"$tmp/$tag.out" 2>"$tmp/$tag.err" || status=$?
+        if [ "$status" -ne 0 ]; then
+            bad "$tag: status $status: $(cat "$tmp/$tag.err")"
+            return
+        fi
+        "$exe" "${sets[@]}" --events "$tmp/$tag.cli-events" "$scen" \
+            >"$tmp/$tag.cli.csv"
+        cmp -s "$tmp/$tag.csv" "$tmp/$tag.cli.csv" ||
+            bad "$tag: the library's rows are not furuta-sim's"
+        cmp -s "$tmp/$tag.events" "$tmp/$tag.cli-events" ||
+            bad "$tag: the library's events are not furuta-sim's"
+        local rows events
+        rows=$(($(wc -l <"$tmp/$tag.cli.csv") - 1))
+        events=$(($(wc -l <"$tmp/$tag.cli-events") - 1))
+        [ "$(cat "$tmp/$tag.out")" = "rows $rows events $events" ] ||
+            bad "$tag: says '$(cat "$tmp/$tag.out")', want 'rows $rows events $events'"
+        [ "$rows" -gt 100 ] || bad "$tag: only $rows rows"
+        echo "$events" >"$tmp/$tag.nevents"
+    }
+    for how in file text; do
+        check_run "$how" "$share/lund-release.ini" "$share/lund-release.ini"
+        check_run "$how" "$share/table-input.ini" "$share/table-input.ini"
+        check_run "$how" "$share/sine-stickslip.ini" "$share/sine-stickslip.ini" \
+            output.dt=0.004 friction.tau_s=0.018 output.events=false
+    done
+    [ "$(cat "$tmp/$prog-text-sine-stickslip.ini.nevents")" -gt 0 ] ||
+        bad "sine-stickslip.ini has no events: the callback is not tried"
+
+    # bad NAME FILE [SET...] WANT: the error value's message starts with WANT
+    # and its status is 2 (FU_EXIT_USAGE).
+    check_bad() {
+        local file=$1 name=$2 want=$3 status=0
+        shift 3
+        "${run[@]}" bad "$file" "$name" "$@" >"$tmp/bad.out" 2>&1 || status=$?
+        [ "$status" -eq 2 ] ||
+            bad "$prog bad ${file##*/}: status $status, want 2: $(cat "$tmp/bad.out")"
+        case $(cat "$tmp/bad.out") in
+            "$want"*) ;;
+            *) bad "$prog bad ${file##*/}: '$(cat "$tmp/bad.out")', want '$want...'" ;;
+        esac
+    }
+    sed 's/^phidot = .*/phidot = 0\nbogus = 1/' "$share/lund-release.ini" >"$tmp/unknown.ini"
+    line=$(grep -n '^bogus = 1$' "$tmp/unknown.ini" | cut -d: -f1)
+    [ -n "$line" ] || bad "the unknown key was not put in"
+    check_bad "$tmp/unknown.ini" "my/unknown.ini" \
+        "my/unknown.ini:$line: [initial] unknown key 'bogus'"
+    printf '[model]\nalpha = 1\0\n' >"$tmp/nul.ini"
+    check_bad "$tmp/nul.ini" "nul-text" "nul-text:2: NUL byte"
+    check_bad "$share/lund-release.ini" "x.ini" \
+        "--set friction.tau_s=nope: [friction] tau_s = nope" friction.tau_s=nope
+    : >"$tmp/empty.ini"
+    check_bad "$tmp/empty.ini" "<empty>" "<empty>: [model] no model parameters"
+done
+
+# --- the README's example -------------------------------------------------
+awk '/^## C library/ { in_sec = 1; next }
+     /^## / { in_sec = 0 }
+     in_sec && /^```c$/ { code = 1; next }
+     code && /^```$/ { exit }
+     code { print }' "$src/README.md" >"$tmp/example.c"
+if [ "$(wc -l <"$tmp/example.c")" -lt 10 ]; then
+    bad "no C example in the README's 'C library' section"
+elif ! cc_shared -o "$tmp/example" "$tmp/example.c" 2>"$tmp/example.err"; then
+    bad "the README's example does not build: $(head -5 "$tmp/example.err")"
+else
+    LD_LIBRARY_PATH=$lib "$tmp/example" "$share/lund-release.ini" \
+        >"$tmp/example.csv" 2>"$tmp/example.err" ||
+        bad "the README's example: status $?: $(cat "$tmp/example.err")"
+    "$exe" "$share/lund-release.ini" >"$tmp/cli.csv"
+    cmp -s "$tmp/example.csv" "$tmp/cli.csv" ||
+        bad "the README's example does not write furuta-sim's bytes"
+    status=0
+    LD_LIBRARY_PATH=$lib "$tmp/example" "$tmp/unknown.ini" >/dev/null \
+        2>"$tmp/example.err" || status=$?
+    if [ "$status" -ne 2 ] || ! grep -qF "unknown.ini:$line: " "$tmp/example.err"; then
+        bad "the README's example on a bad scenario: status $status: $(cat "$tmp/example.err")"
+    fi
+fi
+
+[ "$fail" -eq 0 ] || exit 1
+if [ -n "$cxx_skip" ]; then
+    say "SKIP: $cxx_skip (everything else passed)"
+    exit 77
+fi
+echo "library: libfuruta installed, linked with pkg-config (shared, static) and working"
