@@ -75,8 +75,9 @@ for name in ("libdir", "includedir", "datadir"):
     d = opts[name]
     print(d if d.startswith("/") else prefix.rstrip("/") + "/" + d)
 print(intro["projectinfo"]["version"])
+print(opts["b_sanitize"])
 ')
-{ read -r libdir; read -r includedir; read -r datadir; read -r version; } <<<"$dirs"
+{ read -r libdir; read -r includedir; read -r datadir; read -r version; read -r sanitize; } <<<"$dirs"
 lib=$dest$libdir
 hdr=$dest$includedir/furuta
 share=$dest$datadir/furuta-sim/scenarios
@@ -113,10 +114,23 @@ for l in -lsundials_cvode -lsundials_nvecserial -lm; do
     case " $slibs " in *" $l "*) ;; *) bad "--static --libs lacks $l: $slibs" ;; esac
 done
 [ "$fail" -eq 0 ] || exit 1
+# A library built with sanitizers (.ci/run's second build) needs their
+# run-time libraries, which are shared: there the "static" program links
+# libfuruta.a (and what --static adds) into a dynamic executable.
+san=() static=(-static)
+if [ "$sanitize" != none ]; then
+    san=("-fsanitize=$sanitize")
+    static=()
+    slibs=" $slibs "
+    slibs=${slibs// -lfuruta / -Wl,-Bstatic -lfuruta -Wl,-Bdynamic }
+fi
 # shellcheck disable=SC2086  # the flags are words
-cc_shared() { gcc -std=c11 -Wall -Wextra -Werror -pedantic "$@" $cflags $libs; }
+cc_shared() { gcc -std=c11 -Wall -Wextra -Werror -pedantic "${san[@]}" "$@" $cflags $libs; }
 # shellcheck disable=SC2086
-cc_static() { gcc -std=c11 -Wall -Wextra -Werror -pedantic -static "$@" $cflags $slibs; }
+cc_static() {
+    gcc -std=c11 -Wall -Wextra -Werror -pedantic "${san[@]}" "${static[@]}" "$@" \
+        $cflags $slibs
+}
 
 # --- the headers ----------------------------------------------------------
 for h in fmt.h npy.h nvec.h; do
@@ -147,8 +161,8 @@ int main()
 }
 EOF
     # shellcheck disable=SC2086
-    if g++ -std=c++11 -Wall -Wextra -Werror -pedantic -o "$tmp/cxx" "$tmp/cxx.cc" \
-            $cflags $libs 2>"$tmp/cxx.err"; then
+    if g++ -std=c++11 -Wall -Wextra -Werror -pedantic "${san[@]}" -o "$tmp/cxx" \
+            "$tmp/cxx.cc" $cflags $libs 2>"$tmp/cxx.err"; then
         [ "$(LD_LIBRARY_PATH=$lib "$tmp/cxx")" = "$version $major" ] ||
             bad "the C++ program says: $(LD_LIBRARY_PATH=$lib "$tmp/cxx" 2>&1)"
     else
