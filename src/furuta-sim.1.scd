@@ -1167,6 +1167,15 @@ starts about 0.7 ms faster again; *tools/bench* measures that build (with
 combined with the sanitizers, and valgrind cannot follow a static
 program's heap, so the test builds stay dynamic.
 
+*meson install* also installs the library the command is built on,
+*libfuruta.so.0* and *libfuruta.a*, its headers (*include/furuta/*) and
+*furuta.pc*: *pkg-config --cflags --libs furuta* links the shared library,
+*--static* adds SUNDIALS and libm for the archive. The shared library
+carries SUNDIALS when it is linked from the archives, but exports only its
+own *fu_* functions, none of SUNDIALS'. The
+README's "C library" has an example; each header gives its functions'
+contracts, *furuta/version.h* the version macros and *fu_version*().
+
 Debian bookworm's SUNDIALS is compiled without optimisation (its
 code keeps every variable on the stack); the vector arithmetic CVODE does
 on this model's 4-element vectors, two thirds of its work, is therefore
