@@ -10,7 +10,8 @@
 #    -Wall -Wextra -Werror -pedantic; furuta.h includes every one, and
 #    compiles and links as C++ (extern "C");
 #  - the exports: libfuruta.so's dynamic symbols are exactly the functions
-#    the installed headers declare (no SUNDIALS, no private fu_ function);
+#    the installed headers declare and the library defines (no SUNDIALS, no
+#    private fu_ function);
 #  - tests/install/libcheck.c, built with `pkg-config --cflags --libs
 #    furuta` (shared, run with LD_LIBRARY_PATH) and with `--static` (-static,
 #    no libfuruta.so needed): the version macros agree with fu_version(),
@@ -171,16 +172,23 @@ EOF
 fi
 
 # --- the exports ----------------------------------------------------------
+# Every exported symbol is a function an installed header declares, and
+# every such function the library defines (libfuruta.a) is exported; a
+# declared function the library does not define (an entry point a plugin
+# implements) is not the library's to export.
 # shellcheck disable=SC2086
 gcc -E -P $cflags "$hdr/furuta.h" | grep -oE '\bfu_[a-z0-9_]+ *\(' |
     tr -d ' (' | sort -u >"$tmp/declared"
 nm -D --defined-only "$lib/libfuruta.so.$version" | awk '{ print $NF }' |
     sed 's/@.*//' | sort -u >"$tmp/exported"
-[ "$(wc -l <"$tmp/declared")" -ge 100 ] || bad "few functions declared: $(wc -l <"$tmp/declared")"
-if ! cmp -s "$tmp/declared" "$tmp/exported"; then
-    bad "libfuruta.so exports other than the installed headers' functions:
-  exported, not declared: $(comm -13 "$tmp/declared" "$tmp/exported" | head -20 | tr '\n' ' ')
-  declared, not exported: $(comm -23 "$tmp/declared" "$tmp/exported" | head -20 | tr '\n' ' ')"
+nm --defined-only "$lib/libfuruta.a" | awk 'NF == 3 && $2 ~ /[TDRB]/ { print $3 }' |
+    sort -u >"$tmp/defined"
+comm -12 "$tmp/declared" "$tmp/defined" >"$tmp/api"
+[ "$(wc -l <"$tmp/api")" -ge 100 ] || bad "few functions declared and defined: $(wc -l <"$tmp/api")"
+if ! cmp -s "$tmp/api" "$tmp/exported"; then
+    bad "libfuruta.so's exports are not the installed headers' functions:
+  exported, not declared: $(comm -13 "$tmp/api" "$tmp/exported" | head -20 | tr '\n' ' ')
+  declared, not exported: $(comm -23 "$tmp/api" "$tmp/exported" | head -20 | tr '\n' ' ')"
 fi
 
 # --- a program against the installed library ------------------------------
