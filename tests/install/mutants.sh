@@ -4,7 +4,8 @@
 # long and is not part of the suite; here
 #  - on the real tree, --list only (nothing built): deterministic (twice
 #    the same, --max 60 twice the same, another --seed another choice),
-#    --max 60 gives 60 mutants covering every C file under src/, --file,
+#    --max 60 gives 60 mutants covering every C file under src/ that has
+#    one (all but at most 2), --file,
 #    --op and --only select what they say, and the equivalent file has no
 #    entry that matches no mutant (a stale entry is a warning);
 #  - on tests/install/mutants-fixture (a tiny meson project): --list is
@@ -48,7 +49,11 @@ ids "$tmp/all1" >"$tmp/all.ids"
 ids "$tmp/s1" | grep -vxF -f "$tmp/all.ids" >/dev/null &&
     bad "--max 60 chose IDs that --list does not have"
 sort -u "$tmp/all.ids" | cmp -s - <(sort "$tmp/all.ids") || bad "IDs are not unique"
-(cd "$src" && find src -name '*.c' | sort) >"$tmp/files"
+# (every file that has a mutant: src/version.c, two returns of constants,
+# has none)
+cut -d: -f1 "$tmp/all.ids" | sort -u >"$tmp/files"
+[ "$(wc -l <"$tmp/files")" -ge "$(($(find "$src/src" -name '*.c' | wc -l) - 2))" ] ||
+    bad "--list has mutants in only $(wc -l <"$tmp/files") of the C files under src/"
 ids "$tmp/s1" | cut -d: -f1 | sort -u | cmp -s - "$tmp/files" ||
     bad "--max 60 does not cover every file: $(ids "$tmp/s1" | cut -d: -f1 | sort -u | comm -13 - "$tmp/files" | tr '\n' ' ')"
 "$tool" --list --file src/friction.c >"$tmp/fr" || bad "--file failed"
