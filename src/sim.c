@@ -107,8 +107,8 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
                          double *u)
 {
     const fu_scenario *sc = d->sc;
-    const double signal = fu_control_u(&sc->ctl, &d->ctl, &sc->p,
-                                       open_input(d, t), y);
+    const double signal = fu_control_u_at(&sc->ctl, &d->ctl, &sc->p, t,
+                                          open_input(d, t), y);
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
@@ -215,6 +215,9 @@ static void on_cvode_error(int code, const char *module, const char *func,
 /* Records a failed SUNDIALS call "what" with flag and CVODE's message. */
 static int cvode_failed(driver *d, const char *what, int flag, double t)
 {
+    /* a continuous external controller that failed: its NaN failed CVODE */
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     char *name = CVodeGetReturnFlagName(flag);
     char nan[128] = "";
     if (d->nan_in)
@@ -298,6 +301,8 @@ static int emit(driver *d, double t, const double y[4], const double *w)
 {
     fu_sample s;
     sample_at(d, t, y, &s);
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     s.work_f = w ? w[0] : 0.0;
     s.work_u = w ? w[1] : 0.0;
     d->stats->rows++;
@@ -730,6 +735,8 @@ static int on_stop(driver *d, double t, double t_stop)
         double m[4];   /* the state as the controller reads it */
         fu_sensor_read(&d->sensor, N_VGetArrayPointer(d->y), m);
         fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample, m);
+        if (fu_control_check(&d->ctl, d->err) != 0)
+            return -1;
         d->next_sample = sample_after(d, t_stop);
         jump |= !fu_control_apply_between(&d->sc->ctl);
     }
@@ -960,9 +967,14 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     double m0[4];   /* y0 as a sampled law reads it (else y0 itself) */
     memcpy(m0, sc->y0, sizeof m0);
     fu_sensor_init(&d.sensor, &sc->sensor, sc->ctl.period);
-    if (sc->ctl.law == FU_LAW_FEEDBACK && sc->ctl.period > 0)
+    if ((sc->ctl.law == FU_LAW_FEEDBACK || sc->ctl.law == FU_LAW_EXTERNAL)
+        && sc->ctl.period > 0)
         fu_sensor_read(&d.sensor, sc->y0, m0);
-    fu_control_init(&sc->ctl, &d.ctl, &sc->p, m0, open_input(&d, t));
+    if (fu_control_start(&sc->ctl, &d.ctl, &sc->p, m0, open_input(&d, t),
+                         err) != 0) {
+        free_run(&run);
+        return FU_SIM_SOLVER;
+    }
     d.next_sample = sample_after(&d, t);
     d.next_apply = apply_after(&d, -INFINITY);
     const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
@@ -977,6 +989,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
         rc = advance(&d, &t);
     d.stats->t_reached = t;
     free_solver(&d);
+    fu_control_stop(&d.ctl);
     free_run(&run);
     return rc == 0 ? FU_SIM_OK : d.failure;
 }
