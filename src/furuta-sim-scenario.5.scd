@@ -385,7 +385,9 @@ columns gain *u*.
 
 *max_steps*
 	Solver steps allowed between two output rows before the run fails.
-	Default 10000; integer >= 1.
+	With *method = adams* the failure's message suggests *bdf*: a stiff
+	case (heavy viscous friction, say) takes Adams thousands of steps where
+	BDF takes a few hundred. Default 10000; integer >= 1.
 
 *max_events*
 	Mode switches allowed in the whole run; exceeding it is a solver failure

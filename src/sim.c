@@ -861,11 +861,16 @@ static int advance(driver *d, double *t)
     const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
     if (flag < 0)
         return cvode_failed(d, "CVode", flag, *t);
+    /* Adams (non-stiff, fixed-point iteration) crawls on a stiff case,
+     * where BDF with Newton takes a few hundred steps: say so */
     if (++d->steps_since_row > d->sc->max_steps)
         return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g, mode %s: more than [solver] max_steps = %ld solver "
-            "steps between two output rows", *t,
-            mode_name(d, d->mode), d->sc->max_steps);
+            "steps between two output rows%s", *t,
+            mode_name(d, d->mode), d->sc->max_steps,
+            d->sc->method == FU_METHOD_ADAMS
+                ? " (with method = adams: if the problem is stiff, "
+                  "[solver] method = bdf takes far fewer steps)" : "");
     if (emit_rows_before(d, *t) != 0 || advance_work(d, *t) != 0)
         return -1;
     if (flag == CV_ROOT_RETURN) {

@@ -48,6 +48,17 @@ has "maxsteps.err" "mode "
 has "maxsteps.err" "max_steps"
 complete_rows "$tmp/maxsteps.out"
 
+# a stiff case (tau_v = 100 N m s on the arm: a time constant of 3e-5 s)
+# exhausts max_steps with Adams, whose message suggests BDF, which runs it
+stiff="--set friction.tau_v=100 --set output.dt=1 --set solver.t_end=2"
+run stiff_adams 3 $stiff --set solver.method=adams "$dir/../../scenarios/viscous-spin.ini"
+has "stiff_adams.err" "max_steps = 10000"
+has "stiff_adams.err" "method = bdf takes far fewer steps"
+run stiff_bdf 0 $stiff --set solver.method=bdf "$dir/../../scenarios/viscous-spin.ini"
+run maxsteps_bdf 3 --set solver.max_steps=1 --set solver.method=bdf "$sc"
+has "maxsteps_bdf.err" "max_steps = 1 "
+grep -q "method = bdf" "$tmp/maxsteps_bdf.err" && fail "maxsteps_bdf: BDF suggested to a BDF run"
+
 run nan 3 --set initial.thetadot=1e200 "$sc"
 has "nan.err" "NaN in the"
 has "nan.err" "CV_"
