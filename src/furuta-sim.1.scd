@@ -17,7 +17,7 @@ stick-slip friction
 
 *furuta-sim* [_OPTIONS_] _SCENARIO_
 
-*furuta-sim describe* [*--set* _SECTION.KEY_=_VALUE_]... _SCENARIO_
+*furuta-sim describe* [*--set* _SECTION.KEY_=_VALUE_]... [*--unset* _SECTION.KEY_]... _SCENARIO_
 
 *furuta-sim equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
 
@@ -54,6 +54,16 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	Override or add a scenario key, e.g. *--set friction.tau_s=0.02*.
 	Repeatable; the last one wins. Validated exactly like the file; errors
 	name the *--set*. Also accepted by every subcommand.
+
+*--unset* _SECTION.KEY_
+	Remove a scenario key, as if the file had not given it: its default
+	applies, or none (a required key is then missing). Overrides apply in
+	the order given, mixed with *--set*. For example, a scenario with a
+	viscous arm runs without friction with *--set friction.model=none*
+	*--unset friction.tau_v* (*--set* alone is refused: model none uses no
+	*tau_v*). Repeatable; section and key are
+	checked as for *--set*, errors name the *--unset*. Accepted wherever
+	*--set* is; in *tools/sweep* after its *--*.
 
 *-o* _FILE_
 	Write the trajectory to _FILE_ instead of standard output (*-o -* is
@@ -100,7 +110,7 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 *--version*
 	Print the version and the SUNDIALS version it was built with.
 
-Every option but *--set* may be given once. An option of another command
+Every option but *--set* and *--unset* may be given once. An option of another command
 is refused with "does not go with", an unknown one with "unknown option";
 numbers are plain decimals as in scenario files (*0x10*, *nan*, *1e400*
 and empty values are errors). Messages quote the user's text with its
@@ -111,7 +121,7 @@ control characters written as \\xNN.
 Without a command, *furuta-sim* simulates. The first argument may instead
 name one of these commands; each has its own *--help*.
 
-*describe* [*--set* ...] _SCENARIO_
+*describe* [*--set* ...] [*--unset* ...] _SCENARIO_
 	Print the fully resolved scenario: every key with its value (defaults
 	filled in, numbers with 17 significant digits, a table's path made
 	absolute) and, for a physical or rigid-body parameter set, the derived

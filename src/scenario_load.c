@@ -11,7 +11,9 @@
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
  * keys) and the defaults taken from another key. Errors name the place a
- * value came from: "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ * value came from: "FILE:LINE: ", "--set SECTION.KEY=VALUE: " or
+ * "--unset SECTION.KEY: " (an override without '=', which removes the key:
+ * as if the file had not given it).
  *
  * The loader stores what the file says and checks limits cheaply; what
  * only a run needs is computed when one starts (fu_sim_run): the gains
@@ -80,9 +82,10 @@ static int fail(loader *ld, const where *w, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     char q[FU_INI_QUOTE_MAX];
-    if (w->set != NULL)
-        return fu_error_set(ld->err, "--set %s: %s", fu_ini_quote(w->set, q),
-                            msg);
+    if (w->set != NULL)   /* an override without '=' is an --unset */
+        return fu_error_set(ld->err, "--%s %s: %s",
+                            strchr(w->set, '=') ? "set" : "unset",
+                            fu_ini_quote(w->set, q), msg);
     return fu_error_at(ld->err, ld->name, w->line, "%s", msg);
 }
 
@@ -383,19 +386,30 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
     }
 }
 
-/* The one way a value enters: from the file (w->set == NULL), where a
- * second occurrence is an error, or from --set, which replaces. */
-static int store_value(loader *ld, section sec, const char *name,
-                       const char *text, const where *w)
+/* The key `name` of section sec, or -1 with the error naming the known
+ * ones. */
+static int find_key(loader *ld, section sec, const char *name,
+                    const where *w)
 {
     const int k = fu_sc_find_key(sec, name);
     if (k < 0) {
         char known[256];
         fu_sc_list_section_keys(sec, known, sizeof known);
         char q[FU_INI_QUOTE_MAX];
-        return fail(ld, w, "[%s] unknown key '%s' (known: %s)",
-                    fu_sc_section_names[sec], fu_ini_quote(name, q), known);
+        fail(ld, w, "[%s] unknown key '%s' (known: %s)",
+             fu_sc_section_names[sec], fu_ini_quote(name, q), known);
     }
+    return k;
+}
+
+/* The one way a value enters: from the file (w->set == NULL), where a
+ * second occurrence is an error, or from --set, which replaces. */
+static int store_value(loader *ld, section sec, const char *name,
+                       const char *text, const where *w)
+{
+    const int k = find_key(ld, sec, name, w);
+    if (k < 0)
+        return -1;
     if (is_given(ld, (key_id)k) && w->set == NULL)
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
                     fu_sc_section_names[sec], name, ld->given[k].line);
@@ -435,8 +449,23 @@ static int on_line(void *user, const char *sec, const char *key,
     return 0;
 }
 
+/* --unset: key k as if the file had not given it (its default back, or
+ * nothing). */
+static int unset_value(loader *ld, key_id k)
+{
+    if (fu_sc_keys[k].kind == KIND_PATH)
+        free(ld->val[k].text);
+    memset(&ld->val[k], 0, sizeof ld->val[k]);
+    memset(&ld->given[k], 0, sizeof ld->given[k]);
+    if (fu_sc_keys[k].dflt != NULL
+        && parse_value(ld, k, fu_sc_keys[k].dflt) != NULL)
+        return fu_error_code_set(ld->err, FU_ERR_NOMEM, "out of memory");
+    return 0;
+}
+
 /* One --set SECTION.KEY=VALUE (blanks around the parts are trimmed; the
- * value is taken literally, with no comment stripping). */
+ * value is taken literally, with no comment stripping), or without '=' an
+ * --unset SECTION.KEY. */
 static int apply_set(loader *ld, const char *arg)
 {
     const where w = { ++ld->seq, 0, arg };
@@ -450,27 +479,29 @@ static int apply_set(loader *ld, const char *arg)
     strcpy(copy, arg);
 
     char *eq = strchr(copy, '=');
-    if (eq == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '=')");
-        goto cleanup;
-    }
-    *eq = '\0';
+    if (eq != NULL)
+        *eq = '\0';
     char *dot = strchr(copy, '.');
     if (dot == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '.' between section "
-             "and key)");
+        fail(ld, &w, eq ? "expected SECTION.KEY=VALUE (no '.' between "
+             "section and key)" : "expected SECTION.KEY (no '.' between "
+             "section and key)");
         goto cleanup;
     }
     *dot = '\0';
     const char *sec_name = fu_ini_trim(copy);
     const char *key = fu_ini_trim(dot + 1);
-    const char *text = fu_ini_trim(eq + 1);
     section sec;
     if (fu_sc_find_section(sec_name, &sec) != 0) {
         unknown_section(ld, sec_name, &w);
         goto cleanup;
     }
-    rc = store_value(ld, sec, key, text, &w);
+    if (eq != NULL) {
+        rc = store_value(ld, sec, key, fu_ini_trim(eq + 1), &w);
+    } else {
+        const int k = find_key(ld, sec, key, &w);
+        rc = k < 0 ? -1 : unset_value(ld, (key_id)k);
+    }
 
 cleanup:
     free(copy);

@@ -61,9 +61,10 @@ typedef struct fu_scenario {
 
 /* Loads the scenario at `path` ("-" reads stdin; it is then named "<stdin>"
  * in messages and relative table paths resolve against the working
- * directory), applies the overrides `sets[0..nsets-1]`, each
- * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE"), and
- * validates. On success returns 0 and *sc owns its table (free with
+ * directory), applies the overrides `sets[0..nsets-1]` in order, each
+ * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE") or
+ * "SECTION.KEY", which removes the key, as if the file had not given it
+ * (errors name "--unset SECTION.KEY"), and validates. On success returns 0 and *sc owns its table (free with
  * fu_scenario_free). On failure returns -1, fills err, and *sc holds
  * nothing to free. Loading computes nothing that only a run needs: with
  * designed gains sc->ctl.L is zero until fu_control_resolve, and sc->in is

@@ -64,6 +64,8 @@ static const char *const usage_common =
     "SCENARIO is a scenario file (- reads standard input); only its [model]\n"
     "is used.\n"
     "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
+    "  --unset SECTION.KEY      remove a scenario key: its default, as if\n"
+    "                           the file had not given it (repeatable)\n"
     "  -h, --help               print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line or\n"
     "scenario, 3 an eigenvalue iteration did not converge, 4 output\n"
@@ -132,8 +134,8 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
     case FU_OPT_HELP:
         return print_help(a->cmd);
     case FU_OPT_SET:
-        a->sets[a->nsets++] = v;
-        return -1;
+    case FU_OPT_UNSET:
+        return fu_cli_override(opt, v, a->sets, &a->nsets);
     case FU_OPT_FORMAT:
         a->format_given = 1;
         if (fu_cli_choice(a->cmd, opt, v, formats, 2, &choice) >= 0)

@@ -23,7 +23,7 @@ static const char *const usage_text =
     "Usage: furuta-sim replay [--horizon H[,H...]] [--cutoff HZ] [--delay S]\n"
     "                         [--trim-start S] [--trim-end S] [-o DIR]\n"
     "                         [--theta-offset RAD]\n"
-    "                         [--set SECTION.KEY=VALUE]... SCENARIO DATA...\n"
+    "                         [--set S.K=V]... [--unset S.K]... SCENARIO DATA...\n"
     "\n"
     "Simulates each recording DATA through the model of SCENARIO from the\n"
     "measured initial state, with the recording's input held from sample to\n"
@@ -56,6 +56,7 @@ static const char *const usage_text =
     "                   points to DIR/NAME.turning.csv:\n"
     "                   t_meas,theta_meas,t_sim,theta_sim\n"
     "  --set S.K=V      override a scenario key (repeatable)\n"
+    "  --unset S.K      remove a scenario key (repeatable)\n"
     "  -h, --help       print this help and exit\n"
     "Exit status: 0 success, 1 internal error, 2 bad command line, scenario\n"
     "or DATA, 3 a simulation failed, 4 output failure.\n";
@@ -134,8 +135,8 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         a->dir = v;
         return -1;
     case FU_OPT_SET:
-        a->sets[a->nsets++] = v;
-        return -1;
+    case FU_OPT_UNSET:
+        return fu_cli_override(opt, v, a->sets, &a->nsets);
     default:
         /* fu_cli_next gives only replay's options */
         return fu_cli_unhandled(FU_CMD_REPLAY, opt);

@@ -41,6 +41,8 @@ static const option_spec options[FU_OPT_COUNT] = {
                          BIT(FU_CMD_SIMULATE) | BIT(FU_CMD_DESCRIBE) },
     [FU_OPT_SET] = { "--set", NULL, 1, SCENARIO_COMMANDS | BIT(FU_CMD_REPLAY),
                      1 },
+    [FU_OPT_UNSET] = { "--unset", NULL, 1,
+                       SCENARIO_COMMANDS | BIT(FU_CMD_REPLAY), 1 },
     [FU_OPT_OUTPUT] = { "-o", NULL, 1,
                         BIT(FU_CMD_SIMULATE) | BIT(FU_CMD_REPLAY) },
     [FU_OPT_EVENTS] = { "--events", NULL, 1, BIT(FU_CMD_SIMULATE) },
@@ -294,6 +296,26 @@ int fu_cli_report(const fu_error *err)
     put_escaped(stderr, err->msg);
     fputc('\n', stderr);
     return fu_error_exit_status(err);
+}
+
+int fu_cli_override(fu_cli_option opt, const char *value, const char **sets,
+                    int *nsets)
+{
+    const int has_eq = strchr(value, '=') != NULL;
+    if (opt == FU_OPT_SET ? has_eq : !has_eq) {
+        sets[(*nsets)++] = value;
+        return -1;
+    }
+    fu_error err;
+    fu_error_clear(&err);
+    char q[FU_INI_QUOTE_MAX];
+    if (opt == FU_OPT_SET)
+        fu_error_set(&err, "--set %s: expected SECTION.KEY=VALUE (no '=')",
+                     fu_ini_quote(value, q));
+    else
+        fu_error_set(&err, "--unset %s: expected SECTION.KEY (a key is "
+                     "removed, it takes no '=VALUE')", fu_ini_quote(value, q));
+    return fu_cli_report(&err);
 }
 
 int fu_cli_load(const char *path, const char *const *sets, int nsets,

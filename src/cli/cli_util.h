@@ -24,7 +24,8 @@ typedef enum fu_cli_command {
 
 /* Every option of every command; fu_cli_next reports them by these. */
 typedef enum fu_cli_option {
-    FU_OPT_HELP, FU_OPT_VERSION, FU_OPT_SET, FU_OPT_OUTPUT, FU_OPT_EVENTS,
+    FU_OPT_HELP, FU_OPT_VERSION, FU_OPT_SET, FU_OPT_UNSET, FU_OPT_OUTPUT,
+    FU_OPT_EVENTS,
     FU_OPT_FORMAT, FU_OPT_STATS, FU_OPT_MAX_ROWS,
     FU_OPT_PHIDOT, FU_OPT_ABOUT, FU_OPT_OMEGA1, FU_OPT_ZETA1, FU_OPT_OMEGA2,
     FU_OPT_ZETA2, FU_OPT_PERIOD,
@@ -62,7 +63,7 @@ void fu_cli_args_init(fu_cli_args *a, fu_cli_command cmd, int argc,
  * operand; NULL for an option without one) and returns -1; returns 0 when
  * the arguments are exhausted. Misuse (an unknown option, an option of
  * another command: "does not go with", a missing argument, an option given
- * twice other than those that may repeat: --set, --horizon, and identify's
+ * twice other than those that may repeat: --set, --unset, --horizon, and identify's
  * --fix, --motor, --scenario, which check their repeats themselves) is
  * reported as fu_cli_usage_error does and its
  * exit status returned. */
@@ -132,6 +133,15 @@ const char *fu_cli_stdout_reason(int errnum);
 /* The message of err on stderr (escaped as fu_cli_error does, no prefix:
  * the library's messages start with FILE:LINE) and its exit status. */
 int fu_cli_report(const fu_error *err);
+
+/* For a take callback: --set SECTION.KEY=VALUE or --unset SECTION.KEY
+ * (opt) appended to sets[*nsets] as fu_scenario_load takes them (an
+ * override without '=' removes its key), returning -1; or, for a --set
+ * without '=' or an --unset with one, the loader's kind of message
+ * ("--set ARG: expected SECTION.KEY=VALUE (no '=')") and FU_EXIT_USAGE.
+ * The rest (section, key, value) the loader checks. */
+int fu_cli_override(fu_cli_option opt, const char *value, const char **sets,
+                    int *nsets);
 
 struct fu_scenario;
 

@@ -49,6 +49,8 @@ static const char *const usage_text =
     "\n"
     "Options:\n"
     "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
+    "  --unset SECTION.KEY      remove a scenario key: its default, as if\n"
+    "                           the file had not given it (repeatable)\n"
     "  -o FILE                  write the trajectory to FILE (replaced only\n"
     "                           when the run succeeds; - is stdout)\n"
     "  --events FILE            write every mode switch to FILE as CSV\n"
@@ -96,8 +98,8 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
     case FU_OPT_FORMAT:
         return fu_cli_choice(o->cmd, opt, v, formats, 2, &o->npy);
     case FU_OPT_SET:
-        o->sets[o->nsets++] = v;
-        return -1;
+    case FU_OPT_UNSET:
+        return fu_cli_override(opt, v, o->sets, &o->nsets);
     case FU_OPT_OUTPUT:
         o->out_path = v;
         return -1;

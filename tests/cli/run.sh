@@ -71,6 +71,38 @@ run setbad 2 --set solver.rtol=abc "$sc"
 has setbad.err "--set solver.rtol=abc"
 empty setbad.out
 
+# --unset removes a key (its default back): friction.model=none on a
+# scenario with tau_v is refused by --set alone, and runs with --unset;
+# the run is the one of a scenario without the [friction] keys
+vs=$dir/../../scenarios/viscous-spin.ini
+refused nonealone 2 "\\[friction\\] tau_v: key not used by model = none" --set friction.model=none "$vs"
+run unset 0 --set friction.model=none --unset friction.tau_v "$vs"
+empty unset.err
+grep -v -e '^model = viscous' -e '^tau_v = ' "$vs" >"$tmp/nofriction.ini"
+run nofriction 0 "$tmp/nofriction.ini"
+cmp -s "$tmp/unset.out" "$tmp/nofriction.out" || fail "--unset friction.tau_v: not the run without the key"
+# in order with --set: unset then set gives the value, set then unset the default
+run unsetset 0 --unset output.dt --set output.dt=0.5 "$sc"
+[ "$(wc -l <"$tmp/unsetset.out")" -eq 4 ] || fail "--unset then --set output.dt=0.5: $(wc -l <"$tmp/unsetset.out") lines, want 4"
+run setunset 0 --set output.dt=0.5 --unset output.dt "$sc"
+[ "$(wc -l <"$tmp/setunset.out")" -eq 1002 ] || fail "--set then --unset output.dt: $(wc -l <"$tmp/setunset.out") lines, want 1002 (dt 0.001)"
+# a required key removed is missing, as if the file lacked it
+refused unsetreq 2 "t_end" --unset solver.t_end "$sc"
+# validated as --set is, with the same messages naming --unset
+refused unsetkey 2 "--unset friction.tau_vv: \[friction\] unknown key 'tau_vv' (known: model," --unset friction.tau_vv "$vs"
+refused unsetsec 2 "--unset frictio.tau_v: unknown section \[frictio\] (known: \[model\]" --unset frictio.tau_v "$vs"
+refused unsetdot 2 "--unset frictiontau_v: expected SECTION.KEY (no '.'" --unset frictiontau_v "$vs"
+refused unseteq 2 "--unset friction.tau_v=3: expected SECTION.KEY (a key is removed" --unset friction.tau_v=3 "$vs"
+refused setnoeq 2 "--set friction.tau_v: expected SECTION.KEY=VALUE (no '=')" --set friction.tau_v "$vs"
+refused unsetnoarg 2 "needs an argument" "$vs" --unset
+# every command that takes --set takes --unset
+for c in describe equilibria linearize; do
+    run "unset_$c" 0 $c --set friction.model=none --unset friction.tau_v "$vs"
+done
+run unset_gains 0 gains --about upright --omega1 8 --zeta1 0.7 --omega2 12 --zeta2 0.7 \
+    --set friction.model=none --unset friction.tau_v "$vs"
+grep -q '^tau_v' "$tmp/unset_describe.out" && fail "describe after --unset friction.tau_v still has tau_v"
+
 # describe gives a scenario that gives the identical run
 run describe 0 describe "$sc"
 "$bin" - <"$tmp/describe.out" >"$tmp/redescribed.out" 2>"$tmp/redescribed.err" \

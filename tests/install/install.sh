@@ -165,7 +165,7 @@ if [ -z "$man_skip" ]; then
     done
     for cmd in equilibria linearize gains; do
         for opt in $(cat "$tmp/options-$cmd"); do
-            case $opt in --set|-h|--help) continue ;; esac
+            case $opt in --set|--unset|-h|--help) continue ;; esac
             has_term COMMANDS '' "$opt" ||
                 bad "man page: no entry for option $opt of $cmd"
         done
@@ -285,6 +285,8 @@ expect_completion 'furuta-sim --set input.interpolation=' linear hold
 expect_completion 'furuta-sim --set input.de' input.delay=
 expect_completion 'furuta-sim --set output.columns=t,the' t,theta t,thetadot
 expect_completion 'furuta-sim --set input.file=da' data
+expect_completion 'furuta-sim --unset friction.tau' friction.tau_c friction.tau_s friction.tau_v
+expect_completion 'furuta-sim gains --unset input.catch' input.catch_angle
 expect_completion 'furuta-sim -o ' data lund-release.ini
 expect_completion 'furuta-sim --format ' csv npy
 expect_completion 'furuta-sim linearize --about ' upright hanging

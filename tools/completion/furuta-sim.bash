@@ -1,7 +1,7 @@
 # shellcheck shell=bash
 # Bash completion for furuta-sim: the commands, each command's options, the
 # values of --format and --about, the SECTION.KEY names (and the values of
-# the keys that take a word) after --set, and file names (*.ini for the
+# the keys that take a word) after --set, the names after --unset, and file names (*.ini for the
 # scenario). Installed by `meson install` as
 # PREFIX/share/bash-completion/completions/furuta-sim, where bash-completion
 # finds it; without bash-completion, source it from ~/.bashrc:
@@ -124,6 +124,11 @@ _furuta_sim() {
             COMPREPLY=("${COMPREPLY[@]#"$cut"}")
             return 0
             ;;
+        --unset)   # a key, no value
+            mapfile -t COMPREPLY < <(compgen -W "$_furuta_sim_keys" -- "$word")
+            COMPREPLY=("${COMPREPLY[@]#"$cut"}")
+            return 0
+            ;;
         -o)
             compopt -o filenames 2>/dev/null
             if [[ $cmd == replay ]]; then   # a directory
@@ -181,11 +186,11 @@ _furuta_sim() {
     if [[ $word == -* ]]; then
         local opts
         case $cmd in
-            describe) opts='--set -h --help' ;;
-            equilibria) opts='--phidot --format --set -h --help' ;;
-            linearize) opts='--about --format --set -h --help' ;;
+            describe) opts='--set --unset -h --help' ;;
+            equilibria) opts='--phidot --format --set --unset -h --help' ;;
+            linearize) opts='--about --format --set --unset -h --help' ;;
             gains) opts='--about --omega1 --zeta1 --omega2 --zeta2 --period
-                         --set -h --help' ;;
+                         --set --unset -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed --fix --fit
                             --pendulum-only --motor --scenario --input
@@ -193,9 +198,9 @@ _furuta_sim() {
                             --refine-iterations -h
                             --help' ;;
             replay) opts='--horizon --cutoff --delay --trim-start --trim-end
-                          --theta-offset -o --set
+                          --theta-offset -o --set --unset
                           -h --help' ;;
-            *) opts='--set -o --events --format --stats --max-rows -h --help
+            *) opts='--set --unset -o --events --format --stats --max-rows -h --help
                   --version' ;;
         esac
         mapfile -t COMPREPLY < <(compgen -W "$opts" -- "$word")
@@ -216,7 +221,7 @@ _furuta_sim() {
         local i
         for ((i = 2; i < n - 1; i++)); do
             case ${words[i]} in
-                --horizon|--cutoff|--delay|--trim-start|--trim-end|-o|--set) ((i++)) ;;
+                --horizon|--cutoff|--delay|--trim-start|--trim-end|-o|--set|--unset) ((i++)) ;;
                 -*) ;;
                 *) data=yes ;;
             esac
