@@ -389,13 +389,18 @@ void fu_control_resolve(fu_control *c, const fu_params *p)
     if (!c->designed)
         return;
     fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
-    if (c->R_m > 0) {
-        /* torque gains to volts: u = (R_m / k_t) tau + k_m phidot gives the
-         * designed torque, back-EMF compensated */
-        for (int i = 0; i < 4; i++)
-            c->L[i] *= c->R_m / c->k_t;
-        c->L[1] -= c->k_m;
-    }
+    fu_control_gains_to_volts(c, c->L);
+}
+
+void fu_control_gains_to_volts(const fu_control *c, double L[4])
+{
+    if (!(c->R_m > 0))
+        return;
+    /* u = (R_m / k_t) tau + k_m phidot gives the torque tau, back-EMF
+     * compensated: tau = -L x becomes u = -((R_m / k_t) L - k_m e_phidot) x */
+    for (int i = 0; i < 4; i++)
+        L[i] *= c->R_m / c->k_t;
+    L[1] -= c->k_m;
 }
 
 static const char *const about_names[] = {

@@ -593,7 +593,8 @@ With a motor every input and controller produces a voltage *u* and
 *tau_u = k_t (u - k_m phidot) / R_m*; the default columns gain *u*. Gains given
 with *gains* are voltage gains; gains designed from poles are turned into volts
 with the back-EMF compensated (*u = (R_m / k_t) tau + k_m phidot*), so the
-closed loop has the designed poles. *u_max* saturates *u* (with a controller's
+closed loop has the designed poles. *furuta-sim gains* on a scenario with a motor prints
+these voltage gains (*--format ini*: an *[input]* to paste as is). *u_max* saturates *u* (with a controller's
 *limit*, the tighter one applies), its corners located like the controller's.
 *scenarios/qube-servo2.ini* is a preset for the Quanser QUBE-Servo 2 (a
 rigid body from the published masses and lengths),

@@ -24,7 +24,7 @@ stick-slip friction
 *furuta-sim linearize* [*--about* upright|hanging] [*--format* ini|csv] [*--set* ...] _SCENARIO_
 
 *furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
-*--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+*--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--format* ini] [*--set* ...] _SCENARIO_
 
 *furuta-sim identify* [_OPTIONS_] _DATA_...
 
@@ -149,7 +149,7 @@ name one of these commands; each has its own *--help*.
 	sections *[linearization]*, *[closed_form]*, *[jacobian]* and
 	*[check]*; CSV has the columns *source,quantity,row,col,value*.
 
-*gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_ *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+*gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_ *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--format* ini] [*--set* ...] _SCENARIO_
 	State-feedback gains L of eq. (40) (upright) or (41) (hanging) that
 	place the closed-loop poles at the roots of (s^2 + 2 _Z1_ _W1_ s +
 	_W1_^2)(s^2 + 2 _Z2_ _W2_ s + _W2_^2), with _W_ > 0 and _Z_ >= 0,
@@ -158,7 +158,17 @@ name one of these commands; each has its own *--help*.
 	discrete design (poles z = e^(s _H_)) and *period* = _H_. Checks follow
 	as *# name = value* comment lines: the gains by numerical pole
 	placement, the closed-loop eigenvalues next to the requested poles, and
-	each discrete gain's relative difference.
+	each discrete gain's relative difference. *--format ini* prints the
+	*[input]* section alone, to paste in place of a scenario's *[input]*.
+	The section keeps the scenario's *[input]* *limit*, when it has one.
+
+	With a *[motor]* the gains are in volts, as the scenario's controller
+	applies them: L = (R_m/k_t) L_tau - (0, k_m, 0, 0), where L_tau
+	(*# continuous.gains*) is the torque design, so that u = -L (x - x0)
+	gives the torque -L_tau (x - x0) with the back-EMF compensated (the
+	motor's values follow as comments). *--period* is then refused: a
+	voltage held between samples cannot compensate a back-EMF that changes
+	with phidot.
 
 *identify* [_OPTIONS_] _DATA_...
 	Fit alpha, beta, gamma, delta (eq. 17), tau_c and tau_v (Coulomb +

@@ -167,6 +167,13 @@ void fu_control_design(const fu_params *p, fu_about about, double w1,
  * does, on its own copy); nothing else in this module reads L before. */
 void fu_control_resolve(fu_control *c, const fu_params *p);
 
+/* Torque gains L (tau_u = -L (x - x0)) to the gains in u's units that
+ * give the same torque: with a motor (c->R_m > 0) L *= R_m / k_t, then
+ * l_phidot -= k_m (the back-EMF compensated, exactly, for a continuous
+ * law); without one L stays. fu_control_resolve applies it to designed
+ * gains. */
+void fu_control_gains_to_volts(const fu_control *c, double L[4]);
+
 /* "upright", "hanging"; and back (-1 for an unknown name). */
 const char *fu_control_about_name(fu_about a);
 int fu_control_about_parse(const char *name, fu_about *out);

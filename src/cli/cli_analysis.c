@@ -46,7 +46,7 @@ static const char *const usage_linearize =
 
 static const char *const usage_gains =
     "Usage: furuta-sim gains --about upright|hanging --omega1 W1 --zeta1 Z1\n"
-    "                        --omega2 W2 --zeta2 Z2 [--period H]\n"
+    "                        --omega2 W2 --zeta2 Z2 [--period H] [--format ini]\n"
     "                        [--set SECTION.KEY=VALUE ...] SCENARIO\n"
     "\n"
     "State-feedback gains L of eq. (40) (upright) or (41) (hanging) placing\n"
@@ -57,7 +57,12 @@ static const char *const usage_gains =
     "(poles z = e^{s H}) and period = H. Checks follow as '# name = value'\n"
     "comment lines: the gains by numerical pole placement, the closed-loop\n"
     "eigenvalues of A - B L (and of Phi - Gamma L) next to the requested\n"
-    "poles, and each discrete gain's relative difference.\n";
+    "poles, and each discrete gain's relative difference. --format ini:\n"
+    "the [input] section alone. With a [motor] the gains are in volts, as\n"
+    "the scenario's controller applies them: u = (R_m/k_t) tau + k_m phidot,\n"
+    "the back-EMF compensated (refused with --period: a held voltage cannot\n"
+    "compensate it between samples). The section keeps the scenario's\n"
+    "[input] limit.\n";
 
 static const char *const usage_common =
     "\n"
@@ -122,6 +127,7 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
 {
     args *a = user;
     static const char *const formats[] = { "csv", "ini" };
+    static const char *const gains_formats[] = { "ini" };
     static const char *const abouts[] = { "upright", "hanging" };
     const int k = number_index(opt);
     int choice;
@@ -138,6 +144,8 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
         return fu_cli_override(opt, v, a->sets, &a->nsets);
     case FU_OPT_FORMAT:
         a->format_given = 1;
+        if (a->cmd == FU_CMD_GAINS)   /* ini: the [input] section alone */
+            return fu_cli_choice(a->cmd, opt, v, gains_formats, 1, &choice);
         if (fu_cli_choice(a->cmd, opt, v, formats, 2, &choice) >= 0)
             return FU_EXIT_USAGE;
         a->csv = choice == 0;
@@ -390,11 +398,36 @@ static void put_roots(const char *prefix, const char *key, const double *re,
     }
 }
 
+/* The [input] section of a feedback law, with the scenario's limit when
+ * it has one (a swing-up's, say: the pasted law saturates as it did). */
+static void put_input_section(const char *about, const double gains[4],
+                              double h, double limit)
+{
+    puts("[input]");
+    puts("type = feedback");
+    printf("about = %s\n", about);
+    put_list("", "gains", gains, 4, 1);
+    put_value("", "period", h);
+    if (limit > 0)
+        put_value("", "limit", limit);
+}
+
 static int run_gains(const args *a, const fu_scenario *sc)
 {
     const fu_pole_spec ps = { a->num[NUM_OMEGA1], a->num[NUM_ZETA1],
                               a->num[NUM_OMEGA2], a->num[NUM_ZETA2] };
     const double h = a->num_given[NUM_PERIOD] ? a->num[NUM_PERIOD] : 0.0;
+    const int motor = sc->ctl.R_m > 0;
+    if (motor && h > 0.0) {
+        fu_cli_error(a->cmd, "%s: with a [motor], --period is refused: the "
+                     "design is in torque, and a voltage held between "
+                     "samples does not compensate the back-EMF k_m phidot, "
+                     "which changes with phidot; design continuous gains "
+                     "(no --period), or torque gains on a scenario without "
+                     "its [motor]",
+                     a->scenario);
+        return FU_EXIT_USAGE;
+    }
     fu_design d;
     fu_error err;
     fu_error_clear(&err);
@@ -402,22 +435,37 @@ static int run_gains(const args *a, const fu_scenario *sc)
         fu_cli_error(a->cmd, "%s: %s", a->scenario, err.msg);
         return fu_error_exit_status(&err);
     }
+    /* the law in u's units: volts with a motor (continuous only, above) */
+    double gains[4];
+    memcpy(gains, h > 0.0 ? d.ld : d.l, sizeof gains);
+    fu_control_gains_to_volts(&sc->ctl, gains);
     const char *about = fu_control_about_name(a->about);
     printf("# furuta-sim gains: %s, about %s, eq. (%s)%s\n", a->scenario,
            about, a->about == FU_ABOUT_UPRIGHT ? "40" : "41",
            h > 0.0 ? ", sampled with a zero-order hold" : "");
+    if (a->format_given) {   /* --format ini: the section alone */
+        put_input_section(about, gains, h, sc->ctl.limit);
+        return 0;
+    }
     put_ignored_note(sc);
     put_value("# ", "design.omega1", ps.omega1);
     put_value("# ", "design.zeta1", ps.zeta1);
     put_value("# ", "design.omega2", ps.omega2);
     put_value("# ", "design.zeta2", ps.zeta2);
-    puts("[input]");
-    puts("type = feedback");
-    printf("about = %s\n", about);
-    put_list("", "gains", h > 0.0 ? d.ld : d.l, 4, 1);
-    put_value("", "period", h);
-    puts("# the gains are l_phi, l_phidot, l_theta, l_thetadot of "
-         "tau_u = -L (x - x0)");
+    put_input_section(about, gains, h, sc->ctl.limit);
+    if (motor) {
+        puts("# the gains are in volts, l_phi, l_phidot, l_theta, "
+             "l_thetadot of u = -L (x - x0), which with the [motor] gives "
+             "the torque law tau_u = -L_tau (x - x0), L_tau = continuous.gains: "
+             "L = (R_m / k_t) "
+             "L_tau - (0, k_m, 0, 0), the back-EMF compensated");
+        put_value("# ", "motor.R_m", sc->ctl.R_m);
+        put_value("# ", "motor.k_t", sc->ctl.k_t);
+        put_value("# ", "motor.k_m", sc->ctl.k_m);
+    } else {
+        puts("# the gains are l_phi, l_phidot, l_theta, l_thetadot of "
+             "tau_u = -L (x - x0)");
+    }
     put_list("# ", "continuous.gains", d.l, 4, 1);
     put_list("# ", "continuous.placed_gains", d.l_placed, 4, 1);
     put_value("# ", "continuous.placed_max_rel_difference",

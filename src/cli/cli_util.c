@@ -47,7 +47,8 @@ static const option_spec options[FU_OPT_COUNT] = {
                         BIT(FU_CMD_SIMULATE) | BIT(FU_CMD_REPLAY) },
     [FU_OPT_EVENTS] = { "--events", NULL, 1, BIT(FU_CMD_SIMULATE) },
     [FU_OPT_FORMAT] = { "--format", NULL, 1, BIT(FU_CMD_SIMULATE)
-                        | BIT(FU_CMD_EQUILIBRIA) | BIT(FU_CMD_LINEARIZE) },
+                        | BIT(FU_CMD_EQUILIBRIA) | BIT(FU_CMD_LINEARIZE)
+                        | BIT(FU_CMD_GAINS) },
     [FU_OPT_STATS] = { "--stats", NULL, 0, BIT(FU_CMD_SIMULATE) },
     [FU_OPT_MAX_ROWS] = { "--max-rows", NULL, 1, BIT(FU_CMD_SIMULATE) },
     [FU_OPT_PHIDOT] = { "--phidot", NULL, 1, BIT(FU_CMD_EQUILIBRIA) },

@@ -189,6 +189,38 @@ for g in gc gd gh; do
         || fail "$g: pasted gains read back as '$(value "${g}_describe.out" gains)'"
 done
 
+# With a [motor] (the QUBE-Servo 2 preset, in volts) the gains are in volts,
+# back-EMF compensated: the --format ini section pasted in place of the
+# preset's [input] (its swing-up) balances from theta = 0.2 rad; torque gains
+# read as volts (before issue 15) are 200 times too weak and it falls.
+qube=$dir/../../scenarios/qube-servo2.ini
+gq="--about upright --omega1 18 --zeta1 0.7 --omega2 8 --zeta2 0.9"
+run gq 0 gains $gq --format ini "$qube"
+grep -q '^#' "$tmp/gq.out" && [ "$(grep -vc '^#' "$tmp/gq.out")" -eq 6 ] \
+    || fail "gains --format ini: not a comment and the six lines of [input]: $(cat "$tmp/gq.out")"
+has gq.out '^limit = 10$'
+paste_input() {   # paste_input SECTION SCENARIO: SECTION instead of its [input]
+    awk 'FNR == NR { s = s $0 "\n"; next }
+         /^\[/ { inside = $0 == "[input]"; if (inside) printf "%s", s }
+         !inside' "$1" "$2" | sed 's/^theta = 3.141592653589793$/theta = 0.2/'
+}
+paste_input "$tmp/gq.out" "$qube" >"$tmp/gq.ini"
+grep -q '^theta = 0.2$' "$tmp/gq.ini" || fail "gq.ini: the initial theta not replaced"
+run gq_run 0 "$tmp/gq.ini"
+tail -n 1 "$tmp/gq_run.out" | awk -F, '{ a = $4 < 0 ? -$4 : $4; b = $2 < 0 ? -$2 : $2
+    exit !($1 == 5 && a < 1e-6 && b < 1e-6) }' \
+    || fail "the pasted volt gains do not balance the QUBE: $(tail -n 1 "$tmp/gq_run.out")"
+# the torque law is among the comments, and L = (R_m/k_t) L_tau - (0, k_m, 0, 0)
+run gqa 0 gains $gq "$qube"
+echo "$(value gqa.out gains) $(value gqa.out continuous.gains)" | tr -d , | awk '{
+    r = 8.4 / 0.042; want[1] = r * $5; want[2] = r * $6 - 0.042; want[3] = r * $7; want[4] = r * $8
+    for (i = 1; i <= 4; i++) { d = $i - want[i]; if (d < 0) d = -d; if (d > 1e-12 * (want[i] < 0 ? -want[i] : want[i])) exit 1 } }' \
+    || fail "gains with [motor]: volts are not (R_m/k_t) L_tau - k_m: $(grep gains "$tmp/gqa.out")"
+has gqa.out '# motor.k_m = '
+# the default output's [input] is the --format ini one
+[ "$(sed -n '/^\[input\]/,/^limit/p' "$tmp/gqa.out")" = "$(sed -n '/^\[input\]/,$p' "$tmp/gq.out")" ] \
+    || fail "gains: the default [input] differs from --format ini's"
+
 # ---- misuse: exit 2, a message, nothing on stdout ------------------------------
 g="--about upright --omega1 8 --zeta1 0.7 --omega2 12 --zeta2 0.7"
 misuse() {
@@ -214,7 +246,8 @@ misuse e_format "--format must be csv or ini" equilibria --format json "$sc"
 misuse e_about "--about must be upright or hanging" linearize --about sideways "$sc"
 misuse e_aboutq "option '--about' does not go with equilibria" equilibria --about upright "$sc"
 misuse e_phil "option '--phidot' does not go with linearize" linearize --phidot 1 "$sc"
-misuse e_gformat "option '--format' does not go with gains" gains $g --format csv "$sc"
+misuse e_gformat "--format must be ini, not 'csv'" gains $g --format csv "$sc"
+misuse e_gmotorperiod "with a \\[motor\\], --period is refused" gains $gq --period 0.002 "$qube"
 misuse e_noabout "--about upright|hanging is required" gains --omega1 8 --zeta1 0.7 --omega2 12 --zeta2 0.7 "$sc"
 misuse e_nozeta "--zeta2 is required" gains --about upright --omega1 8 --zeta1 0.7 --omega2 12 "$sc"
 misuse e_omega0 "--omega1 needs a number > 0" gains --about upright --omega1 0 --zeta1 0.7 --omega2 12 --zeta2 0.7 "$sc"

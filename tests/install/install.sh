@@ -291,6 +291,7 @@ expect_completion 'furuta-sim -o ' data lund-release.ini
 expect_completion 'furuta-sim --format ' csv npy
 expect_completion 'furuta-sim linearize --about ' upright hanging
 expect_completion 'furuta-sim linearize --format ' csv ini
+expect_completion 'furuta-sim gains --format ' ini
 # every option of every command's --help
 for opt in $(cat "$tmp/options-main"); do
     expect_completion 'furuta-sim -' "$opt"

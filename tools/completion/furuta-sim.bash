@@ -146,6 +146,7 @@ _furuta_sim() {
         --format)
             local formats='csv ini'
             [[ -z $cmd ]] && formats='csv npy'
+            [[ $cmd == gains ]] && formats='ini'
             mapfile -t COMPREPLY < <(compgen -W "$formats" -- "$rlword")
             return 0
             ;;
@@ -190,7 +191,7 @@ _furuta_sim() {
             equilibria) opts='--phidot --format --set --unset -h --help' ;;
             linearize) opts='--about --format --set --unset -h --help' ;;
             gains) opts='--about --omega1 --zeta1 --omega2 --zeta2 --period
-                         --set --unset -h --help' ;;
+                         --format --set --unset -h --help' ;;
             identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed --fix --fit
                             --pendulum-only --motor --scenario --input
