@@ -15,7 +15,9 @@ typedef enum root_kind {
     R_SAT_LO_RISE,   /* at -limit: u_raw rises back above it */
     R_WRAP_UP,       /* the angle error rises to +pi */
     R_WRAP_DOWN,     /* the angle error falls to -pi */
-    R_CATCH          /* swing-up: |theta| falls to catch_angle */
+    R_CATCH,         /* swing-up: |theta| falls to catch_angle */
+    R_RELEASE        /* balancing after a catch: |theta| rises to
+                      * release_angle */
 } root_kind;
 
 /* The saturation of u: the controller's limit and the motor's u_max,
@@ -54,9 +56,10 @@ static double angle_error(const fu_control *c, long wrap, double theta)
 }
 
 /* eq. (36): u = -L (x - x0), x0 = (0, 0, theta0, 0) */
-static double feedback(const fu_control *c, long wrap, const double y[4])
+static double feedback(const fu_control *c, const fu_ctl_state *st,
+                       long wrap, const double y[4])
 {
-    return -(c->L[0] * y[FU_Y_PHI] + c->L[1] * y[FU_Y_PHIDOT]
+    return -(c->L[0] * (y[FU_Y_PHI] - st->phi_ref) + c->L[1] * y[FU_Y_PHIDOT]
              + c->L[2] * angle_error(c, wrap, y[FU_Y_THETA])
              + c->L[3] * y[FU_Y_THETADOT]);
 }
@@ -69,25 +72,46 @@ double fu_control_pendulum_energy(const fu_params *p, const double y[4])
            - 0.5 * p->beta_s * s * s * y[FU_Y_PHIDOT] * y[FU_Y_PHIDOT];
 }
 
-/* Åström & Furuta's energy control, for the pendulum seen from the arm.
+/* Åström & Furuta's energy control ("Swinging up a pendulum by energy
+ * control", Automatica 36, 2000), for the pendulum seen from the arm.
  * With the arm spinning at a constant rate, the pendulum conserves
  * E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2
  * (second row of (18), general in beta_s (model.c), with phiddot = 0, times
- * thetadot); E_p = 0 upright at rest. In general dE_p/dt = -phiddot w with
- * w = gamma thetadot cos theta + beta_s sin^2 theta phidot, so pushing the arm
- * with phiddot = a = k E_p w / w_ref drives E_p to 0 monotonically
- * (dE_p/dt = -k E_p w^2 / w_ref). As in the paper, the law commands the
- * pivot's acceleration a; the torque that gives it follows from eq. (24),
- * which is affine in tau_phi (the nominal, frictionless model), and is then
- * saturated. Departures from the paper's a = sat(k E sgn(thetadot cos
- * theta)), each found necessary on the Lund rig, whose light arm the
- * pendulum whips round: without the arm's rate term in E_p and w the
- * centrifugal term eats what the torque pumps in (the swing stalls 1 rad
- * short of upright); a torque law instead of an acceleration law does not
- * even set the sign of phiddot; and w enters linearly, not by its sign,
- * since u acts on dw/dt directly (through phiddot), which makes w = 0 a
- * sliding surface for the sign law. w_ref = beta sqrt(delta/beta) makes
- * w / w_ref dimensionless, so k is in rad/s^2 per joule. */
+ * thetadot); E_p = 0 upright at rest. In general
+ *     dE_p/dt = -phiddot w + thetadot tau_theta,
+ * w = gamma thetadot cos theta + beta_s sin^2 theta phidot, where tau_theta
+ * is the pendulum joint's friction: -P = -(b_theta thetadot^2 + tau_c_theta
+ * |thetadot|) while it slips. As in the paper, the law commands the pivot's
+ * acceleration
+ *     a = k E_p sg(w) - m P w / (w^2 + (w_ref/4)^2),
+ *     sg(w) = (w / w_ref) / sqrt(1 + (w / w_ref)^2),
+ * with w_ref = beta sqrt(delta/beta) (so k is in rad/s^2 per joule). The
+ * first term is the paper's k E sgn(thetadot cos theta) with the sign
+ * smoothed over |w| < w_ref: linear there, since u acts on dw/dt directly
+ * (through phiddot), which makes w = 0 a sliding surface for a sign law;
+ * with w itself instead of sg(w) (before issue 15) the pumping fades with
+ * |w| and, against a damped pendulum, locks into a swing short of upright
+ * (the QUBE with b_theta = 1e-4 at gain 5000: 0.74 rad short). The second
+ * term compensates the pendulum's friction: it is -P / w (dE_p/dt gains
+ * back P) where |w| >> w_ref/4, and fades where w = 0, where no arm motion
+ * pumps; m = 2 is a margin for what that fading loses (at m = 1 the QUBE
+ * with b_theta = 1e-4 and the arm's D_r = 1.5e-3 is not caught in 30 s at
+ * gains 5000 to 20000; at m = 2 it is, tests/analytic/swingup.sh).
+ * After a catch the balancing law holds the arm where it caught (phi_ref):
+ * the arm is wherever the swing-up left it, and l_phi (phi - 0) would
+ * saturate the law at once (the QUBE at 10 V caught and fell 45 to 57
+ * times in 30 s at gains 20000 to 100000 without it). Without friction,
+ * dE_p/dt = -k E_p w sg(w) <= 0 drives E_p to 0 monotonically.
+ *
+ * The torque that gives a follows from eq. (24), which is affine in
+ * tau_phi, with the pendulum's viscous torque and the arm's friction
+ * estimated as the model has them (tau_v phidot + tau_c tanh(phidot / v),
+ * smoothed over v = 0.01 sqrt(delta/beta) so that u stays continuous
+ * between the friction's events), and is then saturated. The arm's rate
+ * terms in E_p and w matter on the Lund rig, whose light arm the pendulum
+ * whips round: without them the centrifugal term eats what the torque pumps
+ * in (the swing stalls 1 rad short of upright); and a torque law instead of
+ * an acceleration law does not even set the sign of phiddot. */
 static double pump_direction(const fu_params *p, const double y[4])
 {
     const double s = sin(y[FU_Y_THETA]);
@@ -105,20 +129,37 @@ static double signal_for_torque(const fu_control *c, double tau,
     return tau;
 }
 
+/* The margin m on the pendulum's friction, and the width of its fading in
+ * units of w_ref (see above). */
+#define LOSS_MARGIN 2.0
+#define LOSS_WIDTH 0.25
+
 static double swingup(const fu_control *c, const fu_params *p,
                       const double y[4])
 {
-    const double a = c->gain * fu_control_pendulum_energy(p, y)
-                     * pump_direction(p, y);
+    const double wn = pump_direction(p, y);   /* w / w_ref */
+    const double thd = y[FU_Y_THETADOT], phd = y[FU_Y_PHIDOT];
+    double a = c->gain * fu_control_pendulum_energy(p, y)
+               * (wn / sqrt(1.0 + wn * wn));
+    const double loss = c->b_theta * thd * thd + c->pend_tau_c * fabs(thd);
+    if (loss > 0) {
+        const double wr = p->beta * sqrt(p->delta / p->beta);
+        a -= LOSS_MARGIN * loss * wn / (wr * (wn * wn
+                                               + LOSS_WIDTH * LOSS_WIDTH));
+    }
     const double s = sin(y[FU_Y_THETA]);
     const double den = p->alpha * p->beta - p->gamma * p->gamma
                        + (p->beta * p->beta_s + p->gamma * p->gamma) * s * s;
-    /* eq. (24): phiddot = beta (tau_phi - hold) / den */
-    const double tau = fu_model_hold_torque(p, y[FU_Y_PHIDOT], y[FU_Y_THETA],
-                                            y[FU_Y_THETADOT], -c->b_theta
-                                            * y[FU_Y_THETADOT])
-                       + a * den / p->beta;
-    return signal_for_torque(c, tau, y[FU_Y_PHIDOT]);
+    /* eq. (24): phiddot = beta (tau_phi - hold) / den, tau_phi the torque
+     * less the arm's friction */
+    double tau = fu_model_hold_torque(p, phd, y[FU_Y_THETA], thd,
+                                      -c->b_theta * thd)
+                 + a * den / p->beta;
+    if (c->arm_tau_v > 0)
+        tau += c->arm_tau_v * phd;
+    if (c->arm_tau_c > 0)
+        tau += c->arm_tau_c * tanh(phd / (0.01 * sqrt(p->delta / p->beta)));
+    return signal_for_torque(c, tau, phd);
 }
 
 static double u_raw(const fu_control *c, const fu_ctl_state *st,
@@ -128,7 +169,7 @@ static double u_raw(const fu_control *c, const fu_ctl_state *st,
     case FU_LAW_OPEN:
         return u_open;
     case FU_LAW_FEEDBACK:
-        return c->period > 0 ? st->held : feedback(c, st->wrap, y);
+        return c->period > 0 ? st->held : feedback(c, st, st->wrap, y);
     case FU_LAW_SWINGUP:
         return swingup(c, p, y);
     }
@@ -168,6 +209,8 @@ static void replan(const fu_control *c, fu_ctl_state *st)
     }
     if (st->law == FU_LAW_SWINGUP)
         kind[n++] = R_CATCH;
+    else if (c->law == FU_LAW_SWINGUP)   /* balancing after a catch */
+        kind[n++] = R_RELEASE;
     st->nroots = n;
 }
 
@@ -224,7 +267,7 @@ void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
     st->sample = k;
-    st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
+    st->held = clamp(feedback(c, st, nearest_wrap(c, y[FU_Y_THETA]), y),
                      limit_of(c));
 }
 
@@ -239,6 +282,7 @@ static void enter_feedback(const fu_control *c, fu_ctl_state *st,
 {
     st->law = FU_LAW_FEEDBACK;
     st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
+    st->phi_ref = y[FU_Y_PHI];   /* balance where the arm is */
     if (c->period > 0)
         fu_control_sample(c, st, st->sample, y);
     fu_control_resaturate(c, st, p, u_open, y);
@@ -285,6 +329,9 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
         case R_CATCH:
             g[i] = cos(y[FU_Y_THETA]) - cos(c->catch_angle);
             break;
+        case R_RELEASE:
+            g[i] = cos(y[FU_Y_THETA]) - cos(c->release_angle);
+            break;
         }
     }
 }
@@ -303,6 +350,7 @@ void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
         case R_WRAP_UP: dir[i] = +1; break;
         case R_WRAP_DOWN: dir[i] = -1; break;
         case R_CATCH: dir[i] = +1; break;
+        case R_RELEASE: dir[i] = -1; break;
         }
     }
 }
@@ -335,6 +383,10 @@ static fu_ctl_cause switch_kind(const fu_control *c, fu_ctl_state *st,
     case R_CATCH:
         enter_feedback(c, st, p, u_open, y);
         return FU_CTL_CATCH;
+    case R_RELEASE:
+        st->law = FU_LAW_SWINGUP;
+        fu_control_resaturate(c, st, p, u_open, y);
+        return FU_CTL_RELEASE;
     }
     fu_control_resaturate(c, st, p, u_open, y);
     if (st->sat == was_sat)
@@ -429,6 +481,7 @@ static const char *const cause_names[] = {
     [FU_CTL_SATURATE] = "saturate",
     [FU_CTL_DESATURATE] = "desaturate",
     [FU_CTL_CATCH] = "catch",
+    [FU_CTL_RELEASE] = "release",
 };
 
 const char *fu_control_cause_name(fu_ctl_cause c)

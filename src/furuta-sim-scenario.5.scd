@@ -231,9 +231,9 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	  phi_k = -pi k (k - 1) / N.
 	- *table*: *file*, *interpolation*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
-	  *zeta2*; *about*, *period*, *limit*.
-	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
-	  *gains* or poles and *period*.
+	  *zeta2*; *about*, *period*, *limit*; a pulse.
+	- *swingup*: *gain*, *limit*, *catch_angle*, *release_angle*, and the
+	  balancing law's *gains* or poles and *period*; a pulse.
 
 *value*
 	The constant or step level [N m, or V with a motor]. Required by
@@ -327,14 +327,33 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	Where the swing-up hands over to the balancing law: when |theta|
 	(wrapped) falls to it (a *catch* event) [rad]. Default 0.3; in (0, pi).
 
+*release_angle*
+	Where the balancing law hands back to the swing-up: when |theta|
+	(wrapped) rises to it after a catch (a *release* event) [rad]; it must
+	exceed *catch_angle* (hysteresis). Default min(2 catch_angle,
+	(catch_angle + pi)/2); in (0, pi).
+
+*pulse_time*, *pulse_width*, *pulse_value*
+	A disturbance of *feedback* or *swingup*: *pulse_value* [N m, or V
+	with a motor] added to the controller's u, after its saturation, from
+	*pulse_time* [s] (>= 0) for *pulse_width* [s] (> 0); a push to test a
+	catch, a release and a second catch with. All three or none; each
+	required by a pulse, any finite *pulse_value*. The integrator stops
+	and restarts at both ends.
+
 Continuous feedback's saturation corners and the wrap of the angle error at
 ±pi are roots located by CVODE (*saturate*, *desaturate* events). The
 swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
-at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
-arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta)
-phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta_s
-sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
-saturated at *limit*. Hanging exactly at rest there is no direction to push
+at a = gain \* E_p \* sg(w) - 2 P w / (w^2 + (w_ref/4)^2), with the
+pendulum's energy seen from the arm E_p = beta thetadot^2/2 + delta (cos
+theta - 1) - beta_s sin^2(theta) phidot^2/2 (0 upright at rest),
+w = gamma thetadot cos theta + beta_s sin^2(theta) phidot, sg(w) =
+(w/w_ref)/sqrt(1 + (w/w_ref)^2) (the paper's sign, smoothed), and P the
+pendulum joint's friction power (b_theta thetadot^2 + tau_c |thetadot|),
+compensated twice over; the torque giving a comes from eq. (24) with the
+arm's friction added (its Coulomb part smoothed) and is saturated at
+*limit*. After a catch the balancing law holds the arm where it caught
+(phi - phi_catch in place of phi) and hands back at *release_angle*. Hanging exactly at rest there is no direction to push
 in: start with a small *thetadot*. Every controller works with every
 friction model.
 
@@ -563,7 +582,7 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
 	keys: *gains = l_phi, l_phidot, l_theta, l_thetadot*, or the poles *omega1 zeta1 omega2 zeta2* (rad/s, *omega > 0*, *zeta >= 0*) for the continuous design of eq. (40) (upright) / (41) (hanging) — also when sampled; for the discrete design paste the *[input]* that *furuta-sim gains --period H* prints; *about* (*upright*); *period* [s] (0: continuous; *> 0*: sampled with zero-order hold); *limit* (0: none); *u*: *-L (x - x0)*, saturated at *±limit*
 
 *swingup*
-	keys: *gain* [rad/s² per J] *> 0*, *limit* *> 0*, *catch_angle* [rad] (0.3, in *(0, pi)*), and the balancing law's *gains* or poles, *period*; *u*: energy control, then *feedback* about upright
+	keys: *gain* [rad/s² per J] *> 0*, *limit* *> 0*, *catch_angle* [rad] (0.3, in *(0, pi)*), *release_angle* [rad], and the balancing law's *gains* or poles, *period*; *u*: energy control, then *feedback* about upright from the catch, and energy control again at a release
 
 
 - Sampled feedback: the integrator stops at every *k \* period*, where the
@@ -572,14 +591,26 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
 - Continuous feedback: the saturation corners and the wrap of the angle error
   at *±pi* are roots located by CVODE, never stepped over (*saturate*,
   *desaturate* events).
-- Swing-up (after Åström & Furuta, _Automatica_ 36, 2000): the arm is
-  accelerated at *a = gain \* E_p \* w / w_ref*, with the pendulum's energy
-  seen from the arm *E_p = beta thetadot^2/2 + delta (cos theta - 1) -*
-  *beta_s sin^2(theta) phidot^2/2* (0 upright at rest) and *w = gamma thetadot*
-  *cos theta + beta_s sin^2(theta) phidot*, since *dE_p/dt = -phiddot w*; the
-  torque giving *a* comes from eq. (24) and is saturated at *limit*. When
+- Swing-up as a supervisor (after Åström & Furuta, _Automatica_ 36, 2000):
+  the arm is accelerated at *a = gain \* E_p \* sg(w) - 2 P w / (w^2 +*
+  *(w_ref/4)^2)*, with the pendulum's energy seen from the arm *E_p =*
+  *beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta) phidot^2/2*
+  (0 upright at rest) and *w = gamma thetadot cos theta + beta_s*
+  *sin^2(theta) phidot*, since *dE_p/dt = -phiddot w - P* with *P* the
+  pendulum joint's friction power; *sg* is the paper's sign smoothed over
+  *|w| < w_ref*, and the second term gives back *P* (twice, a margin for
+  where *w* is near 0 and it fades). The torque giving *a* comes from eq.
+  (24) plus the model's arm friction and is saturated at *limit*. When
   *|theta|* (wrapped) falls to *catch_angle*, a *catch* event hands over to the
-  balancing law. (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
+  balancing law, which holds the arm where it caught; when *|theta|* rises
+  to *release_angle*, a *release* event hands back to the swing-up. The
+  outcome (catches, releases, the first catch's time, the time balanced,
+  balanced at the end) is in *--stats*. Measured (*tests/analytic/swingup.sh*):
+  the QUBE preset with *b_theta = 1e-4* swings up and stays up for gains
+  5000 to 100000 at 10 V, and with the arm's published damping too; with
+  Quanser's published pendulum damping *D_p = 5e-4* no law of this kind
+  reaches upright at 10 V (even bang-bang pumping stalls 0.86 rad short):
+  it needs about 20 V. (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
   never brought the Lund rig's pendulum within 1 rad of upright: its light
   arm is whipped round by the pendulum; *src/control.c* says why each change
   was needed.) Hanging exactly at rest there is no direction to push in:
@@ -712,7 +743,7 @@ The scenarios installed in @DATADIR@/furuta-sim/scenarios/ (see *furuta-sim*(1),
 	the same with Table 3 stiction: a stick-slip limit cycle (±0.014 rad of the pendulum)
 
 *scenarios/lund-swingup.ini*
-	swing-up from hanging and catch
+	swing-up from hanging and catch, with Table 3 stiction on the arm (and a 0.12 N m limit)
 
 *scenarios/lund-spinning.ini*
 	the spinning equilibrium of eq. (26) at 8 rad/s

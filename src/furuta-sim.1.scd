@@ -98,6 +98,12 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	CPU seconds of the run alone *cpu_run_s* (without starting the process
 	and loading the scenario) and per right-hand-side evaluation
 	*cpu_per_rhs_us* (microseconds), and the peak memory *peak_rss_kib*.
+	With *[input] type = swingup* also its outcome, after *t_reached*:
+	*catches* and *releases* (the *catch* and *release* events),
+	*first_catch* (the time of the first catch, or *none*: never caught),
+	*time_balanced* (seconds spent caught, up to *t_reached*) and
+	*balanced_at_end* (*yes* when the balancing law is in charge at
+	*t_reached*, else *no*), for a sweep to summarise.
 
 *--max-rows* _N_
 	Refuse (exit status 2, before writing anything) a run that would write
@@ -403,10 +409,14 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 *catch*
 	The swing-up hands over to the balancing law.
 
+*release*
+	The pendulum left *release_angle* while balancing: back to the
+	swing-up.
+
 Several switches can happen at one instant (a controller's saturation
 corner where the arm breaks away or sticks): all are handled and reported,
 the friction mode's first, then the controller's (saturation corners, then
-the angle wrap or the catch), each with its own line at the same *t*.
+the angle wrap, the catch or the release), each with its own line at the same *t*.
 
 A run stops (exit status 3, "chattering") once 100 mode switches in a row
 each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno

@@ -57,6 +57,10 @@ static double real_value(const fu_scenario *sc, key_id k)
     case KEY_LIMIT: return sc->ctl.limit;
     case KEY_GAIN: return sc->ctl.gain;
     case KEY_CATCH_ANGLE: return sc->ctl.catch_angle;
+    case KEY_RELEASE_ANGLE: return sc->ctl.release_angle;
+    case KEY_PULSE_TIME: return sc->ctl.pulse_time;
+    case KEY_PULSE_WIDTH: return sc->ctl.pulse_width;
+    case KEY_PULSE_VALUE: return sc->ctl.pulse_value;
     case KEY_F0: return sc->in.f0;
     case KEY_F1: return sc->in.f1;
     case KEY_DURATION: return sc->in.duration;
@@ -152,9 +156,12 @@ static void put_section(FILE *out, const fu_scenario *sc, section sec,
             continue;
         const int design = k == KEY_OMEGA1 || k == KEY_ZETA1
                            || k == KEY_OMEGA2 || k == KEY_ZETA2;
+        const int pulse = k == KEY_PULSE_TIME || k == KEY_PULSE_WIDTH
+                          || k == KEY_PULSE_VALUE;
         if (uses != NULL && k != (int)selector
             && (uses[k] == UNUSED || (design && !sc->ctl.designed)
-                || (k == KEY_GAINS && sc->ctl.designed)))
+                || (k == KEY_GAINS && sc->ctl.designed)
+                || (pulse && !(sc->ctl.pulse_width > 0))))
             continue;
         put_key(out, sc, (key_id)k);
     }

@@ -83,6 +83,13 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
     [KEY_LIMIT] = K(INPUT, "limit", REAL, NONNEGATIVE, "0", "N m"),
     [KEY_GAIN] = K(INPUT, "gain", REAL, POSITIVE, NULL, "rad/s^2 per J"),
     [KEY_CATCH_ANGLE] = K(INPUT, "catch_angle", REAL, ANGLE, "0.3", "rad"),
+    [KEY_RELEASE_ANGLE] = D(INPUT, "release_angle", REAL, ANGLE,
+                            "min(2 catch_angle, (catch_angle + pi)/2)",
+                            "rad"),
+    /* a disturbance of a controller: u + pulse_value in [t, t + width) */
+    [KEY_PULSE_TIME] = K(INPUT, "pulse_time", REAL, NONNEGATIVE, NULL, "s"),
+    [KEY_PULSE_WIDTH] = K(INPUT, "pulse_width", REAL, POSITIVE, NULL, "s"),
+    [KEY_PULSE_VALUE] = K(INPUT, "pulse_value", REAL, ANY, NULL, "N m"),
     [KEY_F0] = K(INPUT, "f0", REAL, POSITIVE, NULL, "Hz"),
     [KEY_F1] = K(INPUT, "f1", REAL, POSITIVE, NULL, "Hz"),
     [KEY_DURATION] = D(INPUT, "duration", REAL, POSITIVE, "[solver] t_end",
@@ -175,12 +182,16 @@ const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
     [FU_INPUT_FEEDBACK] = { [KEY_ABOUT] = O, [KEY_GAINS] = O,
                             [KEY_OMEGA1] = O, [KEY_ZETA1] = O,
                             [KEY_OMEGA2] = O, [KEY_ZETA2] = O,
-                            [KEY_PERIOD] = O, [KEY_LIMIT] = O },
+                            [KEY_PERIOD] = O, [KEY_LIMIT] = O,
+                            [KEY_PULSE_TIME] = O, [KEY_PULSE_WIDTH] = O,
+                            [KEY_PULSE_VALUE] = O },
     [FU_INPUT_SWINGUP] = { [KEY_GAINS] = O, [KEY_OMEGA1] = O,
                            [KEY_ZETA1] = O, [KEY_OMEGA2] = O,
                            [KEY_ZETA2] = O, [KEY_PERIOD] = O,
                            [KEY_LIMIT] = R, [KEY_GAIN] = R,
-                           [KEY_CATCH_ANGLE] = O },
+                           [KEY_CATCH_ANGLE] = O, [KEY_RELEASE_ANGLE] = O,
+                           [KEY_PULSE_TIME] = O, [KEY_PULSE_WIDTH] = O,
+                           [KEY_PULSE_VALUE] = O },
 };
 #undef R
 #undef O

@@ -28,6 +28,7 @@
 #include "scenario_keys.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -975,7 +976,38 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->limit = real_of(ld, KEY_LIMIT);
     c->gain = real_of(ld, KEY_GAIN);
     c->catch_angle = real_of(ld, KEY_CATCH_ANGLE);
+    /* hysteresis: released further out than caught */
+    c->release_angle = real_or(ld, KEY_RELEASE_ANGLE,
+                               fmin(2.0 * c->catch_angle,
+                                    0.5 * (c->catch_angle + FU_PI)));
+    if (type == FU_INPUT_SWINGUP && !(c->release_angle > c->catch_angle)) {
+        char r[32], a[32];
+        const key_id later = ld->given[KEY_RELEASE_ANGLE].seq
+                             > ld->given[KEY_CATCH_ANGLE].seq
+                             ? KEY_RELEASE_ANGLE : KEY_CATCH_ANGLE;
+        return fail(ld, &ld->given[later], "[input] release_angle = %s must "
+                    "exceed catch_angle = %s (the hand-over back to swing-up "
+                    "lies beyond the catch)", real_text(c->release_angle, r),
+                    real_text(c->catch_angle, a));
+    }
+    static const key_id pulse_keys[] = {
+        KEY_PULSE_TIME, KEY_PULSE_WIDTH, KEY_PULSE_VALUE,
+    };
+    const int pulse = given_at_end(ld, pulse_keys, N_ELEMS(pulse_keys), 1);
+    char missing[128];
+    if (pulse >= 0 && list_missing(ld, pulse_keys, N_ELEMS(pulse_keys),
+                                   missing, sizeof missing) > 0)
+        return fail(ld, &ld->given[pulse], "[input] a pulse needs "
+                    "pulse_time, pulse_width and pulse_value: missing %s",
+                    missing);
+    c->pulse_time = real_of(ld, KEY_PULSE_TIME);
+    c->pulse_width = real_of(ld, KEY_PULSE_WIDTH);
+    c->pulse_value = real_of(ld, KEY_PULSE_VALUE);
     c->b_theta = sc->b_theta;
+    c->pend_tau_c = sc->frp.model == FU_FRICTION_COULOMB
+                    || sc->frp.model == FU_FRICTION_STICTION ? sc->frp.tau_c : 0.0;
+    c->arm_tau_v = sc->fr.tau_v;
+    c->arm_tau_c = sc->fr.model >= FU_FRICTION_COULOMB ? sc->fr.tau_c : 0.0;
     return finish_gains(ld, c, fu_input_type_name(type));
 }
 

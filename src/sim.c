@@ -63,6 +63,9 @@ typedef struct driver {
     fu_mode pend;         /* the pendulum joint's */
     fu_ctl_state ctl;     /* the controller's hybrid state */
     long next_sample;     /* index of the next sampling instant (sampled law) */
+    int pulse_on;         /* the [input] pulse is acting */
+    double pulse_next;    /* where it starts or ends next (INFINITY: never) */
+    double caught_at;     /* the last catch's time (a swing-up) */
     long piece;           /* current piece of the input */
     double piece_end;     /* where it ends */
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
@@ -106,7 +109,8 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
 {
     const fu_scenario *sc = d->sc;
     const double signal = fu_control_u(&sc->ctl, &d->ctl, &sc->p,
-                                       open_input(d, t), y);
+                                       open_input(d, t), y)
+                          + (d->pulse_on ? sc->ctl.pulse_value : 0.0);
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
@@ -628,6 +632,32 @@ static int settle_tie(driver *d, double t, int report)
     return record_event(d, t, d->mode, fu_control_cause_name(cause));
 }
 
+/* A swing-up's catch or release at t, into the outcome (fu_sim_stats). */
+static void note_outcome(driver *d, double t, fu_ctl_cause cause)
+{
+    fu_sim_stats *st = d->stats;
+    if (cause == FU_CTL_CATCH) {
+        if (st->catches++ == 0)
+            st->first_catch = t;
+        d->caught_at = t;
+    } else if (cause == FU_CTL_RELEASE) {
+        st->releases++;
+        st->time_balanced += t - d->caught_at;
+    }
+}
+
+/* The outcome at the end of the run, t. */
+static void finish_outcome(driver *d, double t)
+{
+    fu_sim_stats *st = d->stats;
+    if (d->sc->ctl.law != FU_LAW_SWINGUP)
+        return;
+    st->swingup = 1;
+    st->balanced = d->ctl.law == FU_LAW_FEEDBACK;
+    if (st->balanced)
+        st->time_balanced += t - d->caught_at;
+}
+
 /* The controller's roots fired[0..] (of its plan when they fired) at t:
  * all are applied (fu_control_switch_all), each change reported, then the
  * friction mode is decided afresh, as u may have jumped. */
@@ -643,11 +673,14 @@ static int on_control_roots(driver *d, double t, const int *fired)
     fu_control_switch_all(&d->sc->ctl, &d->ctl, &d->sc->p, fired, rate,
                           open_input(d, t), y, causes);
     d->next_sample = sample_after(d, t);
-    for (int i = 0; i < n; i++)
-        if (causes[i] != FU_CTL_NONE
-            && record_event(d, t, d->mode,
-                            fu_control_cause_name(causes[i])) != 0)
+    for (int i = 0; i < n; i++) {
+        if (causes[i] == FU_CTL_NONE)
+            continue;
+        note_outcome(d, t, causes[i]);
+        if (record_event(d, t, d->mode, fu_control_cause_name(causes[i]))
+            != 0)
             return -1;
+    }
     return on_jump(d, t, 0);
 }
 
@@ -704,6 +737,13 @@ static int on_stop(driver *d, double t, double t_stop)
         jump = d->piece_restart;
         next_piece(d, t_stop);
     }
+    if (t_stop >= d->pulse_next) {   /* the pulse starts or ends */
+        const fu_control *c = &d->sc->ctl;
+        d->pulse_on = !d->pulse_on;
+        d->pulse_next = d->pulse_on ? c->pulse_time + c->pulse_width
+                                    : INFINITY;
+        jump = 1;
+    }
     if (t_stop >= next_sample_time(d)) {
         fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample,
                           N_VGetArrayPointer(d->y));
@@ -717,7 +757,8 @@ static int on_stop(driver *d, double t, double t_stop)
 /* The next time the solver must stop at. */
 static double next_stop(const driver *d)
 {
-    return fmin(fmin(d->piece_end, next_sample_time(d)), d->out.t_end);
+    return fmin(fmin(fmin(d->piece_end, next_sample_time(d)), d->pulse_next),
+                d->out.t_end);
 }
 
 /* Stops closer together than this are one instant: no integration can
@@ -916,6 +957,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     d.err = err;
     d.failure = FU_SIM_SOLVER;
     d.last_event = -INFINITY;
+    d.stats->first_catch = -1.0;
     if (!(fu_sim_rows(given) <= FU_SIM_MAX_ROWS)) {
         fu_error_code_set(err, FU_ERR_SOLVER, "t_end / dt = %.3g: more rows "
                           "than the %.0f whose times k*dt are distinct",
@@ -933,6 +975,12 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     double t = 0.0;
     d.piece = fu_input_piece(&sc->in, t) - 1;
     next_piece(&d, t);
+    d.pulse_next = INFINITY;
+    if (sc->ctl.pulse_width > 0) {
+        d.pulse_on = sc->ctl.pulse_time <= t;
+        d.pulse_next = d.pulse_on ? sc->ctl.pulse_time + sc->ctl.pulse_width
+                                  : sc->ctl.pulse_time;
+    }
     fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
     d.next_sample = sample_after(&d, t);
     const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
@@ -946,6 +994,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     while (rc == 0 && t < d.out.t_end)
         rc = advance(&d, &t);
     d.stats->t_reached = t;
+    finish_outcome(&d, t);
     free_solver(&d);
     free_run(&run);
     return rc == 0 ? FU_SIM_OK : d.failure;

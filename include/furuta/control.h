@@ -45,18 +45,28 @@ typedef struct fu_control {
     double b_theta;       /* the model's pendulum damping, which the
                            * swing-up law's torque accounts for */
     double catch_angle;   /* hand over when |theta| (wrapped) < catch_angle */
+    double release_angle; /* back to swing-up when |theta| > release_angle */
+    double pend_tau_c;    /* the pendulum joint's Coulomb level */
+    double arm_tau_v;     /* the arm's viscous friction */
+    double arm_tau_c;     /* the arm's Coulomb level */
+    /* a disturbance: pulse_value added to u (after its saturation) in
+     * [pulse_time, pulse_time + pulse_width); pulse_width 0: none */
+    double pulse_time, pulse_width, pulse_value;
     /* motor: present when R_m > 0 */
     double R_m, k_t, k_m;
     double u_max;         /* the motor's voltage limit; 0: none */
 } fu_control;
 
-#define FU_CONTROL_MAX_ROOTS 4
+#define FU_CONTROL_MAX_ROOTS 5
 
 /* The controller's hybrid state. */
 typedef struct fu_ctl_state {
-    fu_law law;           /* the law acting now (a swing-up becomes FEEDBACK) */
+    fu_law law;           /* the law acting now: a swing-up becomes FEEDBACK
+                           * at a catch, and SWINGUP again at a release */
     int sat;              /* continuous saturation: -1, 0, +1 */
     long wrap;            /* theta error = theta - theta0 - 2 pi wrap */
+    double phi_ref;       /* the arm's reference: 0, or where a swing-up
+                           * caught the pendulum */
     double held;          /* sampled feedback: u held since the last sample */
     long sample;          /* index of the last sample taken */
     /* the root functions this state watches, kept by every function below
@@ -70,7 +80,8 @@ typedef enum fu_ctl_cause {
     FU_CTL_NONE,          /* a switch not worth reporting (a wrap) */
     FU_CTL_SATURATE,
     FU_CTL_DESATURATE,
-    FU_CTL_CATCH
+    FU_CTL_CATCH,
+    FU_CTL_RELEASE
 } fu_ctl_cause;
 
 /* The state at the start: wrap chosen so the angle error is in (-pi, pi],
@@ -178,7 +189,7 @@ void fu_control_gains_to_volts(const fu_control *c, double L[4]);
 const char *fu_control_about_name(fu_about a);
 int fu_control_about_parse(const char *name, fu_about *out);
 
-/* "saturate", "desaturate", "catch" */
+/* "saturate", "desaturate", "catch", "release" */
 const char *fu_control_cause_name(fu_ctl_cause c);
 
 #endif

@@ -40,6 +40,16 @@ typedef struct fu_sim_stats {
     long restarts;    /* solver (re)initialisations: events and input breaks */
     long rows;        /* rows handed to the sink */
     double t_reached; /* the last time the solution is known at */
+    /* a swing-up's outcome (swingup = 1 for [input] type = swingup; the
+     * rest 0 otherwise): catches and releases (the --events of those
+     * causes), the first catch's time (-1: never caught), the time spent
+     * balancing (caught, not yet released) up to t_reached, and whether
+     * the balancing law is in charge there */
+    int swingup;
+    long catches, releases;
+    double first_catch;
+    double time_balanced;
+    int balanced;
 } fu_sim_stats;
 
 typedef enum fu_sim_status {

@@ -149,6 +149,16 @@ static void print_stats(const fu_sim_stats *st, double cpu_run)
             st->steps, st->rhs_evals, st->root_evals, st->err_test_fails,
             st->nonlin_fails, st->events, st->restarts, st->rows,
             st->t_reached);
+    if (st->swingup) {   /* the swing-up's outcome */
+        fprintf(stderr, "catches = %ld\nreleases = %ld\n", st->catches,
+                st->releases);
+        if (st->first_catch >= 0)
+            fprintf(stderr, "first_catch = %.17g\n", st->first_catch);
+        else
+            fputs("first_catch = none\n", stderr);
+        fprintf(stderr, "time_balanced = %.17g\nbalanced_at_end = %s\n",
+                st->time_balanced, st->balanced ? "yes" : "no");
+    }
     /* the run alone, without starting the process and loading the
      * scenario: what the solver (and the output) cost */
     fprintf(stderr, "cpu_run_s = %.6f\n", cpu_run);

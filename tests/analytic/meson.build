@@ -16,6 +16,13 @@ test('control', exe, args : [meson.project_source_root() / 'scenarios'],
 
 # runs starting exactly at a saturation limit, moving inside or outwards,
 # and an input reaching its limit exactly at a restart
+# the swing-up as a supervisor: catch, release, a push, the outcome
+test('swingup', find_program('sh'),
+  args : [files('swingup.sh'), furuta_exe,
+          meson.project_source_root() / 'scenarios'],
+  suite : 'analytic',
+  timeout : 120)
+
 test('saturation-tie', find_program('sh'),
   args : [files('saturation_tie.sh'), furuta_exe, files('saturation-tie.ini'),
           files('saturation-tie-ramp.ini')],

@@ -373,8 +373,11 @@ static void test_swingup(const char *dir, const char *name)
         printf("(6) %s: %d catch, at the end %.3g rad from upright, "
                "largest |u| %.17g (limit %g)\n", name, caught, off, top, lim);
         CHECK(caught == 1);
-        CHECK(off < 1e-3);
-        CHECK(fabs(end->y[3]) < 1e-2);
+        /* with stiction the arm sticks and slips around where it caught,
+         * and the pendulum hunts within 0.014 rad (lund-balance-stiction) */
+        const int stiction = sc.fr.model == FU_FRICTION_STICTION;
+        CHECK(off < (stiction ? 0.02 : 1e-3));
+        CHECK(fabs(end->y[3]) < (stiction ? 0.05 : 1e-2));
         CHECK(top <= lim);
         if (sc.ctl.R_m > 0) {
             double worst = 0;
@@ -440,6 +443,7 @@ static void test_every_pairing(void)
                 sc.ctl.gain = 10000;
                 sc.ctl.limit = 0.1;
                 sc.ctl.catch_angle = 0.3;
+                sc.ctl.release_angle = 0.6;
                 sc.y0[2] = PI;
                 sc.y0[3] = 0.1;
             }

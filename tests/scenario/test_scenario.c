@@ -452,7 +452,8 @@ static void test_input_rules(void)
     REJECT(LUMPED SOLVER "[input]\ntype = feedback\ngains = 1, 2, 3, 4\n"
            "period = 0.001\ndelay = 0.001\n",
            "case.ini:12: [input] delay: key not used by type = feedback (it "
-           "uses about, gains, omega1, zeta1, omega2, zeta2, period, limit): "
+           "uses about, gains, omega1, zeta1, omega2, zeta2, period, limit, "
+           "pulse_time, pulse_width, pulse_value): "
            "a delay applies to the open-loop types");
     REJECT(LUMPED SOLVER "[input]\ntype = sine\namplitude = 1\n"
            "frequency = 1\ninterpolation = hold\n",
@@ -499,8 +500,16 @@ static void test_sets(void)
     REJECT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
                "--set input.time=: [input] time: empty value", "input.time=");
 
-    REJECT_SET(LUMPED SOLVER, "--set solver.rtol: expected SECTION.KEY=VALUE",
-               "solver.rtol");
+    /* an override without '=' removes the key (--unset): the file's
+     * input type's keys go with it, so switching the type works */
+    ACCEPT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
+               "input.time", "input.type=constant");
+    REJECT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
+               "case.ini:9: [input] type = step needs time", "input.time");
+    REJECT_SET(LUMPED SOLVER, "--unset solver: expected SECTION.KEY (no '.'",
+               "solver");
+    REJECT_SET(LUMPED SOLVER, "--unset solver.rtoll: [solver] unknown key "
+               "'rtoll'", "solver.rtoll");
     REJECT_SET(LUMPED SOLVER, "--set rtol=1: expected SECTION.KEY=VALUE",
                "rtol=1");
     REJECT_SET(LUMPED SOLVER, "--set solver.rtoll=1: [solver] unknown key "

@@ -24,7 +24,8 @@ initial.phi initial.phidot initial.theta initial.thetadot
 input.type input.value input.time input.start input.slope input.amplitude
 input.frequency input.phase input.offset input.file input.about input.gains
 input.omega1 input.zeta1 input.omega2 input.zeta2 input.period input.limit
-input.gain input.catch_angle input.f0 input.f1 input.duration input.frequencies
+input.gain input.catch_angle input.release_angle input.pulse_time
+input.pulse_width input.pulse_value input.f0 input.f1 input.duration input.frequencies
 input.interpolation input.delay
 motor.R_m motor.k_t motor.k_m motor.u_max
 solver.t_end solver.method solver.rtol solver.atol solver.max_step

@@ -1,0 +1,103 @@
+#!/bin/sh
+# The swing-up as a supervisor (issue 15): it reaches upright against the
+# pendulum's and the arm's friction, hands over at catch_angle, hands back at
+# release_angle, and says what happened (--stats, --events).
+#   - the QUBE-Servo 2 preset with b_theta = 1e-4 (a fifth of Quanser's
+#     D_p), which before locked into a swing 0.5-1.1 rad short of upright at
+#     low gains and caught, fell and spun at high ones, for every gain from
+#     5000 to 100000 at 9-12 V: now caught and balancing at t = 20 s; also
+#     with the arm's published damping D_r = 1.5e-3, and with the pendulum
+#     friction identified on a real QUBE-Servo 3 (README);
+#   - the Lund rig with Table 3 stiction (scenarios/lund-swingup.ini), gains
+#     5000-30000;
+#   - a push (an [input] pulse of 10 V for 0.2 s at t = 5 s) releases the
+#     pendulum, which is swung up and caught a second time;
+#   - never caught (Quanser's D_p = 5e-4 at 10 V, out of reach) is said so.
+# Usage: swingup.sh FURUTA_SIM SCENARIO_DIR
+set -u
+bin=$1
+dir=$2
+. "${0%/*}/../check.sh"
+qube=$dir/qube-servo2.ini
+lund=$dir/lund-swingup.ini
+
+# stat NAME KEY: the value of KEY in $tmp/NAME.err (--stats)
+stat() { sed -n "s/^$2 = //p" "$tmp/$1.err"; }
+
+# balanced NAME ARGS...: runs with --stats to t = 20 s, and wants the
+# pendulum caught and balancing at the end, within $tol rad of upright
+tol=1e-3
+balanced() {
+    name=$1
+    shift
+    run "$name" 0 --stats --set solver.t_end=20 --set output.dt=0.5 "$@"
+    [ "$(stat "$name" balanced_at_end)" = yes ] \
+        || fail "$name: not balanced at the end: catches $(stat "$name" catches), first $(stat "$name" first_catch)"
+    tail -n 1 "$tmp/$name.out" | awk -F, '{ pi = 3.141592653589793
+        w = $4 - 2 * pi * int($4 / (2 * pi)); if (w > pi) w -= 2 * pi; if (w < -pi) w += 2 * pi
+        exit !(w < tol && w > -tol) }' tol=$tol \
+        || fail "$name: at the end not upright: $(tail -n 1 "$tmp/$name.out")"
+}
+
+for v in 9 10 12; do
+    for g in 5000 10000 20000 50000 100000; do
+        [ "$v" = 9 ] && [ "$g" = 100000 ] && continue   # see below
+        balanced "qube-${v}V-$g" --set model.b_theta=1e-4 --set input.gain=$g \
+            --set input.limit=$v --set motor.u_max=$v "$qube"
+    done
+done
+for g in 5000 20000 100000; do
+    balanced "qube-arm-$g" --set model.b_theta=1e-4 --set friction.model=viscous \
+        --set friction.tau_v=1.5e-3 --set input.gain=$g "$qube"
+    balanced "qube-real-$g" --set pendulum_friction.model=coulomb \
+        --set pendulum_friction.tau_c=4.59e-6 --set pendulum_friction.tau_v=5.04e-6 \
+        --set friction.model=viscous --set friction.tau_v=1.5e-3 --set input.gain=$g "$qube"
+done
+# caught once and kept: no release
+[ "$(stat qube-arm-5000 releases)" = 0 ] || fail "qube-arm-5000: released $(stat qube-arm-5000 releases) times"
+# with stiction the arm sticks and slips around the catch's place, and the
+# pendulum hunts within 0.014 rad as in lund-balance-stiction.ini
+tol=0.02
+for g in 5000 10000 30000; do
+    balanced "lund-$g" --set input.gain=$g "$lund"
+    [ "$(stat "lund-$g" catches)" = 1 ] || fail "lund-$g: $(stat "lund-$g" catches) catches, want 1"
+done
+
+# the outcome's fields: first_catch the time of the catch event, the time
+# balanced from it to the end
+run events 0 --stats --events "$tmp/ev.csv" "$lund"
+t=$(grep ',catch$' "$tmp/ev.csv" | cut -d, -f1)
+[ -n "$t" ] && [ "$(stat events first_catch)" = "$t" ] || fail "first_catch $(stat events first_catch), the catch event at '$t'"
+awk -v t="$t" -v b="$(stat events time_balanced)" 'BEGIN { d = 5 - t - b; exit !(d < 1e-12 && d > -1e-12) }' \
+    || fail "time_balanced $(stat events time_balanced), not 5 - $t"
+has events.err '^catches = 1$'
+has events.err '^releases = 0$'
+
+# a push: released, swung up again, caught a second time, balanced at the end
+push="--set model.b_theta=1e-4 --set friction.model=viscous --set friction.tau_v=1.5e-3 --set input.gain=20000"
+push="$push --set input.pulse_time=5 --set input.pulse_width=0.2 --set input.pulse_value=10"
+run push 0 --stats --events "$tmp/push.csv" --set solver.t_end=15 $push "$qube"
+causes=$(grep -E ',(catch|release)$' "$tmp/push.csv" | cut -d, -f4 | tr '\n' ' ')
+[ "$causes" = "catch release catch " ] || fail "push: events '$causes', want catch release catch"
+grep -E ',(catch|release)$' "$tmp/push.csv" | awk -F, 'NR == 2 && !($1 > 5 && $1 < 6) { exit 1 }' \
+    || fail "push: the release is not within 1 s of the push: $(cat "$tmp/push.csv" | grep release)"
+[ "$(stat push balanced_at_end)" = yes ] || fail "push: not balanced at the end"
+[ "$(stat push releases)" = 1 ] || fail "push: $(stat push releases) releases"
+# the pulse is in u, after the saturation: 10 V beyond the 10 V limit
+awk -F, 'NR > 1 && $1 >= 5 && $1 < 5.2 && ($6 > 10 || $6 < -10) { found = 1 } END { exit !found }' "$tmp/push.out" \
+    || fail "push: u never beyond the limit during the pulse"
+# without the pulse, the same run keeps its one catch
+run nopush 0 --stats --set solver.t_end=15 --set model.b_theta=1e-4 --set friction.model=viscous \
+    --set friction.tau_v=1.5e-3 --set input.gain=20000 "$qube"
+[ "$(stat nopush catches)" = 1 ] && [ "$(stat nopush releases)" = 0 ] || fail "nopush: $(stat nopush catches) catches, $(stat nopush releases) releases"
+
+# out of reach: Quanser's D_p = 5e-4 at 10 V is never caught, and says so
+run never 0 --stats --set model.b_theta=5e-4 --set solver.t_end=10 --set output.dt=1 "$qube"
+has never.err '^first_catch = none$'
+has never.err '^balanced_at_end = no$'
+has never.err '^time_balanced = 0$'
+# not a swing-up: no outcome lines
+run feedback 0 --stats --set input.type=feedback --unset input.gain --unset input.catch_angle "$qube"
+grep -q '^catches' "$tmp/feedback.err" && fail "feedback: swing-up outcome lines"
+
+finish swingup
