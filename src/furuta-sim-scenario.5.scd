@@ -610,7 +610,9 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
   5000 to 100000 at 10 V, and with the arm's published damping too; with
   Quanser's published pendulum damping *D_p = 5e-4* no law of this kind
   reaches upright at 10 V (even bang-bang pumping stalls 0.86 rad short):
-  it needs about 20 V. (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
+  it needs about 20 V. The undamped preset is caught and kept for gains up
+  to 20000; from 30000 its catches in the first, violent swing fail over
+  and over (it ships with 5000). (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
   never brought the Lund rig's pendulum within 1 rad of upright: its light
   arm is whipped round by the pendulum; *src/control.c* says why each change
   was needed.) Hanging exactly at rest there is no direction to push in:

@@ -53,6 +53,12 @@ for g in 5000 20000 100000; do
         --set pendulum_friction.tau_c=4.59e-6 --set pendulum_friction.tau_v=5.04e-6 \
         --set friction.model=viscous --set friction.tau_v=1.5e-3 --set input.gain=$g "$qube"
 done
+# the preset as shipped (no damping): in a sweep of the gain every run from
+# 6000 up caught, fell and spun; now caught and kept up to 20000 (from
+# 30000 the first, violent swing's catches fail over and over: not fixed)
+for g in 6000 10000 20000; do
+    balanced "qube-preset-$g" --set input.gain=$g "$qube"
+done
 # caught once and kept: no release
 [ "$(stat qube-arm-5000 releases)" = 0 ] || fail "qube-arm-5000: released $(stat qube-arm-5000 releases) times"
 # with stiction the arm sticks and slips around the catch's place, and the
