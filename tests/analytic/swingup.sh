@@ -97,6 +97,19 @@ run nopush 0 --stats --set solver.t_end=15 --set model.b_theta=1e-4 --set fricti
     --set friction.tau_v=1.5e-3 --set input.gain=20000 "$qube"
 [ "$(stat nopush catches)" = 1 ] && [ "$(stat nopush releases)" = 0 ] || fail "nopush: $(stat nopush catches) catches, $(stat nopush releases) releases"
 
+# describe writes the release angle and the pulse, and gives the same run
+run describe 0 describe --set solver.t_end=8 --set input.release_angle=0.7 $push "$qube"
+has describe.out '^release_angle = 0.69999999999999996$'
+has describe.out '^pulse_width = 0.20000000000000001$'
+run push8 0 --set solver.t_end=8 --set input.release_angle=0.7 $push "$qube"
+"$bin" - <"$tmp/describe.out" >"$tmp/redescribed.out" 2>"$tmp/redescribed.err" \
+    || fail "describe output is not accepted: $(cat "$tmp/redescribed.err")"
+cmp -s "$tmp/push8.out" "$tmp/redescribed.out" || fail "describe output gives a different run"
+# no pulse: none written (pulse_width = 0 would not load)
+run describe0 0 describe "$lund"
+grep -q '^pulse' "$tmp/describe0.out" && fail "describe wrote a pulse the scenario does not have"
+has describe0.out '^release_angle = 0.59999999999999998$'
+
 # out of reach: Quanser's D_p = 5e-4 at 10 V is never caught, and says so
 run never 0 --stats --set model.b_theta=5e-4 --set solver.t_end=10 --set output.dt=1 "$qube"
 has never.err '^first_catch = none$'
