@@ -65,6 +65,9 @@ typedef struct driver {
     fu_sensor_state sensor;   /* what a sampled law reads */
     long next_sample;     /* index of the next sampling instant (sampled law) */
     long next_apply;      /* the next u_j to act between samples (a delay) */
+    int pulse_on;         /* the [input] pulse is acting */
+    double pulse_next;    /* where it starts or ends next (INFINITY: never) */
+    double caught_at;     /* the last catch's time (a swing-up) */
     long piece;           /* current piece of the input */
     double piece_end;     /* where it ends */
     int piece_restart;    /* 1: tau_u jumps there (restart the solver) */
@@ -108,7 +111,8 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
 {
     const fu_scenario *sc = d->sc;
     const double signal = fu_control_u_at(&sc->ctl, &d->ctl, &sc->p, t,
-                                          open_input(d, t), y);
+                                          open_input(d, t), y)
+                          + (d->pulse_on ? sc->ctl.pulse_value : 0.0);
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
@@ -655,6 +659,32 @@ static int settle_tie(driver *d, double t, int report)
     return record_event(d, t, d->mode, fu_control_cause_name(cause));
 }
 
+/* A swing-up's catch or release at t, into the outcome (fu_sim_stats). */
+static void note_outcome(driver *d, double t, fu_ctl_cause cause)
+{
+    fu_sim_stats *st = d->stats;
+    if (cause == FU_CTL_CATCH) {
+        if (st->catches++ == 0)
+            st->first_catch = t;
+        d->caught_at = t;
+    } else if (cause == FU_CTL_RELEASE) {
+        st->releases++;
+        st->time_balanced += t - d->caught_at;
+    }
+}
+
+/* The outcome at the end of the run, t. */
+static void finish_outcome(driver *d, double t)
+{
+    fu_sim_stats *st = d->stats;
+    if (d->sc->ctl.law != FU_LAW_SWINGUP)
+        return;
+    st->swingup = 1;
+    st->balanced = d->ctl.law == FU_LAW_FEEDBACK;
+    if (st->balanced)
+        st->time_balanced += t - d->caught_at;
+}
+
 /* The controller's roots fired[0..] (of its plan when they fired) at t:
  * all are applied (fu_control_switch_all), each change reported, then the
  * friction mode is decided afresh, as u may have jumped. */
@@ -670,11 +700,14 @@ static int on_control_roots(driver *d, double t, const int *fired)
     fu_control_switch_all(&d->sc->ctl, &d->ctl, &d->sc->p, fired, rate,
                           open_input(d, t), y, causes);
     d->next_sample = sample_after(d, t);
-    for (int i = 0; i < n; i++)
-        if (causes[i] != FU_CTL_NONE
-            && record_event(d, t, d->mode,
-                            fu_control_cause_name(causes[i])) != 0)
+    for (int i = 0; i < n; i++) {
+        if (causes[i] == FU_CTL_NONE)
+            continue;
+        note_outcome(d, t, causes[i]);
+        if (record_event(d, t, d->mode, fu_control_cause_name(causes[i]))
+            != 0)
             return -1;
+    }
     return on_jump(d, t, 0);
 }
 
@@ -731,6 +764,13 @@ static int on_stop(driver *d, double t, double t_stop)
         jump = d->piece_restart;
         next_piece(d, t_stop);
     }
+    if (t_stop >= d->pulse_next) {   /* the pulse starts or ends */
+        const fu_control *c = &d->sc->ctl;
+        d->pulse_on = !d->pulse_on;
+        d->pulse_next = d->pulse_on ? c->pulse_time + c->pulse_width
+                                    : INFINITY;
+        jump = 1;
+    }
     if (t_stop >= next_sample_time(d)) {
         double m[4];   /* the state as the controller reads it */
         fu_sensor_read(&d->sensor, N_VGetArrayPointer(d->y), m);
@@ -752,8 +792,9 @@ static int on_stop(driver *d, double t, double t_stop)
 /* The next time the solver must stop at. */
 static double next_stop(const driver *d)
 {
-    return fmin(fmin(fmin(d->piece_end, next_sample_time(d)),
-                     next_apply_time(d)), d->out.t_end);
+    return fmin(fmin(fmin(fmin(d->piece_end, next_sample_time(d)),
+                          next_apply_time(d)), d->pulse_next),
+                d->out.t_end);
 }
 
 /* Stops closer together than this are one instant: no integration can
@@ -897,11 +938,16 @@ static int advance(driver *d, double *t)
     const int flag = CVode(d->cvode, tstop, d->y, t, CV_ONE_STEP);
     if (flag < 0)
         return cvode_failed(d, "CVode", flag, *t);
+    /* Adams (non-stiff, fixed-point iteration) crawls on a stiff case,
+     * where BDF with Newton takes a few hundred steps: say so */
     if (++d->steps_since_row > d->sc->max_steps)
         return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g, mode %s: more than [solver] max_steps = %ld solver "
-            "steps between two output rows", *t,
-            mode_name(d, d->mode), d->sc->max_steps);
+            "steps between two output rows%s", *t,
+            mode_name(d, d->mode), d->sc->max_steps,
+            d->sc->method == FU_METHOD_ADAMS
+                ? " (with method = adams: if the problem is stiff, "
+                  "[solver] method = bdf takes far fewer steps)" : "");
     if (emit_rows_before(d, *t) != 0 || advance_work(d, *t) != 0)
         return -1;
     if (flag == CV_ROOT_RETURN) {
@@ -947,6 +993,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     d.err = err;
     d.failure = FU_SIM_SOLVER;
     d.last_event = -INFINITY;
+    d.stats->first_catch = -1.0;
     if (!(fu_sim_rows(given) <= FU_SIM_MAX_ROWS)) {
         fu_error_code_set(err, FU_ERR_SOLVER, "t_end / dt = %.3g: more rows "
                           "than the %.0f whose times k*dt are distinct",
@@ -964,6 +1011,12 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     double t = 0.0;
     d.piece = fu_input_piece(&sc->in, t) - 1;
     next_piece(&d, t);
+    d.pulse_next = INFINITY;
+    if (sc->ctl.pulse_width > 0) {
+        d.pulse_on = sc->ctl.pulse_time <= t;
+        d.pulse_next = d.pulse_on ? sc->ctl.pulse_time + sc->ctl.pulse_width
+                                  : sc->ctl.pulse_time;
+    }
     double m0[4];   /* y0 as a sampled law reads it (else y0 itself) */
     memcpy(m0, sc->y0, sizeof m0);
     fu_sensor_init(&d.sensor, &sc->sensor, sc->ctl.period);
@@ -988,6 +1041,7 @@ fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
     while (rc == 0 && t < d.out.t_end)
         rc = advance(&d, &t);
     d.stats->t_reached = t;
+    finish_outcome(&d, t);
     free_solver(&d);
     fu_control_stop(&d.ctl);
     free_run(&run);

@@ -457,7 +457,8 @@ static void test_input_rules(void)
            "gain = 100\nlimit = 0.1\nperiod = 0.001\ndelay = 0.001\n",
            "case.ini:14: [input] delay: key not used by type = swingup (it "
            "uses gains, omega1, zeta1, omega2, zeta2, period, limit, gain, "
-           "catch_angle): a delay applies to the open-loop types");
+           "catch_angle, release_angle, pulse_time, pulse_width, "
+           "pulse_value): a delay applies to the open-loop types");
     REJECT(LUMPED SOLVER "[input]\ntype = sine\namplitude = 1\n"
            "frequency = 1\ninterpolation = hold\n",
            "case.ini:12: [input] interpolation: key not used by type = sine");
@@ -503,8 +504,16 @@ static void test_sets(void)
     REJECT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
                "--set input.time=: [input] time: empty value", "input.time=");
 
-    REJECT_SET(LUMPED SOLVER, "--set solver.rtol: expected SECTION.KEY=VALUE",
-               "solver.rtol");
+    /* an override without '=' removes the key (--unset): the file's
+     * input type's keys go with it, so switching the type works */
+    ACCEPT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
+               "input.time", "input.type=constant");
+    REJECT_SET(LUMPED SOLVER "[input]\ntype = step\ntime = 1\nvalue = 2\n",
+               "case.ini:9: [input] type = step needs time", "input.time");
+    REJECT_SET(LUMPED SOLVER, "--unset solver: expected SECTION.KEY (no '.'",
+               "solver");
+    REJECT_SET(LUMPED SOLVER, "--unset solver.rtoll: [solver] unknown key "
+               "'rtoll'", "solver.rtoll");
     REJECT_SET(LUMPED SOLVER, "--set rtol=1: expected SECTION.KEY=VALUE",
                "rtol=1");
     REJECT_SET(LUMPED SOLVER, "--set solver.rtoll=1: [solver] unknown key "
