@@ -73,6 +73,9 @@ typedef struct driver {
     long chatter;            /* switches in a row, each close to the last */
     fu_sim_status failure;   /* what a non-zero return means */
     int nroots[3];           /* root functions now: arm, pendulum, control */
+    double t_target;         /* where the integration stops now (the
+                              * fu_sim_advance target; t_end in fu_sim_run) */
+    int event_joint;         /* the switch being reported: 0 arm, 1 pendulum */
 
     SUNContext ctx;
     void *cvode;
@@ -295,6 +298,8 @@ static void work_rates(const driver *d, double t, const double y[4],
 static int emit(driver *d, double t, const double y[4], const double *w)
 {
     fu_sample s;
+    if (!d->sink->row)   /* a session's driver writes no rows */
+        return 0;
     sample_at(d, t, y, &s);
     s.work_f = w ? w[0] : 0.0;
     s.work_u = w ? w[1] : 0.0;
@@ -369,6 +374,8 @@ static const double *work_now(const driver *d)
 /* Rows strictly before t, from the interpolant of the last step. */
 static int emit_rows_before(driver *d, double t)
 {
+    if (!d->sink->row)
+        return 0;
     while (!schedule_done(&d->out) && schedule_time(&d->out) < t) {
         const double tk = schedule_time(&d->out);
         double w[2];
@@ -389,6 +396,8 @@ static int emit_rows_before(driver *d, double t)
 /* Rows at exactly t (after a switch there), from the state y at t. */
 static int emit_rows_at(driver *d, double t, const double y[4])
 {
+    if (!d->sink->row)
+        return 0;
     while (!schedule_done(&d->out) && schedule_time(&d->out) <= t) {
         if (emit(d, schedule_time(&d->out), y, work_now(d)) != 0)
             return -1;
@@ -458,8 +467,8 @@ static int chattering(driver *d, double t)
 /* Reports a switch at t of the joint whose mode codes go from `from` to
  * `to` (the arm's for a controller switch), within the bounds on events and
  * chattering; `prev` is the arm mode before it, for messages. */
-static int record_switch(driver *d, double t, fu_mode prev, int from, int to,
-                         const char *cause)
+static int record_switch(driver *d, double t, fu_mode prev, int joint,
+                         int from, int to, const char *cause)
 {
     const double *y = N_VGetArrayPointer(d->y);
     if (++d->stats->events > d->sc->max_events)
@@ -474,6 +483,7 @@ static int record_switch(driver *d, double t, fu_mode prev, int from, int to,
             "within %g s of the previous one (Zeno behaviour); the model "
             "cannot be resolved here", t, mode_name(d, prev),
             FU_SIM_CHATTER_COUNT, FU_SIM_CHATTER_WINDOW * fmax(1.0, fabs(t)));
+    d->event_joint = joint;
     if (d->sink->event
         && d->sink->event(d->sink->ctx, t, from, to, cause) != 0) {
         d->failure = FU_SIM_OUTPUT;
@@ -490,7 +500,7 @@ static int record_event(driver *d, double t, fu_mode prev, const char *cause)
 {
     const double *y = N_VGetArrayPointer(d->y);
     const double phidot = y[FU_Y_PHIDOT];
-    return record_switch(d, t, prev, fu_friction_mode_code(prev, phidot),
+    return record_switch(d, t, prev, 0, fu_friction_mode_code(prev, phidot),
                          fu_friction_mode_code(d->mode, phidot), cause);
 }
 
@@ -511,7 +521,7 @@ static int switch_modes(driver *d, double t, const fu_transition *tr)
     if (tr->pend_cause == FU_CAUSE_NONE)
         return 0;
     const double thetadot = y[FU_Y_THETADOT];
-    return record_switch(d, t, d->mode,
+    return record_switch(d, t, d->mode, 1,
                          fu_friction_mode_code(prev_pend, thetadot),
                          fu_friction_mode_code(d->pend, thetadot),
                          fu_friction_pend_cause_name(tr->pend_cause));
@@ -717,7 +727,7 @@ static int on_stop(driver *d, double t, double t_stop)
 /* The next time the solver must stop at. */
 static double next_stop(const driver *d)
 {
-    return fmin(fmin(d->piece_end, next_sample_time(d)), d->out.t_end);
+    return fmin(fmin(d->piece_end, next_sample_time(d)), d->t_target);
 }
 
 /* Stops closer together than this are one instant: no integration can
@@ -737,8 +747,8 @@ static int take_stop_here(driver *d, double *t, double t_stop)
         return fu_error_code_set(d->err, FU_ERR_SOLVER,
             "t = %.17g: more than 1000 input pieces or sampling instants "
             "within a few rounding errors of each other", *t);
-    if (t_stop >= d->out.t_end)
-        *t = d->out.t_end;
+    if (t_stop >= d->t_target)
+        *t = d->t_target;
     else if (on_stop(d, *t, t_stop) != 0)
         return -1;
     return emit_rows_at(d, *t, N_VGetArrayPointer(d->y));
@@ -871,7 +881,7 @@ static int advance(driver *d, double *t)
     if (flag == CV_ROOT_RETURN) {
         if (on_root(d, *t) != 0)
             return -1;
-    } else if (flag == CV_TSTOP_RETURN && *t < d->out.t_end) {
+    } else if (flag == CV_TSTOP_RETURN && *t < d->t_target) {
         if (on_stop(d, *t, *t) != 0)
             return -1;
     }
@@ -899,49 +909,230 @@ static void free_run(fu_scenario *run)
     run->in.nextrema = 0;
 }
 
+/* The persistent driver (furuta/sim.h): the driver, the run's copy of the
+ * scenario it reads, and where the integration stands. */
+struct fu_sim {
+    driver d;
+    fu_scenario run;
+    fu_sim_stats stats;
+    double t;               /* the time reached */
+    int started;            /* the rows at t = 0 are written */
+    fu_sim_status failed;   /* FU_SIM_OK, or the failure that ended it */
+};
+
+/* The hybrid state at t = 0 and state y, as a run starts: the input's
+ * first piece, the controller's state, the friction modes of both joints
+ * resolved from the forces there (fu_friction_initial_modes). */
+static void start_state(driver *d, const double y[4])
+{
+    const fu_scenario *sc = d->sc;
+    const double t = 0.0;
+    d->piece = fu_input_piece(&sc->in, t) - 1;
+    next_piece(d, t);
+    fu_control_init(&sc->ctl, &d->ctl, &sc->p, y, open_input(d, t));
+    d->next_sample = sample_after(d, t);
+    const fu_forces f0 = actuate(d, t, y, NULL);
+    const fu_transition modes = fu_friction_initial_modes(&f0, y);
+    d->mode = modes.arm;
+    d->pend = modes.pend;
+}
+
+fu_sim *fu_sim_open(const fu_scenario *given, const fu_sim_sink *sink,
+                    fu_error *err)
+{
+    fu_sim *s = calloc(1, sizeof *s);
+    if (s == NULL) {
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
+        return NULL;
+    }
+    driver *d = &s->d;
+    d->sink = sink;
+    d->stats = &s->stats;
+    d->err = err;
+    d->failure = FU_SIM_SOLVER;
+    d->last_event = -INFINITY;
+    if (prepare_run(given, &s->run, err) != 0) {
+        free(s);
+        return NULL;
+    }
+    d->sc = &s->run;
+    d->open_loop = fu_input_is_open_loop(s->run.in.type);
+    schedule_init(&d->out, s->run.dt, s->run.t_end);
+    d->t_target = d->out.t_end;
+    start_state(d, s->run.y0);
+    if (setup_solver(d) != 0) {
+        free_solver(d);
+        free_run(&s->run);
+        free(s);
+        return NULL;
+    }
+    return s;
+}
+
+/* Refuses a call on a driver whose integration failed. */
+static int check_alive(const fu_sim *s, fu_error *err)
+{
+    if (s->failed == FU_SIM_OK)
+        return 0;
+    return fu_error_set(err, "the integration failed at t = %.17g; restart "
+                        "it (fu_sim_restart) before going on", s->t);
+}
+
+fu_sim_status fu_sim_advance(fu_sim *s, double t_to, fu_error *err)
+{
+    driver *d = &s->d;
+    d->err = err;
+    if (check_alive(s, err) != 0)
+        return s->failed;
+    int rc = 0;
+    if (!s->started) {
+        s->started = 1;
+        rc = emit_rows_at(d, s->t, N_VGetArrayPointer(d->y));
+    }
+    /* without rows, max_steps bounds the steps of one advance */
+    if (!d->sink->row)
+        d->steps_since_row = 0;
+    d->t_target = t_to;
+    while (rc == 0 && s->t < t_to)
+        rc = advance(d, &s->t);
+    d->stats->t_reached = s->t;
+    if (rc == 0)
+        return FU_SIM_OK;
+    s->failed = d->failure;
+    return s->failed;
+}
+
+int fu_sim_hold(fu_sim *s, double u, fu_error *err)
+{
+    driver *d = &s->d;
+    d->err = err;
+    if (check_alive(s, err) != 0)
+        return -1;
+    if (s->run.in.type != FU_INPUT_CONSTANT || s->run.in.delay > 0)
+        return fu_error_set(err, "fu_sim_hold: the scenario's input is not "
+                            "a constant without delay");
+    if (u == s->run.in.value)   /* a stop without a restart, as a held
+                                 * table's stamp where the value stays */
+        return 0;
+    s->run.in.value = u;
+    if (on_jump(d, s->t, 1) != 0) {
+        s->failed = d->failure;
+        return -1;
+    }
+    return 0;
+}
+
+/* The solver's part of fu_sim_restart: a fresh start at (0, y). */
+static int restart_solver(driver *d, const double y[4])
+{
+    memcpy(N_VGetArrayPointer(d->y), y, FU_NSTATE * sizeof y[0]);
+    CHECK_FLAG(d, CVodeReInit(d->cvode, 0.0, d->y), "CVodeReInit", 0.0);
+    if (settle_tie(d, 0.0, 0) != 0)
+        return -1;
+    return arm_roots(d, 0.0);
+}
+
+int fu_sim_restart(fu_sim *s, const double y[4], double u, fu_error *err)
+{
+    driver *d = &s->d;
+    d->err = err;
+    if (s->run.in.type != FU_INPUT_CONSTANT || s->run.in.delay > 0)
+        return fu_error_set(err, "fu_sim_restart: the scenario's input is "
+                            "not a constant without delay");
+    s->run.in.value = u;
+    memset(&s->stats, 0, sizeof s->stats);
+    s->t = 0.0;
+    s->started = 0;
+    s->failed = FU_SIM_OK;
+    d->out.next = 0;
+    d->t_target = 0.0;
+    d->steps_since_row = 0;
+    d->stops_in_place = 0;
+    d->last_event = -INFINITY;
+    d->chatter = 0;
+    d->failure = FU_SIM_SOLVER;
+    d->work[0] = d->work[1] = 0.0;
+    d->t_work = 0.0;
+    d->cvode_msg[0] = '\0';
+    d->nan_in = NULL;
+    start_state(d, y);
+    if (restart_solver(d, y) != 0) {
+        s->failed = d->failure;
+        return -1;
+    }
+    return 0;
+}
+
+double fu_sim_time(const fu_sim *s)
+{
+    return s->t;
+}
+
+void fu_sim_sample(const fu_sim *s, fu_sample *out)
+{
+    const driver *d = &s->d;
+    const double *y = N_VGetArrayPointer(d->y);
+    const fu_forces f = actuate(d, s->t, y, &out->u);
+    out->t = s->t;
+    memcpy(out->y, y, sizeof out->y);
+    out->tau_u = f.tau_u;
+    out->mode = fu_friction_mode_code(d->mode, y[FU_Y_PHIDOT]);
+    out->tau_f = fu_friction_torque(&f, d->mode, y);
+    out->tau_f_theta = fu_friction_pend_torque(&f, d->mode, y);
+    out->mode_theta = fu_friction_mode_code(d->pend, y[FU_Y_THETADOT]);
+    out->work_f = d->work_on ? d->work[0] : 0.0;
+    out->work_u = d->work_on ? d->work[1] : 0.0;
+}
+
+void fu_sim_modes(const fu_sim *s, fu_mode *arm, fu_mode *pend)
+{
+    *arm = s->d.mode;
+    *pend = s->d.pend;
+}
+
+int fu_sim_event_joint(const fu_sim *s)
+{
+    return s->d.event_joint;
+}
+
+void fu_sim_get_stats(const fu_sim *s, fu_sim_stats *stats)
+{
+    driver now = s->d;   /* the counters so far plus CVODE's own since
+                          * its last (re)initialisation */
+    *stats = s->stats;
+    now.stats = stats;
+    if (now.cvode)
+        add_solver_stats(&now);
+}
+
+void fu_sim_close(fu_sim *s, fu_sim_stats *stats)
+{
+    if (s == NULL)
+        return;
+    s->d.stats->t_reached = s->t;
+    free_solver(&s->d);
+    if (stats)
+        *stats = s->stats;
+    free_run(&s->run);
+    free(s);
+}
+
 fu_sim_status fu_sim_run(const fu_scenario *given, const fu_sim_sink *sink,
                          fu_sim_stats *stats, fu_error *err)
 {
     fu_sim_stats local;
-    driver d;
-    memset(&d, 0, sizeof d);
-    d.sink = sink;
-    d.stats = stats ? stats : &local;
-    memset(d.stats, 0, sizeof *d.stats);
-    d.err = err;
-    d.failure = FU_SIM_SOLVER;
-    d.last_event = -INFINITY;
+    fu_sim_stats *st = stats ? stats : &local;
+    memset(st, 0, sizeof *st);
     if (!(fu_sim_rows(given) <= FU_SIM_MAX_ROWS)) {
         fu_error_code_set(err, FU_ERR_SOLVER, "t_end / dt = %.3g: more rows "
                           "than the %.0f whose times k*dt are distinct",
                           given->t_end / given->dt, FU_SIM_MAX_ROWS);
         return FU_SIM_SOLVER;
     }
-    fu_scenario run;
-    if (prepare_run(given, &run, err) != 0)
+    fu_sim *s = fu_sim_open(given, sink, err);
+    if (s == NULL)
         return FU_SIM_SOLVER;
-    const fu_scenario *sc = &run;
-    d.sc = sc;
-    d.open_loop = fu_input_is_open_loop(sc->in.type);
-    schedule_init(&d.out, sc->dt, sc->t_end);
-
-    double t = 0.0;
-    d.piece = fu_input_piece(&sc->in, t) - 1;
-    next_piece(&d, t);
-    fu_control_init(&sc->ctl, &d.ctl, &sc->p, sc->y0, open_input(&d, t));
-    d.next_sample = sample_after(&d, t);
-    const fu_forces f0 = actuate(&d, t, sc->y0, NULL);
-    const fu_transition modes = fu_friction_initial_modes(&f0, sc->y0);
-    d.mode = modes.arm;
-    d.pend = modes.pend;
-
-    int rc = setup_solver(&d);
-    if (rc == 0)
-        rc = emit_rows_at(&d, t, sc->y0);
-    while (rc == 0 && t < d.out.t_end)
-        rc = advance(&d, &t);
-    d.stats->t_reached = t;
-    free_solver(&d);
-    free_run(&run);
-    return rc == 0 ? FU_SIM_OK : d.failure;
+    const fu_sim_status rc = fu_sim_advance(s, s->d.out.t_end, err);
+    fu_sim_close(s, st);
+    return rc;
 }

@@ -69,4 +69,62 @@ double fu_sim_rows(const fu_scenario *sc);
 fu_sim_status fu_sim_run(const fu_scenario *sc, const fu_sim_sink *sink,
                          fu_sim_stats *stats, fu_error *err);
 
+/* ---- the persistent driver ----------------------------------------------
+ * fu_sim_run is fu_sim_open, fu_sim_advance to t_end and fu_sim_close; the
+ * step API (furuta/session.h) keeps a driver open and advances it step by
+ * step. One driver owns its solver and its copy of the scenario (the
+ * table, if any, stays the caller's and must outlive it); drivers share
+ * nothing, so any number may live in one process. */
+typedef struct fu_sim fu_sim;
+
+/* Prepares a run of sc (as fu_sim_run does) at t = 0 in its initial state;
+ * no row is written yet. sink->row may be NULL: then no rows at all (nor
+ * [output] events' rows), and [solver] max_steps bounds the solver steps of
+ * one fu_sim_advance instead of those between two rows. Returns NULL with
+ * err set (FU_ERR_SOLVER or FU_ERR_NOMEM) on failure. */
+fu_sim *fu_sim_open(const fu_scenario *sc, const fu_sim_sink *sink,
+                    fu_error *err);
+
+/* Integrates from the time reached to t (nothing when t is not later):
+ * the rows at t = 0 first on the first call, rows and events to the sink,
+ * input pieces, sampling instants and mode switches handled as by
+ * fu_sim_run. A stop at t is not an input piece's end or a sample: those
+ * falling exactly at t are taken at the start of the next call. After a
+ * failure (its status, err set) every call but fu_sim_restart and
+ * fu_sim_close is refused. */
+fu_sim_status fu_sim_advance(fu_sim *s, double t, fu_error *err);
+
+/* Only for a driver whose scenario's input is FU_INPUT_CONSTANT with no
+ * delay (a session's). fu_sim_hold: from the time reached on the input is
+ * u: when u differs from the value held, a jump there, handled as at a
+ * held table's stamp (modes decided afresh, which may be events, the
+ * saturation afresh, a restart); an equal value changes nothing. Returns
+ * 0, or -1 with err set. fu_sim_restart: back to t = 0 at state y with
+ * input u, as a run starts (modes by fu_friction_initial_modes, no
+ * events); counters and the chattering bound start afresh; it also revives
+ * a driver after a failure. */
+int fu_sim_hold(fu_sim *s, double u, fu_error *err);
+int fu_sim_restart(fu_sim *s, const double y[4], double u, fu_error *err);
+
+/* The time reached. */
+double fu_sim_time(const fu_sim *s);
+
+/* The sample at the time reached, every field computed (the friction
+ * torques and the pendulum's mode whatever the columns; work_f and work_u
+ * only when a column selects them, else 0). */
+void fu_sim_sample(const fu_sim *s, fu_sample *out);
+
+/* The friction modes of both joints now. */
+void fu_sim_modes(const fu_sim *s, fu_mode *arm, fu_mode *pend);
+
+/* Inside the sink's event callback: the joint the switch reported is of,
+ * 0 the arm (also the controller's switches), 1 the pendulum. */
+int fu_sim_event_joint(const fu_sim *s);
+
+/* The counters so far (since fu_sim_open or the last fu_sim_restart). */
+void fu_sim_get_stats(const fu_sim *s, fu_sim_stats *stats);
+
+/* Frees s (NULL: nothing); stats (may be NULL) gets the final counters. */
+void fu_sim_close(fu_sim *s, fu_sim_stats *stats);
+
 #endif
