@@ -23,6 +23,7 @@ lib_sources = files(
   'scenario_describe.c',
   'scenario_keys.c',
   'scenario_load.c',
+  'session.c',
   'sim.c',
   'table.c',
 )

@@ -4,6 +4,7 @@
 # fuzz (-Dfuzz=true: the fuzz harnesses' regression corpus, tests/fuzz).
 test_inc = include_directories('.')
 subdir('unit')
+subdir('session')  # the step API (furuta/session.h)
 subdir('fmt')      # the number formatter
 subdir('scenario')
 subdir('analytic')

@@ -1,0 +1,231 @@
+/* The step API (see furuta/session.h).
+ *
+ * A session is a persistent driver (furuta/sim.h) on the caller's scenario
+ * with its [input] replaced by a constant that fu_sim_hold changes at each
+ * step: the driver stops at t + h exactly (a stop time), and a new u is a
+ * jump of the input there, handled as a held table's stamp. So a session
+ * runs the very code fu_sim_run runs; it adds the events' collection and
+ * the measured state. */
+#include "furuta/session.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "furuta/measure.h"
+#include "furuta/model.h"
+
+struct fu_session {
+    fu_sim *sim;
+    fu_sim_sink sink;          /* the driver keeps a pointer to it */
+    fu_params p;               /* for energy and p_phi */
+    double y_init[4];          /* the scenario's [initial] */
+    double y0[4];              /* the state of the last reset */
+    double t_end;
+    int motor;
+    int fresh;                 /* reset, no step yet: the first step's u
+                                * decides the modes at t = 0 */
+    int failed;                /* the last step's integration failed */
+    fu_measure meas;           /* [output] encoder_counts, noise_std, seed */
+    fu_measure_state ms;
+    double y_meas[4];
+    fu_session_event *events;  /* the last step's */
+    size_t nevents, cap;
+    fu_error *err;             /* the current call's, for on_event */
+};
+
+/* The sink's event callback: collects the last step's switches. */
+static int on_event(void *ctx, double t, int from, int to, const char *cause)
+{
+    fu_session *s = ctx;
+    if (s->nevents == s->cap) {
+        const size_t cap = s->cap ? 2 * s->cap : 16;
+        fu_session_event *e = realloc(s->events, cap * sizeof *e);
+        if (e == NULL)   /* set first, so the driver's message does not win */
+            return fu_error_code_set(s->err, FU_ERR_NOMEM, "t = %.17g: out "
+                                     "of memory recording an event", t);
+        s->events = e;
+        s->cap = cap;
+    }
+    s->events[s->nevents++] = (fu_session_event){
+        t, fu_sim_event_joint(s->sim), from, to, cause };
+    return 0;
+}
+
+/* The measured state at the time reached (the one function that turns the
+ * exact state into what a controller sees; issue 14.3 extends it). */
+static void measure(fu_session *s)
+{
+    fu_sample now;
+    fu_sim_sample(s->sim, &now);
+    memcpy(s->y_meas, now.y, sizeof s->y_meas);
+    if (fu_measure_active(&s->meas))
+        fu_measure_apply(&s->ms, &s->y_meas[FU_Y_PHI],
+                         &s->y_meas[FU_Y_THETA]);
+}
+
+fu_session *fu_session_open(const fu_scenario *sc, fu_error *err)
+{
+    if (sc->ctl.law != FU_LAW_OPEN
+        || (sc->in.type != FU_INPUT_NONE && !fu_input_is_open_loop(sc->in.type))) {
+        fu_error_set(err, "[input] type = %s is a controller: a session takes "
+                     "u from its caller (fu_session_step); give the scenario "
+                     "an open-loop input (it is replaced) or none",
+                     fu_input_type_name(sc->in.type));
+        return NULL;
+    }
+    if (sc->in.delay > 0) {
+        fu_error_set(err, "[input] delay = %.17g: a session replaces [input] "
+                     "by the caller's u and has no input delay; set delay = 0",
+                     sc->in.delay);
+        return NULL;
+    }
+    fu_session *s = calloc(1, sizeof *s);
+    if (s == NULL) {
+        fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
+        return NULL;
+    }
+    fu_scenario own = *sc;
+    memset(&own.in, 0, sizeof own.in);
+    own.in.type = FU_INPUT_CONSTANT;
+    own.in.value = 0.0;
+    own.events = 0;
+    s->sink = (fu_sim_sink){ NULL, on_event, s, NULL };
+    s->err = err;
+    s->sim = fu_sim_open(&own, &s->sink, err);
+    if (s->sim == NULL) {
+        free(s);
+        return NULL;
+    }
+    s->p = sc->p;
+    memcpy(s->y_init, sc->y0, sizeof s->y_init);
+    s->t_end = sc->t_end;
+    s->motor = sc->ctl.R_m > 0;
+    s->meas = sc->meas;
+    if (fu_session_reset(s, NULL, sc->meas.seed, err) != 0) {
+        fu_session_close(s);
+        return NULL;
+    }
+    return s;
+}
+
+fu_session *fu_session_load(const char *path, const char *const *sets,
+                            int nsets, fu_error *err)
+{
+    fu_scenario sc;
+    if (fu_scenario_load(path, sets, nsets, &sc, err) != 0)
+        return NULL;
+    fu_session *s = fu_session_open(&sc, err);
+    fu_scenario_free(&sc);
+    return s;
+}
+
+int fu_session_reset(fu_session *s, const double *y0, long seed,
+                     fu_error *err)
+{
+    const double *y = y0 ? y0 : s->y_init;
+    for (int i = 0; i < FU_NSTATE; i++)
+        if (!isfinite(y[i]))
+            return fu_error_set(err, "reset: state component %d = %g is not "
+                                "finite", i, y[i]);
+    s->err = err;
+    s->nevents = 0;
+    s->failed = 0;
+    s->fresh = 1;
+    memcpy(s->y0, y, sizeof s->y0);
+    if (seed >= 0) {
+        fu_measure m = s->meas;
+        m.seed = seed;
+        fu_measure_init(&s->ms, &m);
+    }
+    if (fu_sim_restart(s->sim, y, 0.0, err) != 0) {
+        s->failed = 1;
+        return -1;
+    }
+    measure(s);
+    return 0;
+}
+
+int fu_session_step(fu_session *s, double u, double h, fu_error *err)
+{
+    if (!isfinite(u))
+        return fu_error_set(err, "step: u = %g is not finite", u);
+    if (!(h > 0) || !isfinite(h))
+        return fu_error_set(err, "step: h = %g: the step must be a positive "
+                            "finite time", h);
+    const double t = fu_sim_time(s->sim);
+    if (s->failed)
+        return fu_error_set(err, "step: the session failed at t = %.17g; "
+                            "reset it first", t);
+    if (!(t + h > t))
+        return fu_error_set(err, "step: h = %g is below the time resolution "
+                            "at t = %.17g", h, t);
+    s->err = err;
+    s->nevents = 0;
+    int rc = s->fresh ? fu_sim_restart(s->sim, s->y0, u, err)
+                      : fu_sim_hold(s->sim, u, err);
+    s->fresh = 0;
+    if (rc == 0 && fu_sim_advance(s->sim, t + h, err) != FU_SIM_OK)
+        rc = -1;
+    s->failed = rc != 0;
+    measure(s);
+    return rc;
+}
+
+void fu_session_read(const fu_session *s, fu_session_view *v)
+{
+    fu_sample now;
+    fu_sim_sample(s->sim, &now);
+    fu_mode arm, pend;
+    fu_sim_modes(s->sim, &arm, &pend);
+    v->t = now.t;
+    memcpy(v->y, now.y, sizeof v->y);
+    memcpy(v->y_meas, s->y_meas, sizeof v->y_meas);
+    v->u = now.u;
+    v->tau_u = now.tau_u;
+    v->tau_f = now.tau_f;
+    v->tau_f_theta = now.tau_f_theta;
+    v->energy = fu_model_energy(&s->p, now.y[FU_Y_PHIDOT], now.y[FU_Y_THETA],
+                                now.y[FU_Y_THETADOT]);
+    v->p_phi = fu_model_p_phi(&s->p, now.y[FU_Y_PHIDOT], now.y[FU_Y_THETA],
+                              now.y[FU_Y_THETADOT]);
+    v->mode = now.mode;
+    v->mode_theta = now.mode_theta;
+    v->arm_mode = (int)arm;
+    v->pend_mode = (int)pend;
+}
+
+void fu_session_measured(const fu_session *s, double y[4])
+{
+    memcpy(y, s->y_meas, sizeof s->y_meas);
+}
+
+const fu_session_event *fu_session_events(const fu_session *s, size_t *n)
+{
+    *n = s->nevents;
+    return s->events;
+}
+
+void fu_session_stats(const fu_session *s, fu_sim_stats *stats)
+{
+    fu_sim_get_stats(s->sim, stats);
+}
+
+double fu_session_t_end(const fu_session *s)
+{
+    return s->t_end;
+}
+
+int fu_session_has_motor(const fu_session *s)
+{
+    return s->motor;
+}
+
+void fu_session_close(fu_session *s)
+{
+    if (s == NULL)
+        return;
+    fu_sim_close(s->sim, NULL);
+    free(s->events);
+    free(s);
+}

@@ -1,0 +1,9 @@
+# The step API (furuta/session.h) against fu_sim_run (suite 'unit'):
+# held-table equivalence bit for bit, events, reset, interleaved sessions,
+# bad uses.
+unit_session = executable('unit_session', 'test_session.c',
+  dependencies : furuta_dep, include_directories : test_inc)
+test('session', unit_session,
+  args : [files('plant.ini'),
+          files('../../scenarios/lund-balance-sampled.ini')],
+  suite : 'unit', timeout : 120)
