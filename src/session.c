@@ -21,7 +21,7 @@ struct fu_session {
     fu_params p;               /* for energy and p_phi */
     double y_init[4];          /* the scenario's [initial] */
     double y0[4];              /* the state of the last reset */
-    double t_end;
+    double t_end, dt;
     int motor;
     int fresh;                 /* reset, no step yet: the first step's u
                                 * decides the modes at t = 0 */
@@ -100,6 +100,7 @@ fu_session *fu_session_open(const fu_scenario *sc, fu_error *err)
     s->p = sc->p;
     memcpy(s->y_init, sc->y0, sizeof s->y_init);
     s->t_end = sc->t_end;
+    s->dt = sc->dt;
     s->motor = sc->ctl.R_m > 0;
     s->meas = sc->meas;
     if (fu_session_reset(s, NULL, sc->meas.seed, err) != 0) {
@@ -214,6 +215,11 @@ void fu_session_stats(const fu_session *s, fu_sim_stats *stats)
 double fu_session_t_end(const fu_session *s)
 {
     return s->t_end;
+}
+
+double fu_session_dt(const fu_session *s)
+{
+    return s->dt;
 }
 
 int fu_session_has_motor(const fu_session *s)

@@ -5,6 +5,7 @@
 test_inc = include_directories('.')
 subdir('unit')
 subdir('session')  # the step API (furuta/session.h)
+subdir('python')   # its Python binding (tools/python)
 subdir('fmt')      # the number formatter
 subdir('scenario')
 subdir('analytic')

@@ -35,8 +35,8 @@
  * (feedback, swingup, or any input that computes u itself) is refused by
  * fu_session_open, as is a nonzero [input] delay (a session has no input
  * delay). t_end, dt, columns and events of [output] are not used (t_end
- * is available to a caller that wants an episode length,
- * fu_session_t_end).
+ * and dt are available to a caller that wants an episode length or a
+ * step from the scenario, fu_session_t_end and fu_session_dt).
  *
  * Deterministic: a reset with the same state and seed followed by the same
  * steps gives the same numbers, bit for bit. Sessions share nothing (no
@@ -135,9 +135,11 @@ const fu_session_event *fu_session_events(const fu_session *s, size_t *n);
 /* The solver's counters since the last reset. */
 void fu_session_stats(const fu_session *s, fu_sim_stats *stats);
 
-/* The scenario's [solver] t_end [s]; 1 when it has a [motor] (u is then a
- * voltage), else 0. */
+/* The scenario's [solver] t_end and [output] dt [s] (for a caller that
+ * takes its episode length or its step from the scenario); 1 when it has a
+ * [motor] (u is then a voltage), else 0. */
 double fu_session_t_end(const fu_session *s);
+double fu_session_dt(const fu_session *s);
 int fu_session_has_motor(const fu_session *s);
 
 /* Frees s (NULL: nothing). */

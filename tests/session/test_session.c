@@ -260,7 +260,8 @@ static void view_invariants(void)
         for (int i = 0; i < 4; i++)
             CHECK(m[i] == v.y[i] && v.y_meas[i] == v.y[i]);
     }
-    CHECK(s && fu_session_t_end(s) == 2.0 && fu_session_has_motor(s) == 0);
+    CHECK(s && fu_session_t_end(s) == 2.0 && fu_session_dt(s) == 0.01
+          && fu_session_has_motor(s) == 0);
     fu_session_close(s);
     fu_scenario_free(&sc);
 }
