@@ -4,3 +4,9 @@
 csvcmp_exe = executable('csvcmp', 'csvcmp.c',
   dependencies : m_dep,
   install : false)
+
+# tools/bench's section "step": one control step through the step API
+# (tools/bench.d/step.c). Not installed, not a test.
+bench_step_exe = executable('bench-step', 'bench.d/step.c',
+  dependencies : furuta_dep,
+  install : false)

@@ -1,0 +1,229 @@
+/* tools/bench section "step": the CPU cost of one control step through the
+ * step API (furuta/session.h), from C. Not a test; tools/bench runs it
+ * (built by meson as tools/bench-step) and reports its JSON.
+ *
+ *   bench-step BENCH_D [REPEATS]
+ *
+ * balance: e-step-balance.ini, a 1 ms sampled balancing loop closed here
+ *   (u = -L x, eq. 40's gains for c-balance.ini's poles, saturated at
+ *   0.2 N m, held between samples: the built-in sampled law's arithmetic),
+ *   exact stiction, rtol 1e-8, 10 s = 10000 steps; its final state against
+ *   the same loop at rtol 1e-12 (the reference) and against case (c)'s
+ *   built-in sampled law (c-balance.ini) at rtol 1e-8.
+ * qube: f-step-qube.ini, the QUBE-Servo 2 preset at 250 Hz under a random
+ *   policy (volts uniform in [-3, 3]), 2 s episodes from hanging with a
+ *   random perturbation, reset between them, 20 episodes = 10000 steps.
+ * CPU: the process's CPU clock around the loops (the session opened
+ *   before), the minimum over REPEATS (default 5) runs of each. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "furuta/control.h"
+#include "furuta/session.h"
+#include "furuta/sim.h"
+
+static const double PI = 3.14159265358979323846;
+
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void die(const char *what, const fu_error *err)
+{
+    fprintf(stderr, "bench-step: %s: %s\n", what, err->msg);
+    exit(1);
+}
+
+static const char *dir;
+
+static char *path(const char *name)
+{
+    static char buf[2][4096];
+    static int i;
+    i ^= 1;
+    snprintf(buf[i], sizeof buf[i], "%s/%s", dir, name);
+    return buf[i];
+}
+
+/* the built-in sampled law's u (control.c: nearest wrap, clamp) */
+static double law(const double L[4], const double y[4], double limit)
+{
+    const double e = y[2] - 2.0 * PI * ceil((y[2] - PI) / (2.0 * PI));
+    const double u = -(L[0] * y[0] + L[1] * y[1] + L[2] * e + L[3] * y[3]);
+    return fmax(-limit, fmin(u, limit));
+}
+
+typedef struct result {
+    long steps, events;
+    double cpu, y[4], L[4];
+    fu_sim_stats st;
+} result;
+
+static void balance(const char *const *sets, int nsets, result *r)
+{
+    fu_error err;
+    fu_error_clear(&err);
+    fu_scenario sc;
+    if (fu_scenario_load(path("e-step-balance.ini"), sets, nsets, &sc, &err))
+        die("e-step-balance.ini", &err);
+    double L[4];
+    fu_control_design(&sc.p, FU_ABOUT_UPRIGHT, 4, 0.8, 12, 0.8, L);
+    memcpy(r->L, L, sizeof r->L);
+    fu_session *s = fu_session_open(&sc, &err);
+    if (!s)
+        die("e-step-balance.ini", &err);
+    const double period = 0.001;
+    const long n = 10000;
+    fu_session_view v;
+    size_t ne;
+    r->events = 0;
+    const double c0 = cpu_now();
+    fu_session_read(s, &v);
+    for (long k = 0; k < n; k++) {
+        const double h = (double)(k + 1) * period - (double)k * period;
+        if (fu_session_step(s, law(L, v.y_meas, 0.2), h, &err) != 0)
+            die("balance step", &err);
+        fu_session_read(s, &v);
+        fu_session_events(s, &ne);
+        r->events += (long)ne;
+    }
+    r->cpu = cpu_now() - c0;
+    r->steps = n;
+    memcpy(r->y, v.y, sizeof r->y);
+    fu_session_stats(s, &r->st);
+    fu_session_close(s);
+    fu_scenario_free(&sc);
+}
+
+static int last_row(void *ctx, const fu_sample *s)
+{
+    memcpy(ctx, s->y, 4 * sizeof(double));
+    return 0;
+}
+
+/* case (c)'s built-in sampled law at e-step-balance.ini's tolerances */
+static void builtin(double y[4])
+{
+    const char *sets[] = { "solver.rtol=1e-8", "solver.atol=1e-10",
+                           "output.dt=10", "solver.max_steps=100000000" };
+    fu_error err;
+    fu_error_clear(&err);
+    fu_scenario sc;
+    if (fu_scenario_load(path("c-balance.ini"), sets, 4, &sc, &err))
+        die("c-balance.ini", &err);
+    fu_sim_sink sink = { last_row, NULL, y, NULL };
+    if (fu_sim_run(&sc, &sink, NULL, &err) != FU_SIM_OK)
+        die("c-balance.ini", &err);
+    fu_scenario_free(&sc);
+}
+
+static uint64_t splitmix(uint64_t *x)
+{
+    uint64_t z = (*x += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+static double uniform(uint64_t *x, double a)
+{
+    return a * (2.0 * ((double)(splitmix(x) >> 11) * 0x1.0p-53) - 1.0);
+}
+
+static void qube(result *r)
+{
+    fu_error err;
+    fu_error_clear(&err);
+    fu_session *s = fu_session_load(path("f-step-qube.ini"), NULL, 0, &err);
+    if (!s)
+        die("f-step-qube.ini", &err);
+    const int episodes = 20, n = 500;
+    uint64_t rng = 1;
+    fu_session_view v;
+    size_t ne;
+    r->events = 0;
+    const double c0 = cpu_now();
+    for (int e = 0; e < episodes; e++) {
+        const double y0[4] = { uniform(&rng, 0.05), uniform(&rng, 0.05),
+                               PI + uniform(&rng, 0.05), uniform(&rng, 0.05) };
+        if (fu_session_reset(s, y0, e, &err) != 0)
+            die("qube reset", &err);
+        for (int k = 0; k < n; k++) {
+            if (fu_session_step(s, uniform(&rng, 3.0), 0.004, &err) != 0)
+                die("qube step", &err);
+            fu_session_read(s, &v);
+            fu_session_events(s, &ne);
+            r->events += (long)ne;
+        }
+    }
+    r->cpu = cpu_now() - c0;
+    r->steps = (long)episodes * n;
+    memcpy(r->y, v.y, sizeof r->y);
+    fu_session_stats(s, &r->st);
+    fu_session_close(s);
+}
+
+static double maxdiff(const double a[4], const double b[4])
+{
+    double m = 0.0;
+    for (int i = 0; i < 4; i++)
+        m = fmax(m, fabs(a[i] - b[i]));
+    return m;
+}
+
+static void print_result(const char *name, const result *best, int repeats)
+{
+    printf("  \"%s\": {\"steps\": %ld, \"repeats\": %d, \"cpu_s\": %.9g, "
+           "\"us_per_step\": %.6g, \"events\": %ld, \"solver_steps_last\": "
+           "%ld, \"rhs_evals_last\": %ld, \"y_end\": [%.17g, %.17g, %.17g, "
+           "%.17g]", name, best->steps, repeats, best->cpu,
+           best->cpu / (double)best->steps * 1e6, best->events,
+           best->st.steps, best->st.rhs_evals, best->y[0], best->y[1],
+           best->y[2], best->y[3]);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || argc > 3) {
+        fprintf(stderr, "usage: bench-step BENCH_D [REPEATS]\n");
+        return 2;
+    }
+    dir = argv[1];
+    const int repeats = argc == 3 ? atoi(argv[2]) : 5;
+    if (repeats < 1) {
+        fprintf(stderr, "bench-step: REPEATS must be >= 1\n");
+        return 2;
+    }
+    result b = { 0 }, q = { 0 }, x;
+    for (int i = 0; i < repeats; i++) {
+        balance(NULL, 0, &x);
+        if (i == 0 || x.cpu < b.cpu)
+            b = x;
+        qube(&x);
+        if (i == 0 || x.cpu < q.cpu)
+            q = x;
+    }
+    const char *tight[] = { "solver.rtol=1e-12", "solver.atol=1e-14" };
+    result ref;
+    balance(tight, 2, &ref);
+    double yb[4];
+    builtin(yb);
+    printf("{\n");
+    print_result("balance", &b, repeats);
+    printf(", \"reference_error\": %.3g, \"builtin_difference\": %.3g, "
+           "\"y_ref\": [%.17g, %.17g, %.17g, %.17g], \"gains\": [%.17g, "
+           "%.17g, %.17g, %.17g]},\n", maxdiff(b.y, ref.y), maxdiff(b.y, yb),
+           ref.y[0], ref.y[1], ref.y[2], ref.y[3], b.L[0], b.L[1], b.L[2],
+           b.L[3]);
+    print_result("qube", &q, repeats);
+    printf("}\n}\n");
+    return 0;
+}
