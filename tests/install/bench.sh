@@ -11,6 +11,10 @@
 #    furuta-sim's;
 #  - without git on PATH (a tarball on a fresh machine) it still runs, and
 #    reports the commit as '?';
+#  - `--only step`: the step API's section (tools/bench.d/step.c through
+#    tools/bench-step, step.py through the Python binding) reports its
+#    loops, and the closed loop matches the built-in sampled law bit for
+#    bit (not a timing check);
 #  - an unknown section or option is a usage error (status 2), a binary
 #    that does not exist a failure (status 1), each with a message.
 # The SciPy section is left out: it needs python3-scipy (68 MB), and
@@ -60,6 +64,49 @@ sys.exit(1 if problems else 0)
 EOF
 else
     bad "tools/bench --quick exited with $?: $(tail -3 "$tmp/err")"
+fi
+
+# --- the step API's section (tools/bench.d/step.c, step.py) --------------
+# Its loops ran (CPU per step > 0, 10000 steps each), the balancing loop
+# closed through the step API matches case (c)'s built-in sampled law bit
+# for bit and the same loops through the Python binding end in the same
+# states (when numpy is there); its targets are in the report.
+if "$bench" --quick --exe "$exe" --only step --json "$tmp/s.json" \
+        >"$tmp/s.report" 2>"$tmp/s.err"; then
+    grep -q "^Control step through the step API" "$tmp/s.report" ||
+        bad "report lacks the section 'Control step through the step API'"
+    grep -q "< 2 us CPU per 1 ms step, C API" "$tmp/s.report" ||
+        bad "the step section's target is not in the report"
+    python3 - "$tmp/s.json" <<'EOF' || bad "the step section's JSON is not what it should be"
+import json, sys
+r = json.load(open(sys.argv[1]))["step"]
+problems = []
+def need(cond, what):
+    if not cond:
+        problems.append(what)
+need(not r.get("skipped"), f"the step section ran ({r.get('why')})")
+c = r.get("c", {})
+for k in ("balance", "qube"):
+    need(c.get(k, {}).get("steps") == 10000, f"{k}: 10000 steps from C")
+    need(c.get(k, {}).get("us_per_step", 0) > 0, f"{k}: CPU per step from C")
+b = c.get("balance", {})
+need(b.get("builtin_difference") == 0, "the loop is the built-in sampled law bit for bit")
+need(0 < b.get("reference_error", -1) < 1e-4, "the balancing loop's error against rtol 1e-12")
+need(b.get("events", 0) > 0, "the balancing loop sticks and slips")
+py = r.get("python", {})
+if not py.get("skipped"):
+    for k in ("balance", "qube"):
+        need(py.get(k, {}).get("us_per_step", 0) > 0, f"{k}: CPU per step through Python")
+        need(py.get(k, {}).get("same_end_as_c") is True, f"{k}: Python ends where C does")
+    od = py.get("qube_odeint")
+    if od is not None:
+        need(od["max_end_difference"] < 1e-6, "odeint's episodes end where the session's do")
+for p in problems:
+    print("bench.sh: step: " + p, file=sys.stderr)
+sys.exit(1 if problems else 0)
+EOF
+else
+    bad "tools/bench --quick --only step exited with $?: $(tail -3 "$tmp/s.err")"
 fi
 
 # --- without git: a release tarball on a fresh machine ------------------

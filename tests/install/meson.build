@@ -34,6 +34,7 @@ test('sweep', bash,
 
 test('bench', bash,
   args : [files('bench.sh'), meson.project_source_root(), furuta_exe],
+  depends : [bench_step_exe, furuta_shlib],
   env : tools_env,
   suite : 'tools',
   timeout : 300)
