@@ -1146,6 +1146,42 @@ recording with a closed-form answer (the arm alone under a held PRBS:
 reproduced to 1e-12 rad at every sample; with the input interpolated
 instead of held, 2e-5) and every error path.
 
+## The step API and the Python binding
+
+A control loop of one's own (a controller under test, a reinforcement
+learning agent) steps a scenario's plant through the library's step API,
+*include/furuta/session.h* (its header documents every function):
+*fu_session_open* (or *fu_session_load* with *--set*-style overrides) on a
+scenario, *fu_session_reset* to its *[initial]* state or a given one (the
+friction modes resolved as at a start by the first step's input; the
+measurement noise reseeded, or its stream kept), *fu_session_step*(_s_, _u_,
+_h_) holding _u_ (N m; V with *[motor]*, through the motor model and
+*u_max*) for _h_ seconds, and *fu_session_read* for the state, the measured
+state (the *[output]* measurement model: noise, then quantisation of the
+angles, one draw per reset and per step), the friction torques and modes of
+both joints, energy and *p_phi*; *fu_session_events* gives the last step's
+mode switches (time, joint, from, to, cause, as *--events*). A session is
+the driver of a run kept open: the steps stop at _t_ + _h_ exactly and a
+new _u_ is handled as a held table's stamp, so stepping with u(k) gives,
+bit for bit, the run of the scenario with *[input] type = table,
+interpolation = hold* holding u(k) from t(k) (*tests/session*).
+The scenario's *[input]* is replaced by the caller's _u_: an open-loop
+input is ignored; a controller input (*feedback*, *swingup*) or a nonzero
+*delay* is refused; *[solver] max_steps* bounds the solver steps of one
+step and *max_events* the switches since the last reset. Errors are values
+(*fu_error*); bad arguments (_h_ <= 0 or not finite, _u_ not finite, a step
+after a failed integration until a reset) change nothing. There is no global
+state: many sessions may live in one process.
+
+*tools/python/furuta.py* binds it with ctypes and numpy, loading
+*libfuruta.so* from *$FURUTA_LIB*, the build tree (*build/src/libfuruta.so.0*)
+or the system: *furuta.Session*(_scenario_, _period_, _overrides_) with
+*reset*(_seed_, _state_) and *step*(_u_) returning (_obs_, _info_), _obs_
+the measured state as a numpy array; *tools/python/furuta_env.py* wraps it
+as a Gymnasium-style environment (*reset*() gives _obs_, _info_;
+*step*(_a_) gives _obs_, _reward_, _terminated_, _truncated_, _info_)
+without importing gymnasium. *tools/bench --only step* measures the CPU per control step.
+
 ## Building and linking
 
 *libsundials-dev* 6.4, which ships no pkg-config file: *meson.build* looks for

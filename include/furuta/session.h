@@ -34,9 +34,9 @@
  * open-loop input (constant, step, table, ...) is ignored; a controller
  * (feedback, swingup, or any input that computes u itself) is refused by
  * fu_session_open, as is a nonzero [input] delay (a session has no input
- * delay). t_end, dt, columns and events of [output] are not used (t_end
- * and dt are available to a caller that wants an episode length or a
- * step from the scenario, fu_session_t_end and fu_session_dt).
+ * delay). [solver] t_end and [output] dt, columns and events are not
+ * used (fu_session_t_end and fu_session_dt give t_end and dt to a caller
+ * that takes its episode length or its step from the scenario).
  *
  * Deterministic: a reset with the same state and seed followed by the same
  * steps gives the same numbers, bit for bit. Sessions share nothing (no
