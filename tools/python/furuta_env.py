@@ -19,8 +19,8 @@ FurutaEnv(scenario, period=0.004, max_time=None, action_limit=None,
     max_time         the episode's length [s]: truncated once t reaches it
                      (default the scenario's [solver] t_end)
     action_limit     actions are clipped to [-limit, limit] (N m, or V with
-                     a [motor]; default the motor's u_max when the scenario
-                     has one, else no clipping: the motor saturates anyway)
+                     a [motor]); default None, no clipping (a [motor]'s
+                     u_max saturates the voltage anyway)
     init_noise       reset() starts at the scenario's [initial] state plus
                      uniform noise in [-init_noise, init_noise] on each of
                      the four components (numpy's Generator, seeded by
