@@ -5,7 +5,7 @@ compiled beyond the library itself.
 
     import furuta
     s = furuta.Session("scenarios/lund-release.ini", period=0.001,
-                       overrides={"friction.model": "none"})
+                       overrides={"friction.tau_s": 0.02})
     obs, info = s.reset(seed=1)
     for k in range(1000):
         obs, info = s.step(-(L @ obs))
