@@ -20,7 +20,7 @@ Session(scenario, period=None, overrides=None, **keys)
     overrides  --set overrides: a dict {"SECTION.KEY": value} or a list of
                "SECTION.KEY=VALUE" strings
     **keys     the same in keyword form, SECTION__KEY=value (two
-               underscores): Session(path, friction__model="none")
+               underscores): Session(path, friction__tau_s=0.02)
     Values are written as furuta-sim reads them: bools as true/false,
     floats with repr() (exact), anything else with str().
 
@@ -180,7 +180,7 @@ def _sets(overrides, keys):
         section, sep, key = k.partition("__")
         if not sep or not section or not key:
             raise TypeError(f"Session(): keyword {k!r} is not SECTION__KEY "
-                            "(e.g. friction__model='none')")
+                            "(e.g. friction__tau_s=0.02)")
         out.append(f"{section}.{key}={_spell(v)}")
     return out
 
