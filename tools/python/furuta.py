@@ -156,6 +156,16 @@ def _load():
     return lib
 
 
+_mode_names = {}
+
+
+def _mode_name(lib, mode):
+    name = _mode_names.get(mode)
+    if name is None:
+        name = _mode_names[mode] = lib.fu_friction_mode_name(mode).decode()
+    return name
+
+
 def _raise(err):
     raise Error(err.msg.decode("utf-8", "replace"), _CODES.get(err.code, str(err.code)))
 
@@ -207,6 +217,10 @@ class Session:
             raise Error(f"period = {period!r}: the step must be a positive "
                         "finite time")
         self._view = _View()
+        # numpy views of the view's arrays: a copy per step is the cheapest
+        # way to a fresh array
+        self._y = np.frombuffer(self._view.y, dtype=np.float64)
+        self._y_meas = np.frombuffer(self._view.y_meas, dtype=np.float64)
         self._n = ctypes.c_size_t()
         self._y0 = (ctypes.c_double * 4)()
 
@@ -224,14 +238,13 @@ class Session:
         events = [{"t": ev[i].t, "joint": "pendulum" if ev[i].joint else "arm",
                    "from": ev[i].from_, "to": ev[i].to,
                    "cause": ev[i].cause.decode()} for i in range(self._n.value)]
-        info = {"t": v.t, "state": np.array(v.y), "u": v.u, "tau_u": v.tau_u,
+        info = {"t": v.t, "state": self._y.copy(), "u": v.u, "tau_u": v.tau_u,
                 "tau_f": v.tau_f, "tau_f_theta": v.tau_f_theta,
                 "energy": v.energy, "p_phi": v.p_phi, "mode": v.mode,
                 "mode_theta": v.mode_theta,
-                "modes": (lib.fu_friction_mode_name(v.arm_mode).decode(),
-                          lib.fu_friction_mode_name(v.pend_mode).decode()),
+                "modes": (_mode_name(lib, v.arm_mode), _mode_name(lib, v.pend_mode)),
                 "events": events}
-        return np.array(v.y_meas), info
+        return self._y_meas.copy(), info
 
     def reset(self, seed=None, state=None):
         s = self._live()
