@@ -109,7 +109,10 @@ fu_session *fu_session_load(const char *path, const char *const *sets,
 int fu_session_reset(fu_session *s, const double *y0, long seed,
                      fu_error *err);
 
-/* Holds u for h seconds: integrates from the time reached t to t + h.
+/* Holds u for h seconds: integrates from the time reached t to t + h (a
+ * double sum: after many steps of 0.001 the time drifts by rounding
+ * errors; a loop that wants the grid k T exactly steps with
+ * h = (k + 1) T - k T, which lands on it).
  * Returns 0, or -1 with err set: u not finite, h not a positive finite
  * time or below the time resolution at t (FU_ERR_INPUT; the session is
  * unchanged), the session failed earlier and was not reset (FU_ERR_INPUT),
