@@ -4,6 +4,7 @@ lib_sources = files(
   'csvread.c',
   'csv.c',
   'error.c',
+  'extctl.c',
   'fmt.c',
   'friction.c',
   'ident.c',
@@ -19,6 +20,8 @@ lib_sources = files(
   'npy.c',
   'output.c',
   'nvec.c',
+  'plugin.c',
+  'process.c',
   'replay.c',
   'scenario_describe.c',
   'scenario_keys.c',
@@ -42,11 +45,18 @@ lib_sources += fmt_pow10_h
 # (tests/fuzz) that compile lib_sources
 lib_inc = include_directories('.')
 
+# dlopen for controller plugins (src/plugin.c): in libc itself since glibc
+# 2.34; older C libraries keep it in libdl.
+dl_dep = dependency('', required : false)
+if not cc.has_function('dlopen', prefix : '#include <dlfcn.h>')
+  dl_dep = cc.find_library('dl', required : true)
+endif
+
 # Installed, libfuruta.a is a real archive (meson makes the uninstalled
 # ones thin: lists of the build tree's object files).
 furuta_lib = static_library('furuta', lib_sources,
   include_directories : inc,
-  dependencies : [sundials_dep, m_dep],
+  dependencies : [sundials_dep, m_dep, dl_dep],
   install : true)
 
 # libfuruta.so for callers outside the build (the Python binding, a C
@@ -61,7 +71,7 @@ furuta_shlib = shared_library('furuta',
   link_args : ['-Wl,--version-script=' +
                meson.current_source_dir() / 'libfuruta.map'],
   link_depends : furuta_map,
-  dependencies : [sundials_dep, m_dep],
+  dependencies : [sundials_dep, m_dep, dl_dep],
   install : true)
 
 # furuta.pc: `pkg-config --cflags --libs furuta` (the shared library), and
@@ -71,6 +81,9 @@ furuta_libs_private = []
 foreach name : sundials_names + ['m']
   furuta_libs_private += '-l' + name
 endforeach
+if dl_dep.found()
+  furuta_libs_private += '-ldl'
+endif
 pkg = import('pkgconfig')
 pkg.generate(furuta_shlib,
   name : 'furuta',
@@ -80,7 +93,7 @@ pkg.generate(furuta_shlib,
 
 furuta_dep = declare_dependency(link_with : furuta_lib,
   include_directories : inc,
-  dependencies : [sundials_dep, m_dep])
+  dependencies : [sundials_dep, m_dep, dl_dep])
 
 subdir('cli')
 

@@ -110,8 +110,8 @@ static fu_forces actuate(const driver *d, double t, const double y[4],
                          double *u)
 {
     const fu_scenario *sc = d->sc;
-    const double signal = fu_control_u(&sc->ctl, &d->ctl, &sc->p,
-                                       open_input(d, t), y);
+    const double signal = fu_control_u_at(&sc->ctl, &d->ctl, &sc->p, t,
+                                          open_input(d, t), y);
     if (u)
         *u = signal;
     fu_forces f = { &sc->p, &sc->fr, sc->b_theta,
@@ -218,6 +218,9 @@ static void on_cvode_error(int code, const char *module, const char *func,
 /* Records a failed SUNDIALS call "what" with flag and CVODE's message. */
 static int cvode_failed(driver *d, const char *what, int flag, double t)
 {
+    /* a continuous external controller that failed: its NaN failed CVODE */
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     char *name = CVodeGetReturnFlagName(flag);
     char nan[128] = "";
     if (d->nan_in)
@@ -303,6 +306,8 @@ static int emit(driver *d, double t, const double y[4], const double *w)
     if (!d->sink->row)   /* a session's driver writes no rows */
         return 0;
     sample_at(d, t, y, &s);
+    if (fu_control_check(&d->ctl, d->err) != 0)
+        return -1;
     s.work_f = w ? w[0] : 0.0;
     s.work_u = w ? w[1] : 0.0;
     d->stats->rows++;
@@ -740,6 +745,8 @@ static int on_stop(driver *d, double t, double t_stop)
         double m[4];   /* the state as the controller reads it */
         fu_sensor_read(&d->sensor, N_VGetArrayPointer(d->y), m);
         fu_control_sample(&d->sc->ctl, &d->ctl, d->next_sample, m);
+        if (fu_control_check(&d->ctl, d->err) != 0)
+            return -1;
         d->next_sample = sample_after(d, t_stop);
         jump |= !fu_control_apply_between(&d->sc->ctl);
     }
@@ -950,9 +957,11 @@ struct fu_sim {
 };
 
 /* The hybrid state at t = 0 and state y, as a run starts: the input's
- * first piece, the controller's state, the friction modes of both joints
- * resolved from the forces there (fu_friction_initial_modes). */
-static void start_state(driver *d, const double y[4])
+ * first piece, the controller's state (an external one started:
+ * fu_control_start, -1 with d->err set when that fails, nothing left to
+ * stop), the friction modes of both joints resolved from the forces there
+ * (fu_friction_initial_modes). */
+static int start_state(driver *d, const double y[4])
 {
     const fu_scenario *sc = d->sc;
     const double t = 0.0;
@@ -961,15 +970,19 @@ static void start_state(driver *d, const double y[4])
     double m0[4];   /* y as a sampled law reads it (else y itself) */
     memcpy(m0, y, sizeof m0);
     fu_sensor_init(&d->sensor, &sc->sensor, sc->ctl.period);
-    if (sc->ctl.law == FU_LAW_FEEDBACK && sc->ctl.period > 0)
+    if ((sc->ctl.law == FU_LAW_FEEDBACK || sc->ctl.law == FU_LAW_EXTERNAL)
+        && sc->ctl.period > 0)
         fu_sensor_read(&d->sensor, y, m0);
-    fu_control_init(&sc->ctl, &d->ctl, &sc->p, m0, open_input(d, t));
+    if (fu_control_start(&sc->ctl, &d->ctl, &sc->p, m0, open_input(d, t),
+                         d->err) != 0)
+        return -1;
     d->next_sample = sample_after(d, t);
     d->next_apply = apply_after(d, -INFINITY);
     const fu_forces f0 = actuate(d, t, y, NULL);
     const fu_transition modes = fu_friction_initial_modes(&f0, y);
     d->mode = modes.arm;
     d->pend = modes.pend;
+    return 0;
 }
 
 fu_sim *fu_sim_open(const fu_scenario *given, const fu_sim_sink *sink,
@@ -994,9 +1007,14 @@ fu_sim *fu_sim_open(const fu_scenario *given, const fu_sim_sink *sink,
     d->open_loop = fu_input_is_open_loop(s->run.in.type);
     schedule_init(&d->out, s->run.dt, s->run.t_end);
     d->t_target = d->out.t_end;
-    start_state(d, s->run.y0);
+    if (start_state(d, s->run.y0) != 0) {
+        free_run(&s->run);
+        free(s);
+        return NULL;
+    }
     if (setup_solver(d) != 0) {
         free_solver(d);
+        fu_control_stop(&d->ctl);
         free_run(&s->run);
         free(s);
         return NULL;
@@ -1090,8 +1108,8 @@ int fu_sim_restart(fu_sim *s, const double y[4], double u, fu_error *err)
     d->t_work = 0.0;
     d->cvode_msg[0] = '\0';
     d->nan_in = NULL;
-    start_state(d, y);
-    if (restart_solver(d, y) != 0) {
+    fu_control_stop(&d->ctl);   /* an external controller starts afresh */
+    if (start_state(d, y) != 0 || restart_solver(d, y) != 0) {
         s->failed = d->failure;
         return -1;
     }
@@ -1146,6 +1164,7 @@ void fu_sim_close(fu_sim *s, fu_sim_stats *stats)
         return;
     s->d.stats->t_reached = s->t;
     free_solver(&s->d);
+    fu_control_stop(&s->d.ctl);
     if (stats)
         *stats = s->stats;
     free_run(&s->run);

@@ -26,8 +26,10 @@ extern "C" {
 
 #include "furuta/analysis.h"
 #include "furuta/control.h"
+#include "furuta/controller.h"
 #include "furuta/csv.h"
 #include "furuta/error.h"
+#include "furuta/extctl.h"
 #include "furuta/friction.h"
 #include "furuta/ident.h"
 #include "furuta/ident_oe.h"
