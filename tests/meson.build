@@ -4,6 +4,8 @@
 # fuzz (-Dfuzz=true: the fuzz harnesses' regression corpus, tests/fuzz).
 test_inc = include_directories('.')
 subdir('unit')
+subdir('session')  # the step API (furuta/session.h)
+subdir('python')   # its Python binding (tools/python)
 subdir('fmt')      # the number formatter
 subdir('scenario')
 subdir('analytic')

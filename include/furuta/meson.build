@@ -25,6 +25,7 @@ furuta_headers = files(
   'replay.h',
   'sample.h',
   'scenario.h',
+  'session.h',
   'sim.h',
 )
 install_headers(furuta_headers, subdir : 'furuta')
