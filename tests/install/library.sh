@@ -282,6 +282,66 @@ for prog in libcheck libcheck-static; do
     check_bad "$tmp/empty.ini" "<empty>" "<empty>: [model] no model parameters"
 done
 
+# --- the step API against the installed library ---------------------------
+# tests/install/stepcheck.c holds u_k over [k h, (k+1) h) on the installed
+# sine-stickslip.ini (its own sine input ignored by the session); furuta-sim
+# runs the same plant with [input] type = table, interpolation = hold of
+# the u_k at the same doubles k h: the states at every k h are the same
+# doubles, and the friction events as many.
+if ! cc_shared -o "$tmp/stepcheck" "$src/tests/install/stepcheck.c" 2>"$tmp/cc.err"; then
+    bad "stepcheck.c (shared) does not build: $(head -5 "$tmp/cc.err")"
+else
+    nsteps=300 h=0.01
+    mkdir -p "$tmp/hold/data"
+    # a stick-slip input, below and above the breakaway level 0.015 N m:
+    # one word per u_k for stepcheck, and the table t = k h (the doubles
+    # stepcheck's steps reach), u_k
+    python3 -c '
+import math, sys
+n, h = int(sys.argv[1]), float(sys.argv[2])
+us = [round(0.022 * math.sin(2 * math.pi * 0.5 * k * h), 4) for k in range(n)]
+print(" ".join(map(repr, us)))
+with open(sys.argv[3], "w") as f:
+    f.write("t,tau_u\n")
+    for k, u in enumerate(us):
+        f.write("%r,%r\n" % (k * h, u))
+print(repr(n * h))' "$nsteps" "$h" "$tmp/hold/data/u.csv" >"$tmp/hold/us"
+    { read -ra us; read -r t_end; } <"$tmp/hold/us"
+    awk '/^\[/ { skip = ($0 == "[input]") } !skip' "$share/sine-stickslip.ini" \
+        >"$tmp/hold/hold.ini"
+    printf '[input]\ntype = table\nfile = data/u.csv\ninterpolation = hold\n' \
+        >>"$tmp/hold/hold.ini"
+    "$exe" --set output.dt=$h --set "solver.t_end=$t_end" --set output.events=false \
+        --events "$tmp/hold/cli.events" "$tmp/hold/hold.ini" >"$tmp/hold/cli.csv" ||
+        bad "furuta-sim on the hold table: status $?"
+    status=0
+    LD_LIBRARY_PATH=$lib "$tmp/stepcheck" "$share/sine-stickslip.ini" "$h" \
+        "${us[@]}" >"$tmp/hold/session.out" 2>"$tmp/hold/session.err" || status=$?
+    if [ "$status" -ne 0 ]; then
+        bad "stepcheck: status $status: $(cat "$tmp/hold/session.err")"
+    else
+        cli_events=$(($(wc -l <"$tmp/hold/cli.events") - 1))
+        [ "$cli_events" -ge 4 ] || bad "the hold table gives only $cli_events events"
+        [ "$(tail -1 "$tmp/hold/session.out")" = "events $cli_events" ] ||
+            bad "stepcheck: '$(tail -1 "$tmp/hold/session.out")', furuta-sim: $cli_events events"
+        python3 - "$tmp/hold/cli.csv" "$tmp/hold/session.out" "$nsteps" \
+                >"$tmp/hold/cmp" 2>&1 <<'PY' || bad "the session's states are not furuta-sim's: $(head -5 "$tmp/hold/cmp")"
+import sys
+cli = [l.strip().split(",") for l in open(sys.argv[1])]
+cols = cli[0]
+rows = [[float(r[cols.index(c)]) for c in ("t", "phi", "phidot", "theta", "thetadot")]
+        for r in cli[1:]]
+ses = [[float(x) for x in l.split()] for l in open(sys.argv[2]) if not l.startswith("events")]
+n = int(sys.argv[3])
+if len(ses) != n + 1 or len(rows) != n + 1:
+    sys.exit("%d session states, %d rows, want %d" % (len(ses), len(rows), n + 1))
+for k, (a, b) in enumerate(zip(rows, ses)):
+    if a != b:
+        sys.exit("at k = %d: furuta-sim %r, session %r" % (k, a, b))
+PY
+    fi
+fi
+
 # --- the README's example -------------------------------------------------
 awk '/^## C library/ { in_sec = 1; next }
      /^## / { in_sec = 0 }
