@@ -477,6 +477,12 @@ behaviour, which no finite run resolves), and once more than
 	comments say what it shows. Copy one to start a scenario of your own
 	(a *table* input's *file* is relative to the scenario file).
 
+@DATADIR@/furuta-sim/python/
+	The Python binding (*furuta.py*, *furuta_env.py*; see *The step API
+	and the Python binding* in NOTES) for *PYTHONPATH*: installed, it
+	loads the installed *libfuruta.so.0* (*furuta_installed.py* holds the
+	way to it).
+
 @DATADIR@/bash-completion/completions/furuta-sim
 	Bash completion of the commands, options, *--set* keys and files.
 
@@ -1210,8 +1216,8 @@ after a failed integration until a reset) change nothing. There is no global
 state: many sessions may live in one process.
 
 *tools/python/furuta.py* binds it with ctypes and numpy, loading
-*libfuruta.so* from *$FURUTA_LIB*, the build tree (*build/src/libfuruta.so.0*)
-or the system: *furuta.Session*(_scenario_, _period_, _overrides_) with
+*libfuruta.so* from *$FURUTA_LIB*, installed (FILES) the installed one, else
+the build tree (*build/src/libfuruta.so.0*) or the system: *furuta.Session*(_scenario_, _period_, _overrides_) with
 *reset*(_seed_, _state_) and *step*(_u_) returning (_obs_, _info_), _obs_
 the measured state as a numpy array; *tools/python/furuta_env.py* wraps it
 as a Gymnasium-style environment (*reset*() gives _obs_, _info_;

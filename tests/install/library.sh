@@ -342,6 +342,43 @@ PY
     fi
 fi
 
+# --- the Python binding, installed -----------------------------------------
+# DATADIR/furuta-sim/python's furuta.py (Debian's python3 with numpy), with
+# neither FURUTA_LIB nor LD_LIBRARY_PATH, loads the installed libfuruta.so.0
+# (through furuta_installed.py) and steps the same held inputs to
+# stepcheck's states, exactly.
+pydir=$dest$datadir/furuta-sim/python
+for f in furuta.py furuta_env.py furuta_installed.py; do
+    [ -f "$pydir/$f" ] || bad "not installed: ${pydir#"$dest"}/$f"
+done
+if [ ! -x /usr/bin/python3 ] || ! /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
+    say "note: /usr/bin/python3 with numpy missing: the installed binding not run"
+elif [ -f "$pydir/furuta.py" ] && [ -s "$tmp/hold/session.out" ]; then
+    (cd "$tmp" && env -u FURUTA_LIB -u FURUTA_BUILD PYTHONPATH="$pydir" \
+        /usr/bin/python3 - "$lib/libfuruta.so.0" "$share/sine-stickslip.ini" \
+        "$h" "$tmp/hold/session.out" "${us[@]:0:50}") >"$tmp/py.out" 2>&1 <<'PY' ||
+import os, sys
+import furuta
+want_lib, scen, h, ref = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+us = [float(u) for u in sys.argv[5:]]
+if os.path.realpath(furuta.library_path()) != os.path.realpath(want_lib):
+    sys.exit("loads %s, not %s" % (furuta.library_path(), want_lib))
+want = [[float(x) for x in l.split()] for l in open(ref) if not l.startswith("events")]
+s = furuta.Session(scen)
+obs, info = s.reset(seed=0)
+got = [[info["t"]] + info["state"].tolist()]
+for k, u in enumerate(us):
+    obs, info = s.step(u, (k + 1) * h - k * h)
+    got.append([info["t"]] + info["state"].tolist())
+for k, (a, b) in enumerate(zip(got, want)):
+    if a != b:
+        sys.exit("at k = %d: python %r, stepcheck %r" % (k, a, b))
+print("steps", len(us))
+PY
+        bad "the installed Python binding: $(head -5 "$tmp/py.out")"
+    [ "$(cat "$tmp/py.out")" = "steps 50" ] || bad "the installed binding says: $(cat "$tmp/py.out")"
+fi
+
 # --- the README's example -------------------------------------------------
 awk '/^## C library/ { in_sec = 1; next }
      /^## / { in_sec = 0 }

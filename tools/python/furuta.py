@@ -45,9 +45,10 @@ info
 
 Errors raise furuta.Error (code: "input", "solver", "nomem", ...; message
 "FILE:LINE: message" where it has one). The library is found through
-FURUTA_LIB (a path to libfuruta.so), then the build tree
-($FURUTA_BUILD or build/ at the repository root: build/src/libfuruta.so.0),
-then the system's (ld.so's search, e.g. after meson install).
+FURUTA_LIB (a path to libfuruta.so); installed by meson install (to
+DATADIR/furuta-sim/python), the installed LIBDIR's libfuruta.so.0 only;
+else the build tree ($FURUTA_BUILD or build/ at the repository root:
+build/src/libfuruta.so.0), then the system's (ld.so's search).
 """
 
 import ctypes
@@ -98,7 +99,15 @@ def _candidates():
     env = os.environ.get("FURUTA_LIB")
     if env:
         return [env]
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    here = os.path.dirname(os.path.abspath(__file__))
+    installed = os.path.join(here, "furuta_installed.py")
+    if os.path.exists(installed):   # meson install's: where LIBDIR is
+        conf = {}
+        with open(installed) as f:
+            exec(f.read(), conf)
+        return [os.path.normpath(os.path.join(here, conf["LIBDIR_REL"],
+                                              "libfuruta.so.0"))]
+    root = os.path.dirname(os.path.dirname(here))
     build = os.environ.get("FURUTA_BUILD", "build")
     build = build if os.path.isabs(build) else os.path.join(root, build)
     out = [os.path.join(build, "src", "libfuruta.so.0")]
