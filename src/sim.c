@@ -309,6 +309,7 @@ static int emit(driver *d, double t, const double y[4], const double *w)
     fu_sample s;
     if (!d->sink->row)   /* a session's driver writes no rows */
         return 0;
+    memset(&s, 0, sizeof s);   /* its padding too: a sink may memcmp rows */
     sample_at(d, t, y, &s);
     if (fu_control_check(&d->ctl, d->err) != 0)
         return -1;

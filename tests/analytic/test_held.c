@@ -182,12 +182,33 @@ static void test_replay(void)
 }
 
 /* Two recordings, bit for bit. */
+/* Bit for bit, field by field: a memcmp of the whole struct would also
+ * compare its padding (after the int fields), which no one writes. */
+static int same_bits(double x, double y)
+{
+    return memcmp(&x, &y, sizeof x) == 0;
+}
+
+static int same_row(const fu_sample *a, const fu_sample *b)
+{
+    int same = same_bits(a->t, b->t) && same_bits(a->u, b->u)
+               && same_bits(a->tau_u, b->tau_u)
+               && same_bits(a->tau_f, b->tau_f)
+               && same_bits(a->tau_f_theta, b->tau_f_theta)
+               && same_bits(a->work_f, b->work_f)
+               && same_bits(a->work_u, b->work_u)
+               && a->mode == b->mode && a->mode_theta == b->mode_theta;
+    for (int k = 0; same && k < 4; k++)
+        same = same_bits(a->y[k], b->y[k]);
+    return same;
+}
+
 static void check_same(const recording *a, const recording *b,
                        const char *what)
 {
     int same = a->nrows == b->nrows && a->nevents == b->nevents;
     for (size_t i = 0; same && i < a->nrows; i++)
-        same = memcmp(&a->rows[i], &b->rows[i], sizeof a->rows[i]) == 0;
+        same = same_row(&a->rows[i], &b->rows[i]);
     for (size_t i = 0; same && i < a->nevents; i++)
         same = a->events[i].t == b->events[i].t
                && a->events[i].to == b->events[i].to;
