@@ -174,7 +174,10 @@ name one of these commands; each has its own *--help*.
 	fit over ±1.3735/_HZ_ s, *--cutoff*, default 15) of the angles or of
 	exact integrals of them and of the input, so inputs that switch
 	every few samples are fitted without bias; the equations are then
-	low-passed alike at *--eq-cutoff* (default _HZ_/5). The arm's
+	low-passed alike at *--eq-cutoff* (default _HZ_/5); files without
+	*phi* (free swings) at *--swing-cutoff* and *--swing-eq-cutoff* when
+	given. The estimates are corrected for the bias that the angles'
+	noise causes (errors in variables; *noise_bias.P*). The arm's
 	equation is not used within one window of a sample where |phidot| <
 	*--min-speed* (default 0.05 rad/s; about 1 for a switching input) or
 	phidot changes sign; the pendulum's, with its friction in the model,
@@ -204,14 +207,13 @@ name one of these commands; each has its own *--help*.
 	to standard error and into the output.
 
 	What reaches 2 % (tests/ident/target.sh, the QUBE preset, 2048
-	counts, 250 Hz, *--min-speed* 0.5 *--eq-cutoff* 5): two 120 s runs of
-	held ±7 V and ±2 V PRBS (levels held up to 0.1 and 0.24 s) and 29
-	free swings of 15 s from below 1.5 rad give the inertias within 0.2 %
-	and the arm's friction and b_theta within 1.3 % (standard errors
-	0.55 % tau_c, 1.1 % b_theta); the pendulum's Coulomb tau_c_theta,
-	fixed by the small swings' slow decay, has a standard error of 2 %
-	(falling like one over the square root of the number of swings) and
-	was within 2 % on 7 of 8 seeds.
+	counts, 250 Hz, *--min-speed* 0.5 *--eq-cutoff* 5 *--swing-cutoff* 5
+	*--swing-eq-cutoff* 1.5): two 120 s runs of held ±7 V and ±2 V PRBS
+	(levels held up to 0.1 and 0.24 s) and 29 free swings of 15 s from
+	below 1.5 rad give, over 16 seeds, every parameter within 0.7 % and
+	2.2 standard errors (standard errors 0.03-0.05 % for the inertias,
+	0.5 % tau_c, 0.17 % tau_v, 0.25 % b_theta and tau_c_theta; the
+	arm's friction's are about twice its errors' spread).
 
 *replay* [*--horizon* _H_[,_H_...]] [*--cutoff* _HZ_] [*--delay* _S_] [*--trim-start* _S_] [*--trim-end* _S_] [*--theta-offset* _RAD_] [*-o* _DIR_] [*--set* ...] _SCENARIO_ _DATA_...
 	How well the scenario's model predicts recordings of the rig. Each
@@ -738,6 +740,9 @@ run's).
 *--eq-cutoff HZ*
 	cutoff of the low-pass applied alike to every equation's columns and *y*; *<= --cutoff*; default: *cutoff/5*
 
+*--swing-cutoff HZ*, *--swing-eq-cutoff HZ*
+	*--cutoff* and *--eq-cutoff* for the files without *phi* (free swings, the arm locked), whose content lies far below a driven run's (5 and 1.5 Hz: the pendulum's Coulomb friction's standard error a tenth of that at 15 and 5 Hz); default: *--cutoff*, and *HZ/5*
+
 *--trim-start S*, *--trim-end S*
 	drop the first / last *S* seconds of each file; default: 0
 
@@ -932,7 +937,7 @@ Diagnostics are *# KEY = VALUE* comment lines:
   *.unresolved* (the velocities' relative RMS change from fits at twice the
   cutoff, noise removed; -1 when not measured);
 - per parameter P, after its key: *stderr.P*, *rel_stderr.P*, *noise_bias.P*
-  (the expected error from the noise), *rel_noise_bias.P*, *estimate.P*
+  (the error the noise would cause, already subtracted from P), *rel_noise_bias.P*, *estimate.P*
   when a negative friction coefficient was written as 0; *fixed.P* for a
   given value, *tied.beta_s = beta*;
 - *# warning: ...* lines, which are also printed on stderr.

@@ -25,12 +25,22 @@
  *   encoders in the accelerations shrank the Lund rig's estimates by 2 to
  *   3 %; at cutoff / 5 by 0.25 to 0.45 %.
  * - The velocities inside row 2's integrals (products of velocities) from
- *   fits at twice the cutoff: the product of two signals smoothed at the
- *   cutoff misses the product of their content near it, and with a
- *   switching input that made beta and delta 0.34 % low on exact
- *   recordings (0.01 % at twice the cutoff); the extra noise enters the
- *   products of two encoders' independent noises, and phidot^2, where
- *   the noise bias test sees it.
+ *   fits of a quarter of the half-width W (four times the cutoff; at
+ *   least FU_IDENT_MIN_SIDE + 1 samples), of all samples, for every set:
+ *   the product of two signals smoothed at the cutoff misses the product
+ *   of their content near it, and with a switching input that made beta
+ *   and delta 0.34 % low on exact recordings (0.05-0.1 % at twice the
+ *   cutoff, 0.01 % at four times); their noise enters the products of two
+ *   encoders' independent noises, and phidot^2 (5e-4 of it), and is far
+ *   below the accelerations' in the columns, so the even/odd split may
+ *   share them. The integrals use the cubic Hermite rule with these
+ *   velocities as slopes, the Stieltjes sums their local error's
+ *   correction: the trapezoid's error, (w h)^2 / 12 at frequency w, was
+ *   0.03-0.09 % of beta_s and gamma at 250 Hz.
+ * - The noise bias (step 4) subtracted: on the QUBE preset's 2048-count
+ *   recordings it was -0.02 to -0.06 % on every inertia, 1 to 2 standard
+ *   errors, and the even/odd estimate of it matched the true one (the
+ *   recordings' noise against exact ones) within 10 %.
  * - Kernel (HAC) standard errors: on 2048-count recordings the textbook
  *   sqrt(s^2 diag((R^T R)^-1)) put the arm's inertias 4-5 standard
  *   errors off; over 13 simulated recordings the kernel estimate, the
@@ -59,9 +69,9 @@
 #define NCOEF (DEGREE + 1)
 
 /* The velocities inside the integrals of step 1b come from fits of this
- * fraction of the half-width W (twice the cutoff), or the least that
- * keeps FU_IDENT_MIN_SIDE samples a side in the even and odd sets. */
-#define FU_IDENT_VEL_SHRINK 0.5
+ * fraction of the half-width W (four times the cutoff), or the least that
+ * keeps FU_IDENT_MIN_SIDE samples a side. */
+#define FU_IDENT_VEL_SHRINK 0.25
 
 /* The kernel's reach in the standard errors (step 4), in units of the
  * reach 2 W + W2 of one equation's noise: equations further apart than
@@ -257,6 +267,7 @@ enum { S_PHI, S_PHID, S_PHIDD, S_TH, S_THD, S_THDD, NSERIES };
 typedef struct segment {
     int file;
     size_t first, n;              /* rows first .. first + n - 1 */
+    double w, w2, spacing;        /* its recording's W, W2 and spacing */
     const double *t;              /* d->t + first */
     double *s[NFITS][NSERIES];    /* fits (even/odd/dither: S_PHID ..
                                      S_THDD) */
@@ -288,7 +299,11 @@ typedef struct run {
     size_t nd;
     const fu_ident_options *o;
     fu_ident_result *r;
-    double w, w2, spacing;
+    double w, w2, spacing;        /* the first recording's (reported) */
+    /* per recording: W, W2, the equations' spacing (--swing-cutoff for
+     * those without phi) and the standard errors' kernel reach */
+    double fw[FU_IDENT_MAX_FILES], fw2[FU_IDENT_MAX_FILES];
+    double fsp[FU_IDENT_MAX_FILES], flag[FU_IDENT_MAX_FILES];
     double y_gain, emf;           /* y = y_gain * input; P[COL_EMF] */
     int pend_friction;            /* row 2 excludes slow pendulum samples */
     double theta_shift;           /* a fixed theta_offset */
@@ -486,6 +501,9 @@ static int add_segment(run *rn, int f, size_t first, size_t n)
     g->first = first;
     g->n = n;
     g->t = rn->d[f].t + first;
+    g->w = rn->fw[f];
+    g->w2 = rn->fw2[f];
+    g->spacing = rn->fsp[f];
     rn->r->file[f].segments++;
     return alloc_segment(g);
 }
@@ -505,17 +523,20 @@ static void differentiate(run *rn, segment *g)
             { f[S_PHI], f[S_PHID], f[S_PHIDD] },
             { f[S_TH], f[S_THD], f[S_THDD] },
         };
-        smooth_many(g->n, g->t, xs, 2, set, rn->w, out, g->ok);
+        smooth_many(g->n, g->t, xs, 2, set, g->w, out, g->ok);
         double *out2[2][3] = {
             { NULL, g->acc2[set][0], NULL },
             { NULL, g->acc2[set][1], NULL },
         };
-        smooth_many(g->n, g->t, xs, 2, set, 0.5 * rn->w, out2, g->ok2);
+        smooth_many(g->n, g->t, xs, 2, set, 0.5 * g->w, out2, g->ok2);
         double *outv[2][3] = {
             { NULL, g->vel[set][0], NULL },
             { NULL, g->vel[set][1], NULL },
         };
-        smooth_many(g->n, g->t, xs, 2, set, g->wv, outv, g->okv);
+        /* the velocities inside the integrals from all samples only
+         * (step 1b) */
+        if (set == SET_ALL)
+            smooth_many(g->n, g->t, xs, 2, set, g->wv, outv, g->okv);
     }
     if (!(d->step > 0.0))
         return;
@@ -543,12 +564,12 @@ static void differentiate(run *rn, segment *g)
             { f[S_TH], f[S_THD], f[S_THDD] },
         };
         memset(ok, 1, g->n);
-        smooth_many(g->n, g->t, xd, 2, SET_ALL, rn->w, out, ok);
+        smooth_many(g->n, g->t, xd, 2, SET_ALL, g->w, out, ok);
         double *out2[2][3] = {
             { NULL, g->acc2[SET_DITHER][0], NULL },
             { NULL, g->acc2[SET_DITHER][1], NULL },
         };
-        smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * rn->w, out2, ok);
+        smooth_many(g->n, g->t, xd, 2, SET_ALL, 0.5 * g->w, out2, ok);
         double *outv[2][3] = {
             { NULL, g->vel[SET_DITHER][0], NULL },
             { NULL, g->vel[SET_DITHER][1], NULL },
@@ -601,6 +622,20 @@ static void double_trapezoid(double fa, double fb, double dt, double *i1,
     *i1 += 0.5 * (fa + fb) * dt;
 }
 
+/* The same for the cubic Hermite interpolant of values fa, fb and slopes
+ * ma, mb: the corrected trapezoid rule (Euler-Maclaurin). The linear
+ * interpolant's error, dt^3 f'' / 12 a step, adds up to a low-pass
+ * (1 - (w dt)^2 / 12 at angular frequency w: 0.13 % at 5 Hz and 250 Hz)
+ * that the columns fitted from the angles directly do not have. */
+static void double_hermite(double fa, double fb, double ma, double mb,
+                           double dt, double *i1, double *i2)
+{
+    const double h2 = dt * dt;
+    *i2 += *i1 * dt + h2 * (0.35 * fa + 0.15 * fb)
+           + h2 * dt * (ma / 20.0 - mb / 30.0);
+    *i1 += 0.5 * (fa + fb) * dt + h2 * (ma - mb) / 12.0;
+}
+
 /* The double integral of sgn(v) over [ta, tb], v linear from va to vb. */
 static void double_sign(double va, double vb, double dt, double *i1,
                         double *i2)
@@ -615,15 +650,30 @@ static void double_sign(double va, double vb, double dt, double *i1,
     double_trapezoid(sb, sb, dt - x, i1, i2);
 }
 
+/* The local error of the Stieltjes sum g(theta_m) (phi_b - phi_a), theta_m
+ * the mean of the step's end angles, against the integral of g(theta)
+ * phidot over the step, divided by dt^3 / 24 (Taylor expansion about the
+ * step's middle; g1, g2 the first two derivatives of g):
+ * 2 g1 thetaddot phidot - g2 thetadot^2 phidot - 2 g1 thetadot phiddot. */
+static double stieltjes_error(double g1, double g2, double thd, double thdd,
+                              double phid, double phidd)
+{
+    return 2.0 * g1 * thdd * phid - g2 * thd * thd * phid
+           - 2.0 * g1 * thd * phidd;
+}
+
 /* The series of set `set` (its samples only: each set is integrated on
  * its own samples, so that the even and odd sets' noises stay
- * independent), from the angles phi, th and the set's velocity fits. */
+ * independent), from the angles phi, th and the velocity and acceleration
+ * fits of `fits`. */
 static void integrate_set(const run *rn, const segment *g, int set,
                           int fits, const double *phi, const double *th,
                           double *const *out)
 {
     const double *t = g->t;
     const double *phid = g->vel[fits][0], *thd = g->vel[fits][1];
+    const double *phidd = g->s[fits][S_PHIDD], *thdd = g->s[fits][S_THDD];
+    const double *thw = g->s[fits][S_THD];
     const double sh = rn->theta_shift;
     const size_t step = set == SET_EVEN || set == SET_ODD ? 2 : 1;
     size_t j = set == SET_ODD ? 1 : 0;
@@ -638,19 +688,44 @@ static void integrate_set(const run *rn, const segment *g, int set,
         const double ca = cos(th[j] + sh), cb = cos(th[i] + sh);
         const double thm = 0.5 * (th[i] + th[j]) + sh;
         const double dphi = phi[i] - phi[j];
-        jsum += sin(thm) * sin(thm) * dphi;
-        csum += cos(thm) * dphi;
-        double_trapezoid(phi[j], phi[i], dt, &acc[I_IPHI][0],
-                         &acc[I_IPHI][1]);
-        double_trapezoid(-ca * sa * phid[j] * phid[j],
-                         -cb * sb * phid[i] * phid[i], dt, &acc[I_BS][0],
-                         &acc[I_BS][1]);
-        double_trapezoid(sa * thd[j] * phid[j], sb * thd[i] * phid[i], dt,
-                         &acc[I_G][0], &acc[I_G][1]);
-        double_trapezoid(-sa, -sb, dt, &acc[I_S][0], &acc[I_S][1]);
-        double_sign(thd[j], thd[i], dt, &acc[I_SG][0], &acc[I_SG][1]);
-        double_trapezoid(th[j], th[i], dt, &acc[I_ITH][0], &acc[I_ITH][1]);
-        double_trapezoid(-ca, -cb, dt, &acc[I_C][0], &acc[I_C][1]);
+        const double pa = phid[j], pb = phid[i], ta = thd[j], tb = thd[i];
+        const double qa = phidd[j], qb = phidd[i];
+        const double ra = thdd[j], rb = thdd[i];
+        /* the Stieltjes sums less their local error (the middle's
+         * derivatives: the means of the ends') */
+        const double sm = sin(thm), cm = cos(thm);
+        const double tdm = 0.5 * (ta + tb), tddm = 0.5 * (ra + rb);
+        const double pdm = 0.5 * (pa + pb), pddm = 0.5 * (qa + qb);
+        const double e3 = dt * dt * dt / 24.0;
+        jsum += sm * sm * dphi
+                - e3 * stieltjes_error(2.0 * sm * cm,
+                                       2.0 * (cm * cm - sm * sm), tdm, tddm,
+                                       pdm, pddm);
+        csum += cm * dphi - e3 * stieltjes_error(-sm, -cm, tdm, tddm, pdm,
+                                                 pddm);
+        double_hermite(phi[j], phi[i], pa, pb, dt, &acc[I_IPHI][0],
+                       &acc[I_IPHI][1]);
+        /* -c s phidot^2 and its slope */
+        double_hermite(-ca * sa * pa * pa, -cb * sb * pb * pb,
+                       -(ca * ca - sa * sa) * ta * pa * pa
+                           - 2.0 * ca * sa * pa * qa,
+                       -(cb * cb - sb * sb) * tb * pb * pb
+                           - 2.0 * cb * sb * pb * qb,
+                       dt, &acc[I_BS][0], &acc[I_BS][1]);
+        /* s thetadot phidot and its slope */
+        double_hermite(sa * ta * pa, sb * tb * pb,
+                       ca * ta * ta * pa + sa * ra * pa + sa * ta * qa,
+                       cb * tb * tb * pb + sb * rb * pb + sb * tb * qb,
+                       dt, &acc[I_G][0], &acc[I_G][1]);
+        double_hermite(-sa, -sb, -ca * ta, -cb * tb, dt, &acc[I_S][0],
+                       &acc[I_S][1]);
+        /* the sign from the fits at the cutoff: a sign is no product,
+         * and the wider fit's noise crosses 0 less often */
+        double_sign(thw[j], thw[i], dt, &acc[I_SG][0], &acc[I_SG][1]);
+        double_hermite(th[j], th[i], ta, tb, dt, &acc[I_ITH][0],
+                       &acc[I_ITH][1]);
+        double_hermite(-ca, -cb, sa * ta, sb * tb, dt, &acc[I_C][0],
+                       &acc[I_C][1]);
         out[I_J][i] = jsum;
         out[I_SIN][i] = sb;
         out[I_IPHI][i] = acc[I_IPHI][0];
@@ -696,7 +771,7 @@ static int integrate(run *rn, segment *g)
             phi = g->dphi;
             th = g->dth;
         }
-        integrate_set(rn, g, set == SET_DITHER ? SET_ALL : set, set, phi, th,
+        integrate_set(rn, g, set == SET_DITHER ? SET_ALL : set, set == SET_DITHER ? SET_DITHER : SET_ALL, phi, th,
                       ser);
         unsigned char *ok = g->okint[set];
         memset(ok, 1, n);
@@ -709,14 +784,14 @@ static int integrate(run *rn, segment *g)
                 out[q][2] = g->ig[set][k0 + q];
             }
             smooth_many(n, g->t, xs, m,
-                        set == SET_DITHER ? SET_ALL : set, rn->w, out, ok);
+                        set == SET_DITHER ? SET_ALL : set, g->w, out, ok);
         }
     }
     for (size_t i = 0; i < n; i++)
         bad[i] = !g->ok[i] || !g->okv[i];
     distance_to_marked(n, g->t, bad, g->dist);
     for (size_t i = 0; i < n; i++)
-        g->ok[i] = g->ok[i] && g->okint[SET_ALL][i] && g->dist[i] >= rn->w;
+        g->ok[i] = g->ok[i] && g->okint[SET_ALL][i] && g->dist[i] >= g->w;
     rc = 0;
 
 cleanup:
@@ -779,7 +854,7 @@ static void smooth_input(run *rn, segment *g, double delay)
         return;
     }
     memset(ok, 1, g->n);
-    smooth_many(g->n, g->t, xs, 1, SET_ALL, rn->w, out, ok);
+    smooth_many(g->n, g->t, xs, 1, SET_ALL, g->w, out, ok);
     free(ok);
 }
 
@@ -825,7 +900,7 @@ static void mark_rest(size_t n, const double *t, const unsigned char *ok,
 static void classify(run *rn, segment *g)
 {
     const size_t n = g->n;
-    const double w = rn->w;
+    const double w = g->w;
     fu_ident_file_result *fr = &rn->r->file[g->file];
     const int arm_moves = !rn->d[g->file].no_phi;
     if (arm_moves)
@@ -945,11 +1020,11 @@ static int add_equations(run *rn, const segment *g, int row)
     const unsigned char *use = row == 1 ? g->use1 : g->use2;
     const size_t n = g->n;
     const double *t = g->t;
-    const double w2 = rn->w2;
+    const double w2 = g->w2;
     size_t lo = 0, hi = 0;
     double last = -INFINITY;
     for (size_t i = 0; i < n; i++) {
-        if (!use[i] || t[i] - last < rn->spacing)
+        if (!use[i] || t[i] - last < g->spacing)
             continue;
         last = t[i];
         while (t[i] - t[lo] >= w2)
@@ -1147,8 +1222,7 @@ static int compare_eq_time(const void *a, const void *b)
  * kernel, whose Fourier transform is >= 0, so the sum is >= 0 for any
  * times. Returns -1 when out of memory or R is singular. */
 static int robust_variance(const run *rn, size_t m, int nf, const double *a0,
-                           const double *res, const double *rr, double lag,
-                           double *var)
+                           const double *res, const double *rr, double *var)
 {
     eq_time *idx = malloc(m * sizeof *idx);
     double *u = malloc(m * (size_t)nf * sizeof *u);
@@ -1175,6 +1249,7 @@ static int robust_variance(const run *rn, size_t m, int nf, const double *a0,
             var[q] += ua[q] * ua[q];
         for (size_t b = a + 1; b < m; b++) {
             const eq_time *eb = &idx[b];
+            const double lag = rn->flag[ea->file];
             if (eb->file != ea->file || !(eb->t - ea->t < lag))
                 break;
             /* both orders of the pair */
@@ -1192,6 +1267,28 @@ cleanup:
     free(idx);
     free(u);
     return rc;
+}
+
+/* The noise's N P (step 4) over the free columns (weighted and scaled as
+ * the least squares has them): from the even/odd split (use_q 0) or from
+ * the dither (1). */
+static void noise_product(const run *rn, size_t m, int nf,
+                          const int *free_index, const double *wt,
+                          const double *scale, const double *P, int use_q,
+                          double *np)
+{
+    for (int q = 0; q < nf; q++)
+        np[q] = 0.0;
+    for (size_t i = 0; i < m; i++) {
+        const equation *e = &rn->eq[i];
+        const double *d = use_q ? e->q : e->d;
+        const double c = use_q ? 1.0 : 0.25;
+        double dn = 0.0;
+        for (int k = 0; k < NCOLX; k++)
+            dn += d[k] * P[k];
+        for (int q = 0; q < nf; q++)
+            np[q] += c * wt[i] * d[free_index[q]] * scale[q] * wt[i] * dn;
+    }
 }
 
 /* Step 4 on the equations of rn: fills r->p, se, raw, bias, sv, cond and
@@ -1387,11 +1484,10 @@ static fu_ident_status solve(run *rn, fu_error *err)
         res_n[m + i] = wt[i] * 0.5 * dn;
         res_n[2 * m + i] = wt[i] * dq;
     }
-    const double lag = FU_IDENT_HAC_LAG * (2.0 * rn->w + rn->w2);
     double var[3][FU_IDENT_NPAR];
     int vrc = 0;
     for (int k = 0; k < 3 && vrc == 0; k++)
-        vrc = robust_variance(rn, m, nf, a0, res_n + k * m, rr, lag, var[k]);
+        vrc = robust_variance(rn, m, nf, a0, res_n + k * m, rr, var[k]);
     free(res_n);
     if (vrc != 0) {
         fu_error_code_set(err, FU_ERR_NOMEM, "out of memory");
@@ -1402,12 +1498,36 @@ static fu_ident_status solve(run *rn, fu_error *err)
         const double v = fmax(var[0][q], fmax(var[1][q], var[2][q]));
         r->se[r->free_index[q]] = sqrt(v) * scale[q];
     }
-    double b[FU_IDENT_NPAR];
-    if (tr_q > tr_d)
-        memcpy(nP, nQ, sizeof nP);
-    if (fu_lsq_solve_rtr(nf, rr, nP, b) == 0)
-        for (int q = 0; q < nf; q++)
+    /* the noise bias, and the estimate corrected for it (corrected least
+     * squares: P solves (A^T A - N) P = A^T y, by the fixed point P =
+     * P_ls + (A^T A)^-1 N P; two passes, since (A^T A)^-1 N is of the
+     * order of the relative bias) */
+    const int use_q = tr_q > tr_d;
+    double b[FU_IDENT_NPAR], Pc[NCOLX];
+    memcpy(Pc, P, sizeof Pc);
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass > 0)
+            noise_product(rn, m, nf, r->free_index, wt, scale, Pc, use_q,
+                          nP);
+        else if (use_q)
+            memcpy(nP, nQ, sizeof nP);
+        if (fu_lsq_solve_rtr(nf, rr, nP, b) != 0)
+            break;
+        for (int q = 0; q < nf; q++) {
             r->bias[r->free_index[q]] = -b[q] * scale[q];
+            Pc[r->free_index[q]] = P[r->free_index[q]] + b[q] * scale[q];
+        }
+    }
+    for (int q = 0; q < nf; q++) {
+        const int k = r->free_index[q];
+        r->p[k] = r->raw[k] = Pc[k];
+    }
+    for (int k = 0; k < FU_IDENT_NPAR; k++)
+        if (r->role[k] == FU_IDENT_TIED) {
+            r->p[k] = r->raw[k] = Pc[FU_IDENT_BETA];
+            r->bias[k] = r->bias[FU_IDENT_BETA];
+        }
+    memcpy(P, Pc, sizeof Pc);
     r->se[FU_IDENT_BETA_S] = r->role[FU_IDENT_BETA_S] == FU_IDENT_TIED
                              ? r->se[FU_IDENT_BETA] : r->se[FU_IDENT_BETA_S];
     if (r->role[FU_IDENT_THETA_OFFSET] == FU_IDENT_FREE) {
@@ -1635,23 +1755,26 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
     const double h = median(n - 1, dt);
     free(dt);
     fr->h = h;
-    const double w = rn->w;
+    const double w = rn->fw[f];
+    const int swing = d->no_phi && o->swing_cutoff > 0.0;
+    const char *opt = swing ? "--swing-cutoff" : "--cutoff";
+    const double cut_hz = swing ? o->swing_cutoff : o->cutoff;
     if (w < 2.0 * FU_IDENT_MIN_SIDE * h) {
         free(cut);
-        fu_error_set(err, "%s--cutoff %g Hz is too high for samples %.3g s "
+        fu_error_set(err, "%s%s %g Hz is too high for samples %.3g s "
                      "apart: the filter's half-width %.3g s must hold %d "
-                     "samples; use --cutoff %.3g or lower", pre, o->cutoff,
-                     h, w, 2 * FU_IDENT_MIN_SIDE,
+                     "samples; use %s %.3g or lower", pre, opt, cut_hz,
+                     h, w, 2 * FU_IDENT_MIN_SIDE, opt,
                      FU_IDENT_DIFF_NU / (2.0 * FU_IDENT_MIN_SIDE * h));
         return FU_IDENT_BAD_OPTIONS;
     }
     if (fr->t_last - fr->t_first <= 2.0 * w) {
         free(cut);
         fu_error_set(err, "%sthe data span %.3g s, no more than the "
-                     "filter's window 2 W = %.3g s (--cutoff %g Hz): no "
+                     "filter's window 2 W = %.3g s (%s %g Hz): no "
                      "sample can be differentiated; record longer or raise "
-                     "--cutoff", pre, fr->t_last - fr->t_first, 2.0 * w,
-                     o->cutoff);
+                     "%s", pre, fr->t_last - fr->t_first, 2.0 * w,
+                     opt, cut_hz, opt);
         return FU_IDENT_NOT_IDENTIFIED;
     }
     if (find_jumps(rn, (int)f, i0, i1, cut) != 0) {
@@ -1673,7 +1796,7 @@ static fu_ident_status prepare_file(run *rn, size_t f, fu_error *err)
             }
             segment *g = &rn->seg[rn->nseg - 1];
             g->wv = fmin(w, fmax(FU_IDENT_VEL_SHRINK * w,
-                                 (2 * FU_IDENT_MIN_SIDE + 2) * h));
+                                 (FU_IDENT_MIN_SIDE + 1) * h));
             differentiate(rn, g);
             if (integrate(rn, g) != 0) {
                 free(cut);
@@ -1801,6 +1924,13 @@ fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
                      FU_IDENT_MAX_FILES);
         return FU_IDENT_BAD_OPTIONS;
     }
+    if (o->swing_cutoff > 0.0 && !(o->swing_eq_cutoff > 0.0
+                                   && o->swing_eq_cutoff <= o->swing_cutoff)) {
+        fu_error_set(err, "--swing-eq-cutoff %g Hz is not in (0, "
+                     "--swing-cutoff %g Hz]", o->swing_eq_cutoff,
+                     o->swing_cutoff);
+        return FU_IDENT_BAD_OPTIONS;
+    }
     if (!(o->eq_cutoff <= o->cutoff)) {
         fu_error_set(err, "--eq-cutoff %g Hz is above --cutoff %g Hz: the "
                      "filter on the equations must not be wider than the "
@@ -1820,6 +1950,15 @@ fu_ident_status fu_ident_run_many(const fu_ident_data *d, size_t nd,
     r->window = rn.w;
     r->avg_window = rn.w2;
     r->spacing = rn.spacing;
+    for (size_t f = 0; f < nd; f++) {
+        const int swing = d[f].no_phi && o->swing_cutoff > 0.0;
+        const double c = swing ? o->swing_cutoff : o->cutoff;
+        const double ec = swing ? o->swing_eq_cutoff : o->eq_cutoff;
+        rn.fw[f] = FU_IDENT_DIFF_NU / c;
+        rn.fw2[f] = FU_IDENT_AVG_NU / ec;
+        rn.fsp[f] = FU_IDENT_SPACING / ec;
+        rn.flag[f] = FU_IDENT_HAC_LAG * (2.0 * rn.fw[f] + rn.fw2[f]);
+    }
     r->weight_theta = o->weight_theta;
     for (size_t f = 0; f < nd; f++) {
         if (d[f].input == FU_IDENT_IN_VOLTS && !(o->R_m > 0.0)

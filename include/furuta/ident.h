@@ -86,7 +86,8 @@
  *    from sample to sample: quantisation, vibration, timing jitter) and
  *    twice the full fit's in variance, so that their difference d has
  *    E[d d^T] = 4 N. The same d gives the residual that the noise explains,
- *    row by row. The bias is reported; it is warned about when it exceeds
+ *    row by row. The bias is subtracted from the estimates (corrected
+ *    least squares) and reported; it is warned about when it exceeds
  *    both FU_IDENT_BIAS_WARN of the estimate and one standard error, and
  *    refused when it exceeds both FU_IDENT_BIAS_FAIL of it and 3 standard
  *    errors (so the test works for a parameter that is truly 0). */
@@ -237,6 +238,10 @@ typedef struct fu_ident_options {
     double cutoff;          /* [Hz] > 0: of the differentiation (step 1) */
     double eq_cutoff;       /* [Hz] > 0, <= cutoff: of the filter on the
                                equations (step 3) */
+    double swing_cutoff;    /* [Hz] > 0: cutoff for the recordings without
+                               phi (free swings, the arm locked); 0: cutoff */
+    double swing_eq_cutoff; /* [Hz] > 0, <= swing_cutoff: their eq_cutoff
+                               (used when swing_cutoff > 0) */
     double trim_start;      /* [s] >= 0: dropped from each file's start */
     double trim_end;        /* [s] >= 0: dropped from each file's end */
     double weight_theta;    /* > 0: weight of row 2 */

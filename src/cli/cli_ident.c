@@ -52,6 +52,10 @@ static const char *const usage_text =
     "  --eq-cutoff HZ      the low-pass applied alike to every regressor\n"
     "                      column and to tau_u, <= HZ (default HZ/5); it\n"
     "                      filters the noise out of the accelerations\n"
+    "  --swing-cutoff HZ   --cutoff for the files without phi (free swings,\n"
+    "                      the arm locked; default: --cutoff): a swing's\n"
+    "                      content is far below a driven run's\n"
+    "  --swing-eq-cutoff HZ  --eq-cutoff for them (default HZ/5)\n"
     "  --trim-start S      drop the first S seconds of each file (default 0)\n"
     "  --trim-end S        drop the last S seconds of each file (default 0)\n"
     "  --weight-theta W    weight of the pendulum's equation (default 1)\n"
@@ -98,12 +102,15 @@ typedef struct number_option {
     int positive;        /* 1: > 0, 2: >= 0 */
 } number_option;
 
-enum { OPT_CUTOFF, OPT_EQ_CUTOFF, OPT_TRIM_START, OPT_TRIM_END, OPT_WEIGHT_THETA,
+enum { OPT_CUTOFF, OPT_EQ_CUTOFF, OPT_SWING_CUTOFF, OPT_SWING_EQ_CUTOFF,
+       OPT_TRIM_START, OPT_TRIM_END, OPT_WEIGHT_THETA,
        OPT_MIN_SPEED, OPT_RATE, OPT_REFINE_ITER, OPT_COUNT };
 
 static const number_option number_options[OPT_COUNT] = {
     [OPT_CUTOFF] = { "--cutoff", 1 },
     [OPT_EQ_CUTOFF] = { "--eq-cutoff", 1 },
+    [OPT_SWING_CUTOFF] = { "--swing-cutoff", 1 },
+    [OPT_SWING_EQ_CUTOFF] = { "--swing-eq-cutoff", 1 },
     [OPT_TRIM_START] = { "--trim-start", 2 },
     [OPT_TRIM_END] = { "--trim-end", 2 },
     [OPT_WEIGHT_THETA] = { "--weight-theta", 1 },
@@ -499,6 +506,10 @@ static void print_result(const args *a, const fu_ident_options *o,
          "# variables), rel_ the same divided by |P|; fixed.P a given value");
     put_value("cutoff", o->cutoff);
     put_value("eq_cutoff", o->eq_cutoff);
+    if (o->swing_cutoff > 0.0) {
+        put_value("swing_cutoff", o->swing_cutoff);
+        put_value("swing_eq_cutoff", o->swing_eq_cutoff);
+    }
     put_value("window", r->window);
     put_value("average_window", r->avg_window);
     put_value("spacing", r->spacing);
@@ -594,6 +605,14 @@ static int make_options(const args *a, fu_ident_options *o,
         o->cutoff = a->num[OPT_CUTOFF];
     o->eq_cutoff = a->given[OPT_EQ_CUTOFF] ? a->num[OPT_EQ_CUTOFF]
                                            : o->cutoff / FU_IDENT_EQ_RATIO;
+    if (a->given[OPT_SWING_CUTOFF])
+        o->swing_cutoff = a->num[OPT_SWING_CUTOFF];
+    if (a->given[OPT_SWING_EQ_CUTOFF] && !a->given[OPT_SWING_CUTOFF]) {
+        return usage_error("--swing-eq-cutoff needs --swing-cutoff");
+    }
+    o->swing_eq_cutoff = a->given[OPT_SWING_EQ_CUTOFF]
+                         ? a->num[OPT_SWING_EQ_CUTOFF]
+                         : o->swing_cutoff / FU_IDENT_EQ_RATIO;
     if (a->given[OPT_TRIM_START])
         o->trim_start = a->num[OPT_TRIM_START];
     if (a->given[OPT_TRIM_END])

@@ -32,8 +32,15 @@ test('ident-refine', find_program('sh'),
   timeout : 300)
 # issue 13's target (every parameter within 2 % and 3 standard errors) on
 # furuta-sim's own recordings of the rigid-body QUBE preset with friction
-# on both joints: two 120 s driven runs and 23 free swings (target.sh).
+# on both joints: two 120 s driven runs and 29 free swings (target.sh),
+# seeds 1 and 2; suite 'slow' (which tools/test runs too): seeds 3 to 16,
+# about 2 minutes of CPU.
 test('ident-target', find_program('sh'),
   args : [files('target.sh'), furuta_exe, meson.project_source_root()],
   suite : 'cli',
   timeout : 600)
+test('ident-target-seeds', find_program('sh'),
+  args : [files('target.sh'), furuta_exe, meson.project_source_root()],
+  env : ['SEEDS=3 4 5 6 7 8 9 10 11 12 13 14 15 16'],
+  suite : 'slow',
+  timeout : 1800)

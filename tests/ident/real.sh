@@ -89,10 +89,15 @@ motor="--motor R_m=8.4,k_t=0.042,k_m=0.042"
 # driven runs at 250 and 500 Hz (each differentiated at its own rate) and
 # two free swings (no phi, no input: the pendulum's equation only)
 all="$tmp/s1.csv $tmp/s2.csv $tmp/f1.csv $tmp/f2.csv"
+# The free swings are differentiated at --swing-cutoff 5 Hz (their content
+# lies far below a driven run's): tau_c_theta's standard error 4.7 %,
+# against 20 % at the driven runs' 15 Hz.
 # shellcheck disable=SC2086
-run stack 0 identify --min-speed 1 $motor --fit beta_s,tau_c_theta,b_theta $all
+run stack 0 identify --min-speed 1 --swing-cutoff 5 --swing-eq-cutoff 1.5 \
+    $motor --fit beta_s,tau_c_theta,b_theta $all
 # issue 13's target, every parameter within 2 % and 3 standard errors,
-# holds for the inertias. Over 13 seeds of s1/s2 (by hand): errors at
+# holds for the inertias. Over 13 seeds of s1/s2 (by hand, before the
+# noise bias was subtracted and the swing cutoff existed): errors at
 # most 0.61 %, |z| at most 2.7 (alpha 3.05 once). The friction's standard
 # errors are 1.2 to 2.8 % (arm) and 8 to 21 % (pendulum, from 27 s of free
 # swing at 2048 counts): 2 % is below what these recordings determine;
@@ -112,7 +117,8 @@ has stack.out "^\[pendulum_friction\]$"
 has stack.out "^# stderr.tau_c_theta = "
 # the motor from a scenario's [motor] (the QUBE-Servo 2 preset's constants)
 # shellcheck disable=SC2086
-run stack_sc 0 identify --min-speed 1 --scenario "$root/scenarios/qube-servo2.ini" \
+run stack_sc 0 identify --min-speed 1 --swing-cutoff 5 --swing-eq-cutoff 1.5 \
+    --scenario "$root/scenarios/qube-servo2.ini" \
     --fit beta_s,tau_c_theta,b_theta $all
 grep -v '^# furuta-sim identify' "$tmp/stack.out" >"$tmp/a"
 grep -v '^# furuta-sim identify' "$tmp/stack_sc.out" >"$tmp/b"

@@ -9,33 +9,34 @@
 # free swings of 15 s with the arm held by stiction (tau_s = 100 N m: phi
 # stays exactly 0, checked) from 0.7, 1.0, 1.5 rad and 26 amplitudes drawn
 # in (0.1, 0.7) rad from hanging (31 files; identify takes at most 32).
-# Each swing decays (0.036 rad/s) to rest through the small amplitudes
-# where the pendulum's Coulomb friction beats its viscous one (per cycle
-# 4 tau_c A against pi b w A^2: below A = 0.3 rad), so tau_c_theta's
-# standard error falls like 1/sqrt(swings): 2.2 % with 23, 2.0 % with 29.
-# identify --min-speed 0.5 (the small swings' rows count) --eq-cutoff 5
-# (at the default 3 Hz tau_c_theta's standard error is 4.5 %; at 12-15 Hz
-# 2.8-3.2 %, but errors in variables then bias the inertias by 2 to 5
-# standard errors).
+# Each swing decays to rest through the small amplitudes where the
+# pendulum's Coulomb friction beats its viscous one (per cycle 4 tau_c A
+# against pi b w A^2: below A = 0.3 rad). identify --min-speed 0.5 (the
+# small swings' rows count) --eq-cutoff 5 for the driven runs, and
+# --swing-cutoff 5 --swing-eq-cutoff 1.5 for the swings, whose content
+# lies far below the driven runs' (tau_c_theta's standard error 0.25 %,
+# against 2 % at 15 and 5 Hz, where the differentiated encoder noise
+# swamps the small swings).
 #
-# Measured, seeds 1-8 (SEEDS="1 2 ..." sh target.sh ...; the test runs 1
-# and 2), error % / standard errors:
-#   alpha    -0.03/-0.8 -0.05/-1.6 -0.06/-2.0 -0.03/-1.4 +0.01/+0.6 -0.09/-3.2 -0.04/-1.4 -0.01/-0.3
-#   beta     -0.10/-2.0 -0.04/-0.9 -0.07/-1.5 -0.06/-1.4 -0.11/-2.5 -0.10/-2.0 -0.16/-2.8 -0.02/-0.5
-#   beta_s   +0.00/+0.0 +0.04/+0.8 +0.01/+0.2 +0.03/+0.7 -0.04/-0.7 -0.02/-0.3 -0.06/-1.0 +0.07/+1.9
-#   gamma    -0.06/-1.6 -0.07/-2.0 -0.08/-2.0 -0.05/-1.7 -0.06/-1.8 -0.15/-3.2 -0.12/-3.2 -0.01/-0.4
-#   delta    -0.09/-1.6 -0.04/-0.9 -0.06/-1.2 -0.05/-1.3 -0.10/-2.1 -0.10/-2.0 -0.14/-2.3 +0.01/+0.2
-#   tau_c    +0.17/+0.3 -0.29/-0.5 +0.15/+0.3 -0.21/-0.4 +0.49/+0.9 -0.38/-0.8 +0.11/+0.2 +0.19/+0.4
-#   tau_v    +0.07/+0.4 -0.01/-0.1 -0.00/-0.0 -0.10/-0.7 -0.18/-1.1 +0.10/+0.6 +0.02/+0.1 -0.04/-0.3
-#   b_theta  +0.12/+0.1 +0.22/+0.2 -0.50/-0.5 -0.49/-0.5 -0.54/-0.5 +0.62/+0.6 -0.48/-0.5 +1.26/+1.3
-#   tau_c_theta +1.83/+0.9 +0.47/+0.2 +1.16/+0.6 +1.23/+0.6 -0.41/-0.2 +1.41/+0.7 -0.13/-0.1 -3.36/-1.6
-# The target holds on seeds 1-5, not on 6 and 7 (gamma -0.15 and -0.12 %,
-# 3.2 standard errors: gamma is low on 8 of 8 seeds, by 0.075 % on
-# average against a reported noise bias of -0.03 %) nor on 8 (tau_c_theta
-# -3.4 %, 1.6 standard errors: its standard error of 2 % is the 2 %
-# itself; a count of theta is delta * 3.1e-3 = 4.7e-5 N m of gravity
-# torque, the size of tau_c_theta). So this checks the target on fixed
-# seeds; it is not a design that meets it on every seed.
+# Measured, seeds 1-16 (SEEDS="1 2 ..." sh target.sh ...; ident-target runs
+# 1 and 2, ident-target-seeds in suite 'slow' 3 to 16), error % and z (the
+# error in reported standard errors) over the seeds:
+#   param        mean %    sd %  mean z  rms z  max|z|  max|e| %  se %
+#   alpha        -0.002   0.029   -0.04   1.08    1.87    0.05    0.028
+#   beta         -0.018   0.038   -0.34   0.86    1.81    0.09    0.046
+#   beta_s       -0.025   0.037   -0.45   0.85    1.80    0.09    0.050
+#   gamma        -0.001   0.038   +0.03   1.02    1.86    0.07    0.037
+#   delta        -0.023   0.038   -0.44   0.90    1.94    0.09    0.046
+#   tau_c        -0.054   0.280   -0.10   0.53    0.96    0.57    0.53
+#   tau_v        +0.016   0.091   +0.08   0.57    0.99    0.17    0.16
+#   b_theta      +0.184   0.173   +0.79   1.04    2.19    0.68    0.24
+#   tau_c_theta  -0.157   0.192   -0.64   1.00    2.43    0.54    0.25
+# (the arm's friction's standard errors are about twice its errors'
+# spread: conservative). Before the noise bias was subtracted, the
+# integrals made exact to third order and the swings given their own
+# cutoff, gamma was low on all seeds (mean -0.078 %, z -2.1), beta and
+# delta by -0.08 and -0.07 %, and tau_c_theta's 2 % standard error let
+# it miss 2 % on 2 of 16 seeds: 5 of 8 seeds held.
 #
 # Usage: target.sh FURUTA_SIM SOURCE_ROOT
 set -u
@@ -116,7 +117,8 @@ for seed in ${SEEDS:-1 2}; do
     recordings "$seed"
     d=$tmp/$seed
     # shellcheck disable=SC2046
-    run "id$seed" 0 identify --min-speed 0.5 --eq-cutoff 5 --scenario "$d/d7.ini" \
+    run "id$seed" 0 identify --min-speed 0.5 --eq-cutoff 5 --swing-cutoff 5 \
+        --swing-eq-cutoff 1.5 --scenario "$d/d7.ini" \
         --fit beta_s,tau_c_theta,b_theta "$d/d7.csv" "$d/d2.csv" $(ls "$d"/f*.csv)
     has "id$seed.out" "^# recordings = 31$"
     "$bin" describe "$d/d7.ini" >"$tmp/describe$seed" || fail "describe seed $seed"

@@ -186,7 +186,7 @@ _furuta_sim() {
             linearize) opts='--about --format --set -h --help' ;;
             gains) opts='--about --omega1 --zeta1 --omega2 --zeta2 --period
                          --set -h --help' ;;
-            identify) opts='--cutoff --eq-cutoff --trim-start --trim-end
+            identify) opts='--cutoff --eq-cutoff --swing-cutoff --swing-eq-cutoff --trim-start --trim-end
                             --weight-theta --min-speed --fix --fit
                             --pendulum-only --motor --scenario --input
                             --delay --rate --degrees --theta-zero --refine
