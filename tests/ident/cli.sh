@@ -77,6 +77,11 @@ refused weight_zero 2 "--weight-theta needs a number > 0" identify --weight-thet
 refused min_speed_neg 2 "--min-speed needs a number > 0" identify --min-speed -0.1 "$tmp/exact.csv"
 refused two_data 2 "DATA file .*given twice" identify "$tmp/exact.csv" "$tmp/exact.csv"
 refused eq_above 2 "--eq-cutoff 20 Hz is above --cutoff 15 Hz" identify --eq-cutoff 20 "$tmp/exact.csv"
+refused swing_eq_alone 2 "--swing-eq-cutoff needs --swing-cutoff" \
+    identify --swing-eq-cutoff 1 "$tmp/exact.csv"
+refused swing_eq_above 2 "--swing-eq-cutoff 6 Hz is not in (0, --swing-cutoff 5 Hz\]" \
+    identify --swing-cutoff 5 --swing-eq-cutoff 6 "$tmp/exact.csv"
+refused swing_bad 2 "--swing-cutoff" identify --swing-cutoff -1 "$tmp/exact.csv"
 refused trim_all 2 "leave 0 of the 60001 rows" identify --trim-start 40 --trim-end 30 "$tmp/exact.csv"
 refused cutoff_high 2 "too high for samples 0.001 s apart" identify --cutoff 300 "$tmp/exact.csv"
 refused missing_file 2 "$tmp/none.csv: cannot open" identify "$tmp/none.csv"
