@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "furuta/measure.h"
 #include "mathconst.h"
 #include "names.h"
 
@@ -15,7 +16,9 @@ typedef enum root_kind {
     R_SAT_LO_RISE,   /* at -limit: u_raw rises back above it */
     R_WRAP_UP,       /* the angle error rises to +pi */
     R_WRAP_DOWN,     /* the angle error falls to -pi */
-    R_CATCH          /* swing-up: |theta| falls to catch_angle */
+    R_CATCH,         /* swing-up: |theta| falls to catch_angle */
+    R_RELEASE        /* balancing after a catch: |theta| rises to
+                      * release_angle */
 } root_kind;
 
 /* The saturation of u: the controller's limit and the motor's u_max,
@@ -29,7 +32,16 @@ static double limit_of(const fu_control *c)
 
 static int is_sampled(const fu_control *c, const fu_ctl_state *st)
 {
-    return st->law == FU_LAW_FEEDBACK && c->period > 0;
+    return (st->law == FU_LAW_FEEDBACK || st->law == FU_LAW_EXTERNAL)
+           && c->period > 0;
+}
+
+/* A built-in continuous law with a limit: its saturation corners are
+ * roots. An external law is clamped where it is evaluated, no roots. */
+static int has_sat_roots(const fu_control *c, const fu_ctl_state *st)
+{
+    return limit_of(c) > 0 && !is_sampled(c, st)
+           && st->law != FU_LAW_EXTERNAL;
 }
 
 int fu_control_sampled(const fu_control *c, const fu_ctl_state *st)
@@ -54,9 +66,10 @@ static double angle_error(const fu_control *c, long wrap, double theta)
 }
 
 /* eq. (36): u = -L (x - x0), x0 = (0, 0, theta0, 0) */
-static double feedback(const fu_control *c, long wrap, const double y[4])
+static double feedback(const fu_control *c, const fu_ctl_state *st,
+                       long wrap, const double y[4])
 {
-    return -(c->L[0] * y[FU_Y_PHI] + c->L[1] * y[FU_Y_PHIDOT]
+    return -(c->L[0] * (y[FU_Y_PHI] - st->phi_ref) + c->L[1] * y[FU_Y_PHIDOT]
              + c->L[2] * angle_error(c, wrap, y[FU_Y_THETA])
              + c->L[3] * y[FU_Y_THETADOT]);
 }
@@ -69,25 +82,46 @@ double fu_control_pendulum_energy(const fu_params *p, const double y[4])
            - 0.5 * p->beta_s * s * s * y[FU_Y_PHIDOT] * y[FU_Y_PHIDOT];
 }
 
-/* Åström & Furuta's energy control, for the pendulum seen from the arm.
+/* Åström & Furuta's energy control ("Swinging up a pendulum by energy
+ * control", Automatica 36, 2000), for the pendulum seen from the arm.
  * With the arm spinning at a constant rate, the pendulum conserves
  * E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2 theta phidot^2/2
  * (second row of (18), general in beta_s (model.c), with phiddot = 0, times
- * thetadot); E_p = 0 upright at rest. In general dE_p/dt = -phiddot w with
- * w = gamma thetadot cos theta + beta_s sin^2 theta phidot, so pushing the arm
- * with phiddot = a = k E_p w / w_ref drives E_p to 0 monotonically
- * (dE_p/dt = -k E_p w^2 / w_ref). As in the paper, the law commands the
- * pivot's acceleration a; the torque that gives it follows from eq. (24),
- * which is affine in tau_phi (the nominal, frictionless model), and is then
- * saturated. Departures from the paper's a = sat(k E sgn(thetadot cos
- * theta)), each found necessary on the Lund rig, whose light arm the
- * pendulum whips round: without the arm's rate term in E_p and w the
- * centrifugal term eats what the torque pumps in (the swing stalls 1 rad
- * short of upright); a torque law instead of an acceleration law does not
- * even set the sign of phiddot; and w enters linearly, not by its sign,
- * since u acts on dw/dt directly (through phiddot), which makes w = 0 a
- * sliding surface for the sign law. w_ref = beta sqrt(delta/beta) makes
- * w / w_ref dimensionless, so k is in rad/s^2 per joule. */
+ * thetadot); E_p = 0 upright at rest. In general
+ *     dE_p/dt = -phiddot w + thetadot tau_theta,
+ * w = gamma thetadot cos theta + beta_s sin^2 theta phidot, where tau_theta
+ * is the pendulum joint's friction: -P = -(b_theta thetadot^2 + tau_c_theta
+ * |thetadot|) while it slips. As in the paper, the law commands the pivot's
+ * acceleration
+ *     a = k E_p sg(w) - m P w / (w^2 + (w_ref/4)^2),
+ *     sg(w) = (w / w_ref) / sqrt(1 + (w / w_ref)^2),
+ * with w_ref = beta sqrt(delta/beta) (so k is in rad/s^2 per joule). The
+ * first term is the paper's k E sgn(thetadot cos theta) with the sign
+ * smoothed over |w| < w_ref: linear there, since u acts on dw/dt directly
+ * (through phiddot), which makes w = 0 a sliding surface for a sign law;
+ * with w itself instead of sg(w) (before issue 15) the pumping fades with
+ * |w| and, against a damped pendulum, locks into a swing short of upright
+ * (the QUBE with b_theta = 1e-4 at gain 5000: 0.74 rad short). The second
+ * term compensates the pendulum's friction: it is -P / w (dE_p/dt gains
+ * back P) where |w| >> w_ref/4, and fades where w = 0, where no arm motion
+ * pumps; m = 2 is a margin for what that fading loses (at m = 1 the QUBE
+ * with b_theta = 1e-4 and the arm's D_r = 1.5e-3 is not caught in 30 s at
+ * gains 5000 to 20000; at m = 2 it is, tests/analytic/swingup.sh).
+ * After a catch the balancing law holds the arm where it caught (phi_ref):
+ * the arm is wherever the swing-up left it, and l_phi (phi - 0) would
+ * saturate the law at once (the QUBE at 10 V caught and fell 45 to 57
+ * times in 30 s at gains 20000 to 100000 without it). Without friction,
+ * dE_p/dt = -k E_p w sg(w) <= 0 drives E_p to 0 monotonically.
+ *
+ * The torque that gives a follows from eq. (24), which is affine in
+ * tau_phi, with the pendulum's viscous torque and the arm's friction
+ * estimated as the model has them (tau_v phidot + tau_c tanh(phidot / v),
+ * smoothed over v = 0.01 sqrt(delta/beta) so that u stays continuous
+ * between the friction's events), and is then saturated. The arm's rate
+ * terms in E_p and w matter on the Lund rig, whose light arm the pendulum
+ * whips round: without them the centrifugal term eats what the torque pumps
+ * in (the swing stalls 1 rad short of upright); and a torque law instead of
+ * an acceleration law does not even set the sign of phiddot. */
 static double pump_direction(const fu_params *p, const double y[4])
 {
     const double s = sin(y[FU_Y_THETA]);
@@ -105,20 +139,37 @@ static double signal_for_torque(const fu_control *c, double tau,
     return tau;
 }
 
+/* The margin m on the pendulum's friction, and the width of its fading in
+ * units of w_ref (see above). */
+#define LOSS_MARGIN 2.0
+#define LOSS_WIDTH 0.25
+
 static double swingup(const fu_control *c, const fu_params *p,
                       const double y[4])
 {
-    const double a = c->gain * fu_control_pendulum_energy(p, y)
-                     * pump_direction(p, y);
+    const double wn = pump_direction(p, y);   /* w / w_ref */
+    const double thd = y[FU_Y_THETADOT], phd = y[FU_Y_PHIDOT];
+    double a = c->gain * fu_control_pendulum_energy(p, y)
+               * (wn / sqrt(1.0 + wn * wn));
+    const double loss = c->b_theta * thd * thd + c->pend_tau_c * fabs(thd);
+    if (loss > 0) {
+        const double wr = p->beta * sqrt(p->delta / p->beta);
+        a -= LOSS_MARGIN * loss * wn / (wr * (wn * wn
+                                               + LOSS_WIDTH * LOSS_WIDTH));
+    }
     const double s = sin(y[FU_Y_THETA]);
     const double den = p->alpha * p->beta - p->gamma * p->gamma
                        + (p->beta * p->beta_s + p->gamma * p->gamma) * s * s;
-    /* eq. (24): phiddot = beta (tau_phi - hold) / den */
-    const double tau = fu_model_hold_torque(p, y[FU_Y_PHIDOT], y[FU_Y_THETA],
-                                            y[FU_Y_THETADOT], -c->b_theta
-                                            * y[FU_Y_THETADOT])
-                       + a * den / p->beta;
-    return signal_for_torque(c, tau, y[FU_Y_PHIDOT]);
+    /* eq. (24): phiddot = beta (tau_phi - hold) / den, tau_phi the torque
+     * less the arm's friction */
+    double tau = fu_model_hold_torque(p, phd, y[FU_Y_THETA], thd,
+                                      -c->b_theta * thd)
+                 + a * den / p->beta;
+    if (c->arm_tau_v > 0)
+        tau += c->arm_tau_v * phd;
+    if (c->arm_tau_c > 0)
+        tau += c->arm_tau_c * tanh(phd / (0.01 * sqrt(p->delta / p->beta)));
+    return signal_for_torque(c, tau, phd);
 }
 
 static double u_raw(const fu_control *c, const fu_ctl_state *st,
@@ -128,9 +179,11 @@ static double u_raw(const fu_control *c, const fu_ctl_state *st,
     case FU_LAW_OPEN:
         return u_open;
     case FU_LAW_FEEDBACK:
-        return c->period > 0 ? st->held : feedback(c, st->wrap, y);
+        return c->period > 0 ? st->held : feedback(c, st, st->wrap, y);
     case FU_LAW_SWINGUP:
         return swingup(c, p, y);
+    case FU_LAW_EXTERNAL:   /* continuous: fu_control_u_at */
+        return c->period > 0 ? st->held : NAN;
     }
     return 0.0;
 }
@@ -154,7 +207,7 @@ static void replan(const fu_control *c, fu_ctl_state *st)
 {
     unsigned char *kind = st->plan;
     int n = 0;
-    if (limit_of(c) > 0 && !is_sampled(c, st)) {
+    if (has_sat_roots(c, st)) {
         if (st->sat == 0) {
             kind[n++] = R_SAT_HI_RISE;
             kind[n++] = R_SAT_LO_FALL;
@@ -168,6 +221,8 @@ static void replan(const fu_control *c, fu_ctl_state *st)
     }
     if (st->law == FU_LAW_SWINGUP)
         kind[n++] = R_CATCH;
+    else if (c->law == FU_LAW_SWINGUP)   /* balancing after a catch */
+        kind[n++] = R_RELEASE;
     st->nroots = n;
 }
 
@@ -183,7 +238,7 @@ void fu_control_resaturate(const fu_control *c, fu_ctl_state *st,
                            const double y[4])
 {
     st->sat = 0;
-    if (limit_of(c) > 0 && !is_sampled(c, st)) {
+    if (has_sat_roots(c, st)) {
         const double u = u_raw(c, st, p, u_open, y);
         st->sat = u > limit_of(c) ? 1 : u < -limit_of(c) ? -1 : 0;
     }
@@ -200,7 +255,7 @@ int fu_control_tie(const fu_control *c, const fu_ctl_state *st,
                    const fu_params *p, double u_open, const double y[4])
 {
     const double lim = limit_of(c);
-    if (!(lim > 0) || is_sampled(c, st))
+    if (!has_sat_roots(c, st))
         return 0;
     const double u = u_raw(c, st, p, u_open, y);
     return u == lim ? 1 : u == -lim ? -1 : 0;
@@ -220,12 +275,91 @@ fu_ctl_cause fu_control_break_tie(const fu_control *c, fu_ctl_state *st,
     return st->sat != 0 ? FU_CTL_SATURATE : FU_CTL_DESATURATE;
 }
 
+/* An external controller's u clamped at the limit (a continuous one);
+ * NaN (a failure) stays NaN, which fmin would hide. */
+static double external(const fu_control *c, const fu_ctl_state *st,
+                       double t, const double y[4])
+{
+    const double u = fu_extctl_update(st->ext, t, y, 4);
+    return isnan(u) ? u : clamp(u, limit_of(c));
+}
+
+double fu_control_amplify(const fu_control *c, double u)
+{
+    if (c->resolution > 0)   /* + 0: a DAC has one zero, not -0 */
+        u = fu_measure_quantise(u, c->resolution) + 0.0;
+    if (c->dead_zone > 0)
+        u = fabs(u) <= c->dead_zone ? 0.0 : u - copysign(c->dead_zone, u);
+    return clamp(u, limit_of(c));
+}
+
+/* The delay in whole sampling periods, and in *between whether it leaves a
+ * fraction (then the floor). */
+static long delay_periods(const fu_control *c, int *between)
+{
+    *between = 0;
+    if (!(c->period > 0))
+        return 0;
+    const double r = c->delay / c->period, n = nearbyint(r);
+    *between = !(fabs(r - n) <= 1e-9);
+    return *between ? (long)floor(r) : (long)n;
+}
+
+int fu_control_apply_between(const fu_control *c)
+{
+    int between;
+    delay_periods(c, &between);
+    return c->period > 0 && between;
+}
+
+double fu_control_apply_time(const fu_control *c, long j)
+{
+    return (double)j * c->period + c->delay;
+}
+
+void fu_control_apply(const fu_control *c, fu_ctl_state *st, long j)
+{
+    (void)c;
+    st->held = st->queue[j % FU_CONTROL_QUEUE];
+}
+
+void fu_control_hold(const fu_control *c, fu_ctl_state *st, long k,
+                     double u)
+{
+    int between;
+    const long n = delay_periods(c, &between);
+    st->sample = k;
+    st->queue[k % FU_CONTROL_QUEUE] = fu_control_amplify(c, u);
+    if (!between)
+        st->held = k >= n ? st->queue[(k - n) % FU_CONTROL_QUEUE] : 0.0;
+}
+
 void fu_control_sample(const fu_control *c, fu_ctl_state *st, long k,
                        const double y[4])
 {
-    st->sample = k;
-    st->held = clamp(feedback(c, nearest_wrap(c, y[FU_Y_THETA]), y),
-                     limit_of(c));
+    if (st->law == FU_LAW_EXTERNAL) {
+        /* a failure (NaN) is held as it is: the driver stops there */
+        const double u = fu_extctl_update(st->ext, fu_control_sample_time(c, k),
+                                          y, 4);
+        if (isnan(u)) {
+            st->sample = k;
+            st->held = u;
+        } else {
+            fu_control_hold(c, st, k, u);
+        }
+        return;
+    }
+    fu_control_hold(c, st, k, feedback(c, st, nearest_wrap(c, y[FU_Y_THETA]),
+                                       y));
+}
+
+double fu_control_u_at(const fu_control *c, const fu_ctl_state *st,
+                       const fu_params *p, double t, double u_open,
+                       const double y[4])
+{
+    if (st->law == FU_LAW_EXTERNAL && !(c->period > 0))
+        return external(c, st, t, y);
+    return fu_control_u(c, st, p, u_open, y);
 }
 
 double fu_control_sample_time(const fu_control *c, long k)
@@ -239,20 +373,57 @@ static void enter_feedback(const fu_control *c, fu_ctl_state *st,
 {
     st->law = FU_LAW_FEEDBACK;
     st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
+    st->phi_ref = y[FU_Y_PHI];   /* balance where the arm is */
     if (c->period > 0)
         fu_control_sample(c, st, st->sample, y);
+    fu_control_resaturate(c, st, p, u_open, y);
+}
+
+static void init_state(const fu_control *c, fu_ctl_state *st,
+                       const fu_params *p, const double y[4], double u_open,
+                       fu_extctl *ext)
+{
+    memset(st, 0, sizeof *st);
+    st->ext = ext;
+    st->law = c->law;
+    st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
+    if (is_sampled(c, st))
+        fu_control_sample(c, st, 0, y);
     fu_control_resaturate(c, st, p, u_open, y);
 }
 
 void fu_control_init(const fu_control *c, fu_ctl_state *st,
                      const fu_params *p, const double y[4], double u_open)
 {
-    memset(st, 0, sizeof *st);
-    st->law = c->law;
-    st->wrap = nearest_wrap(c, y[FU_Y_THETA]);
-    if (is_sampled(c, st))
-        fu_control_sample(c, st, 0, y);
-    fu_control_resaturate(c, st, p, u_open, y);
+    init_state(c, st, p, y, u_open, NULL);
+}
+
+int fu_control_start(const fu_control *c, fu_ctl_state *st,
+                     const fu_params *p, const double y[4], double u_open,
+                     fu_error *err)
+{
+    fu_extctl *ext = NULL;
+    if (c->law == FU_LAW_EXTERNAL
+        && fu_extctl_open(&c->ext, c->period, c->R_m > 0, &ext, err) != 0) {
+        memset(st, 0, sizeof *st);
+        return -1;
+    }
+    init_state(c, st, p, y, u_open, ext);
+    if (fu_control_check(st, err) == 0)
+        return 0;
+    fu_control_stop(st);
+    return -1;
+}
+
+void fu_control_stop(fu_ctl_state *st)
+{
+    fu_extctl_close(st->ext);
+    st->ext = NULL;
+}
+
+int fu_control_check(const fu_ctl_state *st, fu_error *err)
+{
+    return fu_extctl_check(st->ext, err);
 }
 
 int fu_control_nroots(const fu_control *c, const fu_ctl_state *st)
@@ -285,6 +456,9 @@ void fu_control_roots(const fu_control *c, const fu_ctl_state *st,
         case R_CATCH:
             g[i] = cos(y[FU_Y_THETA]) - cos(c->catch_angle);
             break;
+        case R_RELEASE:
+            g[i] = cos(y[FU_Y_THETA]) - cos(c->release_angle);
+            break;
         }
     }
 }
@@ -303,6 +477,7 @@ void fu_control_root_dirs(const fu_control *c, const fu_ctl_state *st,
         case R_WRAP_UP: dir[i] = +1; break;
         case R_WRAP_DOWN: dir[i] = -1; break;
         case R_CATCH: dir[i] = +1; break;
+        case R_RELEASE: dir[i] = -1; break;
         }
     }
 }
@@ -335,6 +510,10 @@ static fu_ctl_cause switch_kind(const fu_control *c, fu_ctl_state *st,
     case R_CATCH:
         enter_feedback(c, st, p, u_open, y);
         return FU_CTL_CATCH;
+    case R_RELEASE:
+        st->law = FU_LAW_SWINGUP;
+        fu_control_resaturate(c, st, p, u_open, y);
+        return FU_CTL_RELEASE;
     }
     fu_control_resaturate(c, st, p, u_open, y);
     if (st->sat == was_sat)
@@ -389,13 +568,18 @@ void fu_control_resolve(fu_control *c, const fu_params *p)
     if (!c->designed)
         return;
     fu_control_design(p, c->about, c->w1, c->zeta1, c->w2, c->zeta2, c->L);
-    if (c->R_m > 0) {
-        /* torque gains to volts: u = (R_m / k_t) tau + k_m phidot gives the
-         * designed torque, back-EMF compensated */
-        for (int i = 0; i < 4; i++)
-            c->L[i] *= c->R_m / c->k_t;
-        c->L[1] -= c->k_m;
-    }
+    fu_control_gains_to_volts(c, c->L);
+}
+
+void fu_control_gains_to_volts(const fu_control *c, double L[4])
+{
+    if (!(c->R_m > 0))
+        return;
+    /* u = (R_m / k_t) tau + k_m phidot gives the torque tau, back-EMF
+     * compensated: tau = -L x becomes u = -((R_m / k_t) L - k_m e_phidot) x */
+    for (int i = 0; i < 4; i++)
+        L[i] *= c->R_m / c->k_t;
+    L[1] -= c->k_m;
 }
 
 static const char *const about_names[] = {
@@ -424,6 +608,7 @@ static const char *const cause_names[] = {
     [FU_CTL_SATURATE] = "saturate",
     [FU_CTL_DESATURATE] = "desaturate",
     [FU_CTL_CATCH] = "catch",
+    [FU_CTL_RELEASE] = "release",
 };
 
 const char *fu_control_cause_name(fu_ctl_cause c)

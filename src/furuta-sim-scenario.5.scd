@@ -215,8 +215,8 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 
 *type*
 	*none* (no torque), *constant*, *step*, *ramp*, *sine*, *chirp*,
-	*multisine*, *table*, *feedback* or *swingup*. Default *none*. Each
-	type takes only its own keys:
+	*multisine*, *table*, *feedback*, *swingup*, *plugin* or *process*.
+	Default *none*. Each type takes only its own keys:
 
 	- *constant*: *value*.
 	- *step*: *time*, *value*: 0 before *time*, *value* from *time* on.
@@ -231,9 +231,14 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	  phi_k = -pi k (k - 1) / N.
 	- *table*: *file*, *interpolation*.
 	- *feedback*: *gains* or the poles *omega1*, *zeta1*, *omega2*,
-	  *zeta2*; *about*, *period*, *limit*.
-	- *swingup*: *gain*, *limit*, *catch_angle*, and the balancing law's
-	  *gains* or poles and *period*.
+	  *zeta2*; *about*, *period*, *limit*; sampled also *delay*,
+	  *resolution*, *dead_zone* (and *[sensor]*); a pulse.
+	- *swingup*: *gain*, *limit*, *catch_angle*, *release_angle*, and the
+	  balancing law's *gains* or poles and *period*; a pulse.
+	- *plugin*: *plugin*, *period*, *limit*: a controller in a shared
+	  object (CONTROLLERS FROM OUTSIDE).
+	- *process*: *command*, *directory*, *timeout*, *period*, *limit*: a
+	  controller in another process (CONTROLLERS FROM OUTSIDE).
 
 *value*
 	The constant or step level [N m, or V with a motor]. Required by
@@ -291,8 +296,11 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 	t = delay u(0-), its value just before the run began (its value at 0
 	for an input continuous there; 0 for a *step* at *time* = 0). Default 0;
 	>= 0. For the open-loop types *constant*, *step*, *ramp*, *sine*,
-	*table*, *chirp*, *multisine*; *feedback* and *swingup* refuse it (a
-	delayed measurement or actuation has memory, which is not modelled).
+	*table*, *chirp*, *multisine*, and for a sampled *feedback*, *plugin*
+	or *process* (*period* > 0): the u computed at k\*period acts from k\*period + delay, 0 before
+	the first arrives (see *Measurements in the loop*); at most 1023
+	periods. A continuous *feedback* and *swingup* refuse it (a delayed
+	continuous law is a delay differential equation, not modelled).
 
 *about*
 	*upright* or *hanging*: the equilibrium x0 = (0, 0, 0 or pi, 0) that
@@ -314,27 +322,76 @@ The driving torque tau_u on the arm joint (with a *[motor]*, the voltage u).
 *period*
 	The sampling period [s]. Default 0: continuous; > 0: the controller reads
 	the state at every k\*period and holds u until the next sample
-	(zero-order hold); >= 0.
+	(zero-order hold); >= 0. Required by *plugin* (0: continuous) and
+	*process* (> 0).
 
 *limit*
-	The saturation of u at ±limit [N m, or V]. *feedback*: default 0 (none),
-	>= 0; *swingup*: required, > 0.
+	The saturation of u at ±limit [N m, or V]. *feedback*, *plugin*,
+	*process*: default 0 (none), >= 0; *swingup*: required, > 0.
 
 *gain*
 	The swing-up gain [rad/s^2 per J]. Required by *swingup*; > 0.
+
+*resolution*
+	A sampled *feedback*'s, *plugin*'s or *process*'s DAC [N m, or V]: the u it holds is rounded to
+	the nearest multiple of resolution, before the dead zone and *limit*.
+	Default 0 (none); >= 0; needs *period* > 0.
+
+*dead_zone*
+	A sampled *feedback*'s, *plugin*'s or *process*'s amplifier dead
+	zone [N m, or V]: u becomes 0
+	where |u| <= dead_zone and u - dead_zone sgn(u) beyond, before *limit*.
+	Default 0 (none); >= 0; needs *period* > 0.
 
 *catch_angle*
 	Where the swing-up hands over to the balancing law: when |theta|
 	(wrapped) falls to it (a *catch* event) [rad]. Default 0.3; in (0, pi).
 
+*plugin*
+	The controller plugin, a shared object (*.so*) implementing
+	*furuta/controller.h*; the path is relative to the scenario file.
+	Required by *plugin*.
+
+*command*
+	The controller process's command line, run by */bin/sh -c* in
+	*directory*. Required by *process*.
+
+*directory*
+	The working directory of *command*, relative to the scenario file.
+	Default the scenario's directory (the working directory for a scenario
+	read from standard input).
+
+*timeout*
+	The longest wait [s] for a process's answer, and for its exit after
+	the run. Default 10; > 0.
+
+*release_angle*
+	Where the balancing law hands back to the swing-up: when |theta|
+	(wrapped) rises to it after a catch (a *release* event) [rad]; it must
+	exceed *catch_angle* (hysteresis). Default min(2 catch_angle,
+	(catch_angle + pi)/2); in (0, pi).
+
+*pulse_time*, *pulse_width*, *pulse_value*
+	A disturbance of *feedback* or *swingup*: *pulse_value* [N m, or V
+	with a motor] added to the controller's u, after its saturation, from
+	*pulse_time* [s] (>= 0) for *pulse_width* [s] (> 0); a push to test a
+	catch, a release and a second catch with. All three or none; each
+	required by a pulse, any finite *pulse_value*. The integrator stops
+	and restarts at both ends.
+
 Continuous feedback's saturation corners and the wrap of the angle error at
 ±pi are roots located by CVODE (*saturate*, *desaturate* events). The
 swing-up (after Åström & Furuta, _Automatica_ 36, 2000) accelerates the arm
-at a = gain \* E_p \* w / w_ref, with the pendulum's energy seen from the
-arm E_p = beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta)
-phidot^2/2 (0 upright at rest) and w = gamma thetadot cos theta + beta_s
-sin^2(theta) phidot; the torque giving a comes from eq. (24) and is
-saturated at *limit*. Hanging exactly at rest there is no direction to push
+at a = gain \* E_p \* sg(w) - 2 P w / (w^2 + (w_ref/4)^2), with the
+pendulum's energy seen from the arm E_p = beta thetadot^2/2 + delta (cos
+theta - 1) - beta_s sin^2(theta) phidot^2/2 (0 upright at rest),
+w = gamma thetadot cos theta + beta_s sin^2(theta) phidot, sg(w) =
+(w/w_ref)/sqrt(1 + (w/w_ref)^2) (the paper's sign, smoothed), and P the
+pendulum joint's friction power (b_theta thetadot^2 + tau_c |thetadot|),
+compensated twice over; the torque giving a comes from eq. (24) with the
+arm's friction added (its Coulomb part smoothed) and is saturated at
+*limit*. After a catch the balancing law holds the arm where it caught
+(phi - phi_catch in place of phi) and hands back at *release_angle*. Hanging exactly at rest there is no direction to push
 in: start with a small *thetadot*. Every controller works with every
 friction model.
 
@@ -343,6 +400,14 @@ time, a ramp's start and every table breakpoint it stops exactly there and
 restarts; with a *delay* these instants move by *delay* exactly, and
 t = delay is one more where the input was already changing at t = 0. A sine is also cut at its extrema, so that within one solver step
 tau_u is monotonic.
+
+## [controller]
+
+Free-form: the keys of an external controller (*type = plugin* or
+*process*), handed to it as text in the order given (a plugin's create
+receives them; a process gets each as the environment variable
+FURUTA_CONTROLLER_KEY). A key is a name of letters, digits and \_; the
+controller checks the values. Other input types refuse the section.
 
 ## [motor]
 
@@ -363,6 +428,35 @@ columns gain *u*.
 	Voltage limit [V], 0 for none. Default 0; >= 0. With a controller's
 	*limit* the tighter one applies; its corners are located like the
 	controller's.
+
+## [sensor]
+
+What a sampled *feedback*, *plugin* or *process* law (*period* > 0)
+reads at its sampling instants; any other input refuses the section (a continuous law would see
+every count change as a jump of u). The rows are measured by *[output]*'s
+keys of the same names, independently.
+
+*encoder_counts*
+	Counts per revolution of the encoders the controller reads: phi and
+	theta rounded to the nearest multiple of 2 pi / encoder_counts. Default
+	0 (not quantised); integer >= 0.
+
+*noise_std*
+	Standard deviation [rad] of Gaussian noise added to the angles the
+	controller reads, before quantising. Default 0; >= 0.
+
+*seed*
+	The loop's noise seed (its own stream). Default 1; integer >= 0.
+
+*velocity*
+	The velocities the controller reads: *exact*, *difference* (backward
+	differences of the measured angles), *tustin* or *backward_euler* (the
+	filter cutoff s/(s + cutoff) of the measured angles discretised at
+	*period* by that rule). Default *exact*.
+
+*cutoff*
+	The filter's corner [rad/s] for *tustin* and *backward_euler*.
+	Default 50 (the common 50 s/(s + 50)); > 0.
 
 ## [solver]
 
@@ -385,7 +479,9 @@ columns gain *u*.
 
 *max_steps*
 	Solver steps allowed between two output rows before the run fails.
-	Default 10000; integer >= 1.
+	With *method = adams* the failure's message suggests *bdf*: a stiff
+	case (heavy viscous friction, say) takes Adams thousands of steps where
+	BDF takes a few hundred. Default 10000; integer >= 1.
 
 *max_events*
 	Mode switches allowed in the whole run; exceeding it is a solver failure
@@ -424,7 +520,8 @@ columns gain *u*.
 	The noise's seed: the same seed, the same noise (xoshiro256**,
 	Marsaglia's polar method). Default 1; integer >= 0.
 
-The integration is exact; only the rows are measured.
+The integration is exact; these keys measure only the rows (the
+controller's view is *[sensor]*).
 
 # NOTES
 
@@ -542,9 +639,10 @@ Every open-loop type (not *none*, *feedback*, *swingup*) also takes
 rigs) is modelled when a recording is replayed. Before *t = delay* it is
 *u(0-)*, the input's value just before the run began: its value at 0 for an
 input continuous there, and 0 for a *step* at *time = 0* (the step comes
-late too); for a table from *t = 0*, its first value. A feedback law
-refuses *delay* (a delayed measurement or actuation has memory, which is
-not modelled); its *period* is the zero-order hold of a sampled law.
+late too); for a table from *t = 0*, its first value. A sampled feedback
+law takes *delay* as its latency (*Measurements in the loop*, below); a
+continuous law and *swingup* refuse it (a delay differential equation,
+not modelled).
 
 A held table replays a recording's input column exactly: each change of
 value is a discontinuity where the integrator stops and restarts (a stamp
@@ -558,10 +656,10 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
 *(-pi, pi]*):
 
 *feedback*
-	keys: *gains = l_phi, l_phidot, l_theta, l_thetadot*, or the poles *omega1 zeta1 omega2 zeta2* (rad/s, *omega > 0*, *zeta >= 0*) for the continuous design of eq. (40) (upright) / (41) (hanging) — also when sampled; for the discrete design paste the *[input]* that *furuta-sim gains --period H* prints; *about* (*upright*); *period* [s] (0: continuous; *> 0*: sampled with zero-order hold); *limit* (0: none); *u*: *-L (x - x0)*, saturated at *±limit*
+	keys: *gains = l_phi, l_phidot, l_theta, l_thetadot*, or the poles *omega1 zeta1 omega2 zeta2* (rad/s, *omega > 0*, *zeta >= 0*) for the continuous design of eq. (40) (upright) / (41) (hanging) — also when sampled; for the discrete design paste the *[input]* that *furuta-sim gains --period H* prints; *about* (*upright*); *period* [s] (0: continuous; *> 0*: sampled with zero-order hold); *limit* (0: none); sampled: *delay*, *resolution*, *dead_zone* and *[sensor]* (*Measurements in the loop*); *u*: *-L (x - x0)*, saturated at *±limit*
 
 *swingup*
-	keys: *gain* [rad/s² per J] *> 0*, *limit* *> 0*, *catch_angle* [rad] (0.3, in *(0, pi)*), and the balancing law's *gains* or poles, *period*; *u*: energy control, then *feedback* about upright
+	keys: *gain* [rad/s² per J] *> 0*, *limit* *> 0*, *catch_angle* [rad] (0.3, in *(0, pi)*), *release_angle* [rad], and the balancing law's *gains* or poles, *period*; *u*: energy control, then *feedback* about upright from the catch, and energy control again at a release
 
 
 - Sampled feedback: the integrator stops at every *k \* period*, where the
@@ -570,14 +668,28 @@ Closed-loop types (*about* is *upright* or *hanging*; the state error is
 - Continuous feedback: the saturation corners and the wrap of the angle error
   at *±pi* are roots located by CVODE, never stepped over (*saturate*,
   *desaturate* events).
-- Swing-up (after Åström & Furuta, _Automatica_ 36, 2000): the arm is
-  accelerated at *a = gain \* E_p \* w / w_ref*, with the pendulum's energy
-  seen from the arm *E_p = beta thetadot^2/2 + delta (cos theta - 1) -*
-  *beta_s sin^2(theta) phidot^2/2* (0 upright at rest) and *w = gamma thetadot*
-  *cos theta + beta_s sin^2(theta) phidot*, since *dE_p/dt = -phiddot w*; the
-  torque giving *a* comes from eq. (24) and is saturated at *limit*. When
+- Swing-up as a supervisor (after Åström & Furuta, _Automatica_ 36, 2000):
+  the arm is accelerated at *a = gain \* E_p \* sg(w) - 2 P w / (w^2 +*
+  *(w_ref/4)^2)*, with the pendulum's energy seen from the arm *E_p =*
+  *beta thetadot^2/2 + delta (cos theta - 1) - beta_s sin^2(theta) phidot^2/2*
+  (0 upright at rest) and *w = gamma thetadot cos theta + beta_s*
+  *sin^2(theta) phidot*, since *dE_p/dt = -phiddot w - P* with *P* the
+  pendulum joint's friction power; *sg* is the paper's sign smoothed over
+  *|w| < w_ref*, and the second term gives back *P* (twice, a margin for
+  where *w* is near 0 and it fades). The torque giving *a* comes from eq.
+  (24) plus the model's arm friction and is saturated at *limit*. When
   *|theta|* (wrapped) falls to *catch_angle*, a *catch* event hands over to the
-  balancing law. (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
+  balancing law, which holds the arm where it caught; when *|theta|* rises
+  to *release_angle*, a *release* event hands back to the swing-up. The
+  outcome (catches, releases, the first catch's time, the time balanced,
+  balanced at the end) is in *--stats*. Measured (*tests/analytic/swingup.sh*):
+  the QUBE preset with *b_theta = 1e-4* swings up and stays up for gains
+  5000 to 100000 at 10 V, and with the arm's published damping too; with
+  Quanser's published pendulum damping *D_p = 5e-4* no law of this kind
+  reaches upright at 10 V (even bang-bang pumping stalls 0.86 rad short):
+  it needs about 20 V. The undamped preset is caught and kept for gains up
+  to 20000; from 30000 its catches in the first, violent swing fail over
+  and over (it ships with 5000). (The paper's *sat(k E sgn(thetadot cos theta))* as a torque
   never brought the Lund rig's pendulum within 1 rad of upright: its light
   arm is whipped round by the pendulum; *src/control.c* says why each change
   was needed.) Hanging exactly at rest there is no direction to push in:
@@ -591,7 +703,8 @@ With a motor every input and controller produces a voltage *u* and
 *tau_u = k_t (u - k_m phidot) / R_m*; the default columns gain *u*. Gains given
 with *gains* are voltage gains; gains designed from poles are turned into volts
 with the back-EMF compensated (*u = (R_m / k_t) tau + k_m phidot*), so the
-closed loop has the designed poles. *u_max* saturates *u* (with a controller's
+closed loop has the designed poles. *furuta-sim gains* on a scenario with a motor prints
+these voltage gains (*--format ini*: an *[input]* to paste as is). *u_max* saturates *u* (with a controller's
 *limit*, the tighter one applies), its corners located like the controller's.
 *scenarios/qube-servo2.ini* is a preset for the Quanser QUBE-Servo 2 (a
 rigid body from the published masses and lengths),
@@ -643,12 +756,58 @@ To produce realistic recordings from the simulator:
 	integer *>= 0*: the same seed gives the same noise; default: 1
 
 
-Only the output rows are measured; the integration is exact (the velocity
+These keys measure the output rows only (what a sampled controller reads
+is *[sensor]*, below); the integration is exact (the velocity
 columns, *tau_u* and the events are those of the exact run; *energy* and
 *p_phi* are computed from the row as written, i.e. from the measured
 *theta*). The noise comes from xoshiro256\*\* (Blackman and Vigna) seeded
 through splitmix64, Gaussian pairs by Marsaglia's polar method, one pair
 (*phi*, *theta*) per row: deterministic on every platform, unlike *rand()*.
+
+## Measurements in the loop: [sensor], and a sampled law's delay, resolution, dead_zone
+
+A sampled *feedback* law sees what a real controller sees when the scenario
+says so. At each sampling instant *t_k = k period* it reads the state
+through *[sensor]*: the angles through the encoders, by the same
+definition as the rows (noise of *noise_std*, then rounding to
+*2 pi / encoder_counts*; its own stream from *[sensor] seed*), and the
+velocities as *velocity* says, each joint from its measured angle *q_k*:
+
+*exact*
+	the exact *phidot*, *thetadot* (the default)
+
+*difference*
+	*v_k = (q_k - q_(k-1)) / period*
+
+*tustin*
+	*v_k = a v_(k-1) + b (q_k - q_(k-1))*, *a = (2 - w period)/(2 + w period)*, *b = 2 w/(2 + w period)*: *w s/(s + w)* with *s = (2/period)(1 - 1/z)/(1 + 1/z)*, the bilinear rule (MATLAB's *c2d(..., 'tustin')*), stable for every *w period*
+
+*backward_euler*
+	the same with *a = 1/(1 + w period)*, *b = w/(1 + w period)*: *s = (1 - 1/z)/period*, the "dirty derivative" of embedded code
+
+
+(*w* is *cutoff*.) Before the first sample there is no earlier count:
+*q_(-1) = q_0*, *v_(-1) = 0*, so every estimator reads 0 at *t = 0*. The law
+computes *u_k = -L (x_k - x0)* from this measured *x_k* (the angle error
+wrapped from the measured *theta*), and its output goes through the
+amplifier: rounded to a multiple of *resolution*, then the dead zone
+(*0* where *|u| <= dead_zone*, else *u - dead_zone sgn(u)*), then saturated at
+*limit* (and *u_max*). It acts from *k period + delay* until the next one
+acts; before the first, u = 0. A *delay* within *1e-9* periods of a whole
+number *n* of periods is exactly *n* samples (*u_(k-n)* from *t_k*); any
+other delay adds the instants *k period + delay* as solver stops, where u
+jumps (the samples themselves then change nothing the integrator sees). So
+the integrator never steps across a change of u: measurement, delay and
+amplifier only change the value held.
+
+The output rows show the exact run (*tau_u*, *u* the value applied);
+*[output] encoder_counts*, *noise_std*, *seed* measure the rows
+independently. With the same three keys in both sections and *dt =
+period* (and no *events* rows, which draw noise too), the rows' *phi* and
+*theta* are exactly the angles the controller read. Continuous laws
+(*feedback* with *period = 0*, *swingup*) refuse *[sensor]*, *delay*,
+*resolution* and *dead_zone*: quantised angles would make u jump at every
+count change, which only a sampled law turns into held values.
 
 ## Exciting inputs: chirp and multisine
 
@@ -673,6 +832,74 @@ changes sign, then found by bisection to the last bit), or the cell is
 halved; so no extremum is missed, even in the close pairs of a beat
 (*tests/ident/test_excitation.c* checks against a brute-force search). Up to
 *2 f_max t_end = 1e7* extrema.
+
+# CONTROLLERS FROM OUTSIDE
+
+*[input] type = plugin* and *type = process* put the user's own controller
+in the loop. It is sampled like the built-in sampled *feedback*: the
+integrator stops at every *t = k \* period* (computed as that product),
+hands the controller the time and the measured state there (*phi phidot
+theta thetadot*, *theta* not wrapped, as *[sensor]* gives them: the exact
+state without it), and holds the *u* it returns until the next instant,
+through the same *delay*, *resolution*, *dead_zone*, *limit* and motor
+*u_max* as a sampled *feedback* (Measurements in the loop). Calls come once per instant, in increasing *t*, so the
+controller may keep state. There is no sample at *t_end* (as for the
+built-in law).
+
+*Plugins.* A shared object exporting *const fu_controller
+\*furuta_controller(void)*, declared with the rest of the interface
+(create, update, destroy, the ABI version) in the installed header
+*furuta/controller.h*, which is its documentation. It needs nothing else of
+furuta-sim: *cc -shared -fPIC -o ctl.so ctl.c*. It is loaded with
+*dlopen* when the run starts (not by *describe*), its *abi_version* checked
+first: a plugin built for another version of the interface is refused,
+naming both versions. *create* receives the *[controller]* keys as strings,
+the period and whether *u* is a voltage. With *period = 0* a plugin is
+continuous: *update* is called wherever the integrator evaluates the
+right-hand side or its root functions, at trial states off the final
+trajectory and at times that repeat or go back, so it must be a pure,
+smooth function of *(t, state)*; a kink or jump inside it is no event (the
+solver's error control steps through it at a lower accuracy), unlike the
+built-in continuous law's saturation corners.
+
+*Processes.* *command* runs under */bin/sh -c* in *directory*, in its own
+process group, its standard input and output pipes to furuta-sim (standard
+error is furuta-sim's). The environment holds *FURUTA_PROTOCOL=1*,
+*FURUTA_PERIOD* and *FURUTA_CONTROLLER_*KEY for each *[controller]* key.
+The line protocol, version 1:
+
+- at each sampling instant furuta-sim writes one line, *t phi phidot theta
+  thetadot*, blank-separated, each with 17 significant digits (reading
+  them back as doubles gives the exact values);
+- the process answers with one line holding one plain decimal number, *u*
+  (blanks around it allowed; *nan*, *inf* and hex are refused); it must
+  flush its output after each line;
+- at the end furuta-sim closes the process's input (end of file) and waits
+  up to *timeout* for it to exit, then kills its process group.
+
+Each answer must come within *timeout*. A process that exits or closes its
+output, answers anything but one number, writes a line it was not asked for
+(found waiting before a later sample is sent: at the next one when it came
+with the answer, later when the process lags behind, its answers then
+off by one sample until it is caught) or does not answer in time is
+killed (its process group, SIGKILL) and reaped, and the run stops. Writing
+to a process that is gone gives an error, never a SIGPIPE.
+
+*Failures.* A plugin that does not load, lacks *furuta_controller*, was
+built for another interface version or whose create fails, and a
+directory or plugin that does not exist, stop before the run with exit
+status 2 (*FILE:LINE* of the *plugin* or *command* key); a failed update,
+a *u* that is NaN or infinite, and any failure of a process stop the run at
+that sample with exit status 3, the rows before it kept, as for a solver
+failure (*t = T: [input] plugin = ...: why*).
+
+*Examples.* *scenarios/controllers/* holds *lund_balance.c* (a plugin) and
+*lund_balance.py* (a process, Python's standard library only), each the
+balancing law of the built-in sampled *feedback*, with
+*scenarios/controllers/lund-balance-plugin.ini* and
+*scenarios/controllers/lund-balance-process.ini*: both give the trajectory
+of *scenarios/lund-balance-sampled.ini* exactly (*tests/ctl* checks it to
+1e-12, and the continuous plugin against *lund-balance.ini*).
 
 # SHIPPED SCENARIOS
 
@@ -709,7 +936,7 @@ The scenarios installed in @DATADIR@/furuta-sim/scenarios/ (see *furuta-sim*(1),
 	the same with Table 3 stiction: a stick-slip limit cycle (±0.014 rad of the pendulum)
 
 *scenarios/lund-swingup.ini*
-	swing-up from hanging and catch
+	swing-up from hanging and catch, with Table 3 stiction on the arm (and a 0.12 N m limit)
 
 *scenarios/lund-spinning.ini*
 	the spinning equilibrium of eq. (26) at 8 rad/s

@@ -57,10 +57,20 @@ static double real_value(const fu_scenario *sc, key_id k)
     case KEY_LIMIT: return sc->ctl.limit;
     case KEY_GAIN: return sc->ctl.gain;
     case KEY_CATCH_ANGLE: return sc->ctl.catch_angle;
+    case KEY_RELEASE_ANGLE: return sc->ctl.release_angle;
+    case KEY_PULSE_TIME: return sc->ctl.pulse_time;
+    case KEY_PULSE_WIDTH: return sc->ctl.pulse_width;
+    case KEY_PULSE_VALUE: return sc->ctl.pulse_value;
     case KEY_F0: return sc->in.f0;
     case KEY_F1: return sc->in.f1;
     case KEY_DURATION: return sc->in.duration;
-    case KEY_DELAY: return sc->in.delay;
+    case KEY_DELAY: return fu_input_is_open_loop(sc->in.type) ? sc->in.delay
+                                                               : sc->ctl.delay;
+    case KEY_TIMEOUT: return sc->ctl.ext.timeout;
+    case KEY_RESOLUTION: return sc->ctl.resolution;
+    case KEY_DEAD_ZONE: return sc->ctl.dead_zone;
+    case KEY_S_NOISE_STD: return sc->sensor.enc.noise_std;
+    case KEY_S_CUTOFF: return sc->sensor.cutoff;
     case KEY_R_M: return sc->ctl.R_m;
     case KEY_K_T: return sc->ctl.k_t;
     case KEY_K_M: return sc->ctl.k_m;
@@ -84,6 +94,8 @@ static long integer_value(const fu_scenario *sc, key_id k)
     case KEY_PRECISION: return sc->precision;
     case KEY_ENCODER_COUNTS: return sc->meas.encoder_counts;
     case KEY_SEED: return sc->meas.seed;
+    case KEY_S_ENCODER_COUNTS: return sc->sensor.enc.encoder_counts;
+    case KEY_S_SEED: return sc->sensor.enc.seed;
     default: return 0;
     }
 }
@@ -99,7 +111,20 @@ static const char *word_value(const fu_scenario *sc, key_id k)
     case KEY_INTERPOLATION: return fu_input_interp_name(sc->in.interpolation);
     case KEY_METHOD: return fu_sc_method_names[sc->method];
     case KEY_EVENTS: return sc->events ? "true" : "false";
+    case KEY_S_VELOCITY: return fu_measure_velocity_name(sc->sensor.velocity);
     default: return "";
+    }
+}
+
+/* The value of the text key k in sc (NULL: none). */
+static const char *path_value(const fu_scenario *sc, key_id k)
+{
+    switch (k) {
+    case KEY_FILE: return sc->in.file;
+    case KEY_PLUGIN: return sc->ctl.ext.plugin;
+    case KEY_COMMAND: return sc->ctl.ext.command;
+    case KEY_DIRECTORY: return sc->ctl.ext.directory;
+    default: return NULL;
     }
 }
 
@@ -129,9 +154,11 @@ static void put_key(FILE *out, const fu_scenario *sc, key_id k)
         for (int i = 0; i < sc->in.nsines; i++)
             fprintf(out, i ? ", %.17g" : "%.17g", sc->in.freqs[i]);
         break;
-    case KIND_PATH:
-        fputs(sc->in.file ? sc->in.file : "", out);
+    case KIND_PATH: {
+        const char *text = path_value(sc, k);
+        fputs(text ? text : "", out);
         break;
+    }
     default:
         fputs(word_value(sc, k), out);
         break;
@@ -152,9 +179,12 @@ static void put_section(FILE *out, const fu_scenario *sc, section sec,
             continue;
         const int design = k == KEY_OMEGA1 || k == KEY_ZETA1
                            || k == KEY_OMEGA2 || k == KEY_ZETA2;
+        const int pulse = k == KEY_PULSE_TIME || k == KEY_PULSE_WIDTH
+                          || k == KEY_PULSE_VALUE;
         if (uses != NULL && k != (int)selector
             && (uses[k] == UNUSED || (design && !sc->ctl.designed)
-                || (k == KEY_GAINS && sc->ctl.designed)))
+                || (k == KEY_GAINS && sc->ctl.designed)
+                || (pulse && !(sc->ctl.pulse_width > 0))))
             continue;
         put_key(out, sc, (key_id)k);
     }
@@ -188,28 +218,57 @@ static void describe_model(FILE *out, const fu_scenario *sc)
         put_key(out, sc, KEY_B_THETA);
 }
 
-const char *fu_scenario_describable(const fu_scenario *sc)
+/* Why the text f cannot be a scenario's value (what: "the table's
+ * path"), or NULL; the reasons are static, one set per what. */
+static const char *text_describable(const char *f, int what)
 {
-    const char *f = sc->in.type == FU_INPUT_TABLE ? sc->in.file : NULL;
+    static const char *const why[][3] = {
+        { "the table's path begins or ends with a blank, which a "
+          "scenario cannot hold (values are trimmed)",
+          "the table's path holds a control character, which a "
+          "scenario cannot hold",
+          "the table's path holds a blank before '#' or ';', which "
+          "starts a comment in a scenario; move or link the table "
+          "to a path without one" },
+        { "an external controller's path, command or [controller] value "
+          "begins or ends with a blank, which a scenario cannot hold",
+          "an external controller's path, command or [controller] value "
+          "holds a control character, which a scenario cannot hold",
+          "an external controller's path, command or [controller] value "
+          "holds a blank before '#' or ';', which starts a comment in a "
+          "scenario" },
+    };
     if (f == NULL)
         return NULL;
     const size_t n = strlen(f);
     if (n > 0 && (f[0] == ' ' || f[0] == '\t' || f[n - 1] == ' '
                   || f[n - 1] == '\t'))
-        return "the table's path begins or ends with a blank, which a "
-               "scenario cannot hold (values are trimmed)";
+        return why[what][0];
     for (size_t i = 0; i < n; i++) {
         const unsigned char c = (unsigned char)f[i];
         if ((c < 0x20 && c != '\t') || c == 0x7f)
-            return "the table's path holds a control character, which a "
-                   "scenario cannot hold";
+            return why[what][1];
         if ((c == '#' || c == ';') && i > 0 && (f[i - 1] == ' '
                                                 || f[i - 1] == '\t'))
-            return "the table's path holds a blank before '#' or ';', which "
-                   "starts a comment in a scenario; move or link the table "
-                   "to a path without one";
+            return why[what][2];
     }
     return NULL;
+}
+
+const char *fu_scenario_describable(const fu_scenario *sc)
+{
+    const fu_ext_spec *e = &sc->ctl.ext;
+    const char *why = text_describable(sc->in.type == FU_INPUT_TABLE
+                                       ? sc->in.file : NULL, 0);
+    if (why == NULL)
+        why = text_describable(e->plugin, 1);
+    if (why == NULL)
+        why = text_describable(e->command, 1);
+    if (why == NULL)
+        why = text_describable(e->directory, 1);
+    for (int i = 0; why == NULL && i < e->nkeys; i++)
+        why = text_describable(e->values[i], 1);
+    return why;
 }
 
 int fu_scenario_describe(FILE *out, const fu_scenario *sc)
@@ -224,8 +283,18 @@ int fu_scenario_describe(FILE *out, const fu_scenario *sc)
                     fu_sc_pend_friction_uses[sc->frp.model]);
     put_section(out, sc, SEC_INITIAL, KEY_COUNT, NULL);
     put_section(out, sc, SEC_INPUT, KEY_TYPE, fu_sc_input_uses[sc->in.type]);
+    if (sc->ctl.ext.kind != FU_EXT_NONE) {
+        fprintf(out, "\n[%s]\n", fu_sc_section_names[SEC_CONTROLLER]);
+        for (int i = 0; i < sc->ctl.ext.nkeys; i++)
+            fprintf(out, "%s = %s\n", sc->ctl.ext.keys[i],
+                    sc->ctl.ext.values[i]);
+    }
     if (sc->ctl.R_m > 0)
         put_section(out, sc, SEC_MOTOR, KEY_COUNT, NULL);
+    if ((sc->ctl.law == FU_LAW_FEEDBACK || sc->ctl.law == FU_LAW_EXTERNAL)
+        && sc->ctl.period > 0)
+        put_section(out, sc, SEC_SENSOR, KEY_S_VELOCITY,
+                    fu_sc_velocity_uses[sc->sensor.velocity]);
     put_section(out, sc, SEC_SOLVER, KEY_COUNT, NULL);
     put_section(out, sc, SEC_OUTPUT, KEY_COUNT, NULL);
     return ferror(out) ? -1 : 0;

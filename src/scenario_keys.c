@@ -14,7 +14,9 @@ const char *const fu_sc_section_names[SEC_COUNT] = {
     [SEC_PENDULUM_FRICTION] = "pendulum_friction",
     [SEC_INITIAL] = "initial",
     [SEC_INPUT] = "input",
+    [SEC_CONTROLLER] = "controller",
     [SEC_MOTOR] = "motor",
+    [SEC_SENSOR] = "sensor",
     [SEC_SOLVER] = "solver",
     [SEC_OUTPUT] = "output",
 };
@@ -83,6 +85,13 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
     [KEY_LIMIT] = K(INPUT, "limit", REAL, NONNEGATIVE, "0", "N m"),
     [KEY_GAIN] = K(INPUT, "gain", REAL, POSITIVE, NULL, "rad/s^2 per J"),
     [KEY_CATCH_ANGLE] = K(INPUT, "catch_angle", REAL, ANGLE, "0.3", "rad"),
+    [KEY_RELEASE_ANGLE] = D(INPUT, "release_angle", REAL, ANGLE,
+                            "min(2 catch_angle, (catch_angle + pi)/2)",
+                            "rad"),
+    /* a disturbance of a controller: u + pulse_value in [t, t + width) */
+    [KEY_PULSE_TIME] = K(INPUT, "pulse_time", REAL, NONNEGATIVE, NULL, "s"),
+    [KEY_PULSE_WIDTH] = K(INPUT, "pulse_width", REAL, POSITIVE, NULL, "s"),
+    [KEY_PULSE_VALUE] = K(INPUT, "pulse_value", REAL, ANY, NULL, "N m"),
     [KEY_F0] = K(INPUT, "f0", REAL, POSITIVE, NULL, "Hz"),
     [KEY_F1] = K(INPUT, "f1", REAL, POSITIVE, NULL, "Hz"),
     [KEY_DURATION] = D(INPUT, "duration", REAL, POSITIVE, "[solver] t_end",
@@ -91,6 +100,12 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
     [KEY_INTERPOLATION] = K(INPUT, "interpolation", INTERP, ANY, "linear",
                             ""),
     [KEY_DELAY] = K(INPUT, "delay", REAL, NONNEGATIVE, "0", "s"),
+    /* external controllers (furuta/extctl.h) */
+    [KEY_PLUGIN] = K(INPUT, "plugin", PATH, ANY, NULL, ""),
+    [KEY_COMMAND] = K(INPUT, "command", PATH, ANY, NULL, ""),
+    [KEY_DIRECTORY] = D(INPUT, "directory", PATH, ANY,
+                        "the scenario's directory", ""),
+    [KEY_TIMEOUT] = K(INPUT, "timeout", REAL, POSITIVE, "10", "s"),
     /* [motor] */
     [KEY_R_M] = K(MOTOR, "R_m", REAL, POSITIVE, NULL, "ohm"),
     [KEY_K_T] = K(MOTOR, "k_t", REAL, POSITIVE, NULL, "N m/A"),
@@ -125,6 +140,17 @@ const key_spec fu_sc_keys[KEY_COUNT] = {
                        "N m"),
     [KEY_PF_TAU_V] = K(PENDULUM_FRICTION, "tau_v", REAL, NONNEGATIVE, "0",
                        "N m s/rad"),
+    /* [input]: a sampled law's amplifier (its saturation is limit) */
+    [KEY_RESOLUTION] = K(INPUT, "resolution", REAL, NONNEGATIVE, "0", "N m"),
+    [KEY_DEAD_ZONE] = K(INPUT, "dead_zone", REAL, NONNEGATIVE, "0", "N m"),
+    /* [sensor]: what a sampled law reads ([output]'s keys: the rows) */
+    [KEY_S_ENCODER_COUNTS] = K(SENSOR, "encoder_counts", LONG, NONNEGATIVE,
+                               "0", ""),
+    [KEY_S_NOISE_STD] = K(SENSOR, "noise_std", REAL, NONNEGATIVE, "0",
+                          "rad"),
+    [KEY_S_SEED] = K(SENSOR, "seed", LONG, NONNEGATIVE, "1", ""),
+    [KEY_S_VELOCITY] = K(SENSOR, "velocity", VELOCITY, ANY, "exact", ""),
+    [KEY_S_CUTOFF] = K(SENSOR, "cutoff", REAL, POSITIVE, "50", "rad/s"),
 };
 #undef K
 #undef D
@@ -155,8 +181,8 @@ const unsigned char fu_sc_pend_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT] = 
 
 /* Every open-loop type also takes a delay. feedback and swingup take
  * either `gains` or the four design keys omega1 zeta1 omega2 zeta2 (the
- * loader checks that rule); a delay of a feedback law is refused (the
- * loader says why). */
+ * loader checks that rule); a delay of a swing-up is refused (the loader
+ * says why). */
 const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
     [FU_INPUT_NONE] = { 0 },
     [FU_INPUT_CONSTANT] = { [KEY_VALUE] = R, [KEY_DELAY] = O },
@@ -172,16 +198,41 @@ const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT] = {
                          [KEY_DELAY] = O },
     [FU_INPUT_MULTISINE] = { [KEY_AMPLITUDE] = R, [KEY_OFFSET] = O,
                              [KEY_FREQUENCIES] = R, [KEY_DELAY] = O },
+    /* delay, resolution and dead_zone need period > 0 (the loader) */
     [FU_INPUT_FEEDBACK] = { [KEY_ABOUT] = O, [KEY_GAINS] = O,
                             [KEY_OMEGA1] = O, [KEY_ZETA1] = O,
                             [KEY_OMEGA2] = O, [KEY_ZETA2] = O,
-                            [KEY_PERIOD] = O, [KEY_LIMIT] = O },
+                            [KEY_PERIOD] = O, [KEY_LIMIT] = O,
+                            [KEY_DELAY] = O, [KEY_RESOLUTION] = O,
+                            [KEY_DEAD_ZONE] = O,
+                            [KEY_PULSE_TIME] = O, [KEY_PULSE_WIDTH] = O,
+                            [KEY_PULSE_VALUE] = O },
     [FU_INPUT_SWINGUP] = { [KEY_GAINS] = O, [KEY_OMEGA1] = O,
                            [KEY_ZETA1] = O, [KEY_OMEGA2] = O,
                            [KEY_ZETA2] = O, [KEY_PERIOD] = O,
                            [KEY_LIMIT] = R, [KEY_GAIN] = R,
-                           [KEY_CATCH_ANGLE] = O },
+                           [KEY_CATCH_ANGLE] = O, [KEY_RELEASE_ANGLE] = O,
+                           [KEY_PULSE_TIME] = O, [KEY_PULSE_WIDTH] = O,
+                           [KEY_PULSE_VALUE] = O },
+    /* period is required: 0 (a continuous plugin) is not a default to
+     * fall into; the loader refuses 0 for a process */
+    [FU_INPUT_PLUGIN] = { [KEY_PLUGIN] = R, [KEY_PERIOD] = R,
+                          [KEY_LIMIT] = O, [KEY_DELAY] = O,
+                          [KEY_RESOLUTION] = O, [KEY_DEAD_ZONE] = O },
+    [FU_INPUT_PROCESS] = { [KEY_COMMAND] = R, [KEY_DIRECTORY] = O,
+                           [KEY_TIMEOUT] = O, [KEY_PERIOD] = R,
+                           [KEY_LIMIT] = O, [KEY_DELAY] = O,
+                           [KEY_RESOLUTION] = O, [KEY_DEAD_ZONE] = O },
 };
+/* [sensor]: the encoders with every estimator, the filters' cutoff */
+#define ENC [KEY_S_ENCODER_COUNTS] = O, [KEY_S_NOISE_STD] = O, [KEY_S_SEED] = O
+const unsigned char fu_sc_velocity_uses[SC_N_VELOCITIES][KEY_COUNT] = {
+    [FU_VEL_EXACT] = { ENC },
+    [FU_VEL_DIFFERENCE] = { ENC },
+    [FU_VEL_TUSTIN] = { ENC, [KEY_S_CUTOFF] = O },
+    [FU_VEL_BACKWARD_EULER] = { ENC, [KEY_S_CUTOFF] = O },
+};
+#undef ENC
 #undef R
 #undef O
 

@@ -13,12 +13,17 @@
 
 #include "furuta/friction.h"
 #include "furuta/input.h"
+#include "furuta/measure.h"
 
 /* The sections, in the order describe writes them and messages list them. */
 typedef enum section {
     SEC_MODEL, SEC_FRICTION, SEC_PENDULUM_FRICTION, SEC_INITIAL, SEC_INPUT,
-    SEC_MOTOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
+    SEC_CONTROLLER, SEC_MOTOR, SEC_SENSOR, SEC_SOLVER, SEC_OUTPUT, SEC_COUNT
 } section;
+
+/* [controller] is free-form: its keys are an external controller's
+ * (furuta/controller.h), stored as text in the order given; the table
+ * below has none of them. */
 
 /* The keys; within a section in the order of the "known: ..." lists and of
  * describe (but for [model], which describe writes set by set). */
@@ -31,15 +36,20 @@ typedef enum key_id {
     KEY_TYPE, KEY_VALUE, KEY_TIME, KEY_START, KEY_SLOPE,
     KEY_AMPLITUDE, KEY_FREQUENCY, KEY_PHASE, KEY_OFFSET, KEY_FILE,
     KEY_ABOUT, KEY_GAINS, KEY_OMEGA1, KEY_ZETA1, KEY_OMEGA2, KEY_ZETA2,
-    KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE,
+    KEY_PERIOD, KEY_LIMIT, KEY_GAIN, KEY_CATCH_ANGLE, KEY_RELEASE_ANGLE,
+    KEY_PULSE_TIME, KEY_PULSE_WIDTH, KEY_PULSE_VALUE,
     KEY_F0, KEY_F1, KEY_DURATION, KEY_FREQUENCIES,
     KEY_INTERPOLATION, KEY_DELAY,
+    KEY_PLUGIN, KEY_COMMAND, KEY_DIRECTORY, KEY_TIMEOUT,
     KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX,
     KEY_T_END, KEY_METHOD, KEY_RTOL, KEY_ATOL, KEY_MAX_STEP, KEY_MAX_STEPS,
     KEY_MAX_EVENTS,
     KEY_DT, KEY_COLUMNS, KEY_PRECISION, KEY_EVENTS,
     KEY_ENCODER_COUNTS, KEY_NOISE_STD, KEY_SEED,
     KEY_PF_MODEL, KEY_PF_TAU_C, KEY_PF_TAU_S, KEY_PF_TAU_V,
+    KEY_RESOLUTION, KEY_DEAD_ZONE,
+    KEY_S_ENCODER_COUNTS, KEY_S_NOISE_STD, KEY_S_SEED, KEY_S_VELOCITY,
+    KEY_S_CUTOFF,
     KEY_COUNT
 } key_id;
 
@@ -56,7 +66,8 @@ typedef enum kind {
     KIND_GAINS,      /* four strict reals, comma-separated */
     KIND_FREQS,      /* 1..FU_INPUT_MAX_SINES increasing reals > 0 */
     KIND_INTERP,     /* fu_input_interp_parse */
-    KIND_PATH        /* non-empty text */
+    KIND_PATH,       /* non-empty text */
+    KIND_VELOCITY    /* fu_measure_velocity_parse */
 } kind;
 
 typedef enum range {
@@ -89,10 +100,12 @@ extern const char *const fu_sc_method_names[2];   /* by fu_method */
  * not say what the run does. */
 enum { UNUSED, OPTIONAL, REQUIRED };
 #define SC_N_FRICTION_MODELS (FU_FRICTION_KARNOPP + 1)
-#define SC_N_INPUT_TYPES (FU_INPUT_SWINGUP + 1)
+#define SC_N_INPUT_TYPES (FU_INPUT_PROCESS + 1)
 extern const unsigned char fu_sc_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_pend_friction_uses[SC_N_FRICTION_MODELS][KEY_COUNT];
 extern const unsigned char fu_sc_input_uses[SC_N_INPUT_TYPES][KEY_COUNT];
+#define SC_N_VELOCITIES (FU_VEL_BACKWARD_EULER + 1)
+extern const unsigned char fu_sc_velocity_uses[SC_N_VELOCITIES][KEY_COUNT];
 
 /* The three parameter sets of [model], in the order describe writes them;
  * a key of a set without a default (fu_sc_required) is required. */

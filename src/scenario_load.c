@@ -11,7 +11,9 @@
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
  * keys) and the defaults taken from another key. Errors name the place a
- * value came from: "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ * value came from: "FILE:LINE: ", "--set SECTION.KEY=VALUE: " or
+ * "--unset SECTION.KEY: " (an override without '=', which removes the key:
+ * as if the file had not given it).
  *
  * The loader stores what the file says and checks limits cheaply; what
  * only a run needs is computed when one starts (fu_sim_run): the gains
@@ -26,9 +28,11 @@
 #include "scenario_keys.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mathconst.h"
 #include "names.h"
@@ -64,6 +68,10 @@ typedef struct loader {
     double gains[4];               /* KEY_GAINS */
     double freqs[FU_INPUT_MAX_SINES];   /* KEY_FREQUENCIES */
     int nfreqs;
+    /* [controller], free-form: keys and values owned, in order given */
+    char **ckeys, **cvals;
+    where *cwhere;
+    int nc, ccap;
     char why[256];                 /* a value's message made here */
 } loader;
 
@@ -80,9 +88,10 @@ static int fail(loader *ld, const where *w, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     char q[FU_INI_QUOTE_MAX];
-    if (w->set != NULL)
-        return fu_error_set(ld->err, "--set %s: %s", fu_ini_quote(w->set, q),
-                            msg);
+    if (w->set != NULL)   /* an override without '=' is an --unset */
+        return fu_error_set(ld->err, "--%s %s: %s",
+                            strchr(w->set, '=') ? "set" : "unset",
+                            fu_ini_quote(w->set, q), msg);
     return fu_error_at(ld->err, ld->name, w->line, "%s", msg);
 }
 
@@ -247,6 +256,14 @@ static const char *parse_name(loader *ld, kind kd, const char *text,
         *out = (long)m;
         return NULL;
     }
+    case KIND_VELOCITY: {
+        fu_velocity v;
+        if (fu_measure_velocity_parse(text, &v) != 0)
+            return unknown_name(ld, "velocity", fu_measure_velocity_names(),
+                                -1);
+        *out = (long)v;
+        return NULL;
+    }
     case KIND_ABOUT: {
         fu_about a;
         if (fu_control_about_parse(text, &a) != 0)
@@ -383,19 +400,108 @@ static const char *parse_value(loader *ld, key_id k, const char *text)
     }
 }
 
-/* The one way a value enters: from the file (w->set == NULL), where a
- * second occurrence is an error, or from --set, which replaces. */
-static int store_value(loader *ld, section sec, const char *name,
-                       const char *text, const where *w)
+static int out_of_memory(loader *ld, const where *w)
+{
+    fail(ld, w, "out of memory");
+    fu_error_set_code(ld->err, FU_ERR_NOMEM);
+    return -1;
+}
+
+/* A [controller] key's name: what an environment variable's name may
+ * hold (a process controller gets the keys as FURUTA_CONTROLLER_<key>). */
+static int controller_name_ok(const char *name)
+{
+    if (*name == '\0' || (*name >= '0' && *name <= '9'))
+        return 0;
+    for (const char *c = name; *c; c++)
+        if (!(*c == '_' || (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z')
+              || (*c >= '0' && *c <= '9')))
+            return 0;
+    return 1;
+}
+
+/* A key of the free-form [controller]: kept as text, checked by the
+ * controller. Duplicates in the file are errors; --set replaces or adds. */
+static int store_controller_key(loader *ld, const char *name,
+                                const char *text, const where *w)
+{
+    char q[FU_INI_QUOTE_MAX];
+    if (!controller_name_ok(name))
+        return fail(ld, w, "[controller] key '%s': a controller key is a "
+                    "name of letters, digits and '_', not starting with a "
+                    "digit", fu_ini_quote(name, q));
+    int i = 0;
+    while (i < ld->nc && strcmp(ld->ckeys[i], name) != 0)
+        i++;
+    if (i < ld->nc && w->set == NULL)
+        return fail(ld, w, "[controller] duplicate key %s (first given on "
+                    "line %d)", name, ld->cwhere[i].line);
+    char *value = malloc(strlen(text) + 1);
+    if (value == NULL)
+        return out_of_memory(ld, w);
+    strcpy(value, text);
+    if (i < ld->nc) {
+        free(ld->cvals[i]);
+        ld->cvals[i] = value;
+        ld->cwhere[i] = *w;
+        return 0;
+    }
+    if (ld->nc == ld->ccap) {
+        const int cap = ld->ccap ? 2 * ld->ccap : 8;
+        char **k = realloc(ld->ckeys, (size_t)cap * sizeof *k);
+        if (k != NULL)
+            ld->ckeys = k;
+        char **v = realloc(ld->cvals, (size_t)cap * sizeof *v);
+        if (v != NULL)
+            ld->cvals = v;
+        where *wh = realloc(ld->cwhere, (size_t)cap * sizeof *wh);
+        if (wh != NULL)
+            ld->cwhere = wh;
+        if (k == NULL || v == NULL || wh == NULL) {
+            free(value);
+            return out_of_memory(ld, w);
+        }
+        ld->ccap = cap;
+    }
+    char *key = malloc(strlen(name) + 1);
+    if (key == NULL) {
+        free(value);
+        return out_of_memory(ld, w);
+    }
+    strcpy(key, name);
+    ld->ckeys[ld->nc] = key;
+    ld->cvals[ld->nc] = value;
+    ld->cwhere[ld->nc] = *w;
+    ld->nc++;
+    return 0;
+}
+
+/* The key `name` of section sec, or -1 with the error naming the known
+ * ones. */
+static int find_key(loader *ld, section sec, const char *name,
+                    const where *w)
 {
     const int k = fu_sc_find_key(sec, name);
     if (k < 0) {
         char known[256];
         fu_sc_list_section_keys(sec, known, sizeof known);
         char q[FU_INI_QUOTE_MAX];
-        return fail(ld, w, "[%s] unknown key '%s' (known: %s)",
-                    fu_sc_section_names[sec], fu_ini_quote(name, q), known);
+        fail(ld, w, "[%s] unknown key '%s' (known: %s)",
+             fu_sc_section_names[sec], fu_ini_quote(name, q), known);
     }
+    return k;
+}
+
+/* The one way a value enters: from the file (w->set == NULL), where a
+ * second occurrence is an error, or from --set, which replaces. */
+static int store_value(loader *ld, section sec, const char *name,
+                       const char *text, const where *w)
+{
+    if (sec == SEC_CONTROLLER)
+        return store_controller_key(ld, name, text, w);
+    const int k = find_key(ld, sec, name, w);
+    if (k < 0)
+        return -1;
     if (is_given(ld, (key_id)k) && w->set == NULL)
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
                     fu_sc_section_names[sec], name, ld->given[k].line);
@@ -435,8 +541,48 @@ static int on_line(void *user, const char *sec, const char *key,
     return 0;
 }
 
+/* --unset of a [controller] key: gone from the keys the controller gets
+ * (nothing to do when no one gave it). */
+static int unset_controller_key(loader *ld, const char *name, const where *w)
+{
+    char q[FU_INI_QUOTE_MAX];
+    if (!controller_name_ok(name))
+        return fail(ld, w, "[controller] key '%s': a controller key is a "
+                    "name of letters, digits and '_', not starting with a "
+                    "digit", fu_ini_quote(name, q));
+    for (int i = 0; i < ld->nc; i++) {
+        if (strcmp(ld->ckeys[i], name) != 0)
+            continue;
+        free(ld->ckeys[i]);
+        free(ld->cvals[i]);
+        for (int j = i + 1; j < ld->nc; j++) {
+            ld->ckeys[j - 1] = ld->ckeys[j];
+            ld->cvals[j - 1] = ld->cvals[j];
+            ld->cwhere[j - 1] = ld->cwhere[j];
+        }
+        ld->nc--;
+        break;
+    }
+    return 0;
+}
+
+/* --unset: key k as if the file had not given it (its default back, or
+ * nothing). */
+static int unset_value(loader *ld, key_id k)
+{
+    if (fu_sc_keys[k].kind == KIND_PATH)
+        free(ld->val[k].text);
+    memset(&ld->val[k], 0, sizeof ld->val[k]);
+    memset(&ld->given[k], 0, sizeof ld->given[k]);
+    if (fu_sc_keys[k].dflt != NULL
+        && parse_value(ld, k, fu_sc_keys[k].dflt) != NULL)
+        return fu_error_code_set(ld->err, FU_ERR_NOMEM, "out of memory");
+    return 0;
+}
+
 /* One --set SECTION.KEY=VALUE (blanks around the parts are trimmed; the
- * value is taken literally, with no comment stripping). */
+ * value is taken literally, with no comment stripping), or without '=' an
+ * --unset SECTION.KEY. */
 static int apply_set(loader *ld, const char *arg)
 {
     const where w = { ++ld->seq, 0, arg };
@@ -450,27 +596,31 @@ static int apply_set(loader *ld, const char *arg)
     strcpy(copy, arg);
 
     char *eq = strchr(copy, '=');
-    if (eq == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '=')");
-        goto cleanup;
-    }
-    *eq = '\0';
+    if (eq != NULL)
+        *eq = '\0';
     char *dot = strchr(copy, '.');
     if (dot == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '.' between section "
-             "and key)");
+        fail(ld, &w, eq ? "expected SECTION.KEY=VALUE (no '.' between "
+             "section and key)" : "expected SECTION.KEY (no '.' between "
+             "section and key)");
         goto cleanup;
     }
     *dot = '\0';
     const char *sec_name = fu_ini_trim(copy);
     const char *key = fu_ini_trim(dot + 1);
-    const char *text = fu_ini_trim(eq + 1);
     section sec;
     if (fu_sc_find_section(sec_name, &sec) != 0) {
         unknown_section(ld, sec_name, &w);
         goto cleanup;
     }
-    rc = store_value(ld, sec, key, text, &w);
+    if (eq != NULL) {
+        rc = store_value(ld, sec, key, fu_ini_trim(eq + 1), &w);
+    } else if (sec == SEC_CONTROLLER) {
+        rc = unset_controller_key(ld, key, &w);
+    } else {
+        const int k = find_key(ld, sec, key, &w);
+        rc = k < 0 ? -1 : unset_value(ld, (key_id)k);
+    }
 
 cleanup:
     free(copy);
@@ -839,12 +989,13 @@ cleanup:
     return rc;
 }
 
-/* A delay given to a feedback law: refused with the rule check_uses
- * states, and why. */
+/* A delay given to a swing-up: refused with the rule check_uses states,
+ * and why. */
 static int refuse_delay(loader *ld, fu_input_type type)
 {
     if (!is_given(ld, KEY_DELAY) || type == FU_INPUT_NONE
-        || fu_input_is_open_loop(type))
+        || fu_input_is_open_loop(type) || type == FU_INPUT_FEEDBACK
+        || type == FU_INPUT_PLUGIN || type == FU_INPUT_PROCESS)
         return 0;
     char used[256] = "";
     for (int k = 0; k < KEY_COUNT; k++) {
@@ -854,9 +1005,9 @@ static int refuse_delay(loader *ld, fu_input_type type)
     return fail(ld, &ld->given[KEY_DELAY], "[input] delay: key not used by "
                 "type = %s (it uses %s): a delay applies to the open-loop "
                 "types constant, step, ramp, sine, table, chirp and "
-                "multisine; a feedback law's latency (a delayed measurement "
-                "or actuation, with memory) is not modelled",
-                fu_input_type_name(type), used);
+                "multisine and to a sampled feedback law; a continuous "
+                "law's latency (a delay differential equation) is not "
+                "modelled", fu_input_type_name(type), used);
 }
 
 static int finish_input(loader *ld, fu_scenario *sc)
@@ -886,7 +1037,8 @@ static int finish_input(loader *ld, fu_scenario *sc)
     in->nsines = type == FU_INPUT_MULTISINE ? ld->nfreqs : 0;
     memcpy(in->freqs, ld->freqs, sizeof in->freqs);
     in->interpolation = (fu_interp)integer_of(ld, KEY_INTERPOLATION);
-    in->delay = real_of(ld, KEY_DELAY);
+    /* a feedback law's delay is its own (finish_control) */
+    in->delay = fu_input_is_open_loop(type) ? real_of(ld, KEY_DELAY) : 0.0;
     return type == FU_INPUT_TABLE ? load_table(ld, in) : 0;
 }
 
@@ -928,11 +1080,105 @@ static int finish_gains(loader *ld, fu_control *c, const char *type)
     return 0;
 }
 
+/* A copy of s into *out, or -1 (out of memory, reported at w). */
+static int dup_text(loader *ld, const where *w, const char *s, char **out)
+{
+    *out = malloc(strlen(s) + 1);
+    if (*out == NULL)
+        return out_of_memory(ld, w);
+    strcpy(*out, s);
+    return 0;
+}
+
+/* The absolute path of key k's file (relative to the scenario's
+ * directory), into *out; a directory when want_dir. */
+static int resolve_file(loader *ld, key_id k, const char *file, int want_dir,
+                        char **out)
+{
+    const where *w = &ld->given[k];
+    char q[FU_INI_QUOTE_MAX];
+    char *path = table_path(ld->table_base, file);
+    if (path == NULL)
+        return out_of_memory(ld, w);
+    *out = realpath(path, NULL);
+    struct stat st;
+    const int is_dir = *out != NULL && stat(*out, &st) == 0
+                       && S_ISDIR(st.st_mode);
+    int rc = 0;
+    if (*out == NULL)
+        rc = fail(ld, w, "[input] %s = %s: cannot open %s: %s",
+                  fu_sc_keys[k].name, fu_ini_quote(file, q), path,
+                  strerror(errno));
+    else if (is_dir != want_dir)
+        rc = fail(ld, w, "[input] %s = %s: %s is %sa directory",
+                  fu_sc_keys[k].name, fu_ini_quote(file, q), path,
+                  want_dir ? "not " : "");
+    free(path);
+    return rc;
+}
+
+/* [input] type = plugin or process, and its [controller] keys. */
+static int finish_external(loader *ld, fu_scenario *sc)
+{
+    fu_control *c = &sc->ctl;
+    fu_ext_spec *e = &c->ext;
+    const int plugin = sc->in.type == FU_INPUT_PLUGIN;
+    const key_id k = plugin ? KEY_PLUGIN : KEY_COMMAND;
+    const where *w = &ld->given[k];
+    c->law = FU_LAW_EXTERNAL;
+    c->period = real_of(ld, KEY_PERIOD);
+    c->limit = real_of(ld, KEY_LIMIT);
+    /* the loop of a sampled law: its sensor, latency and amplifier */
+    c->delay = real_of(ld, KEY_DELAY);
+    c->resolution = real_of(ld, KEY_RESOLUTION);
+    c->dead_zone = real_of(ld, KEY_DEAD_ZONE);
+    if (!plugin && !(c->period > 0))
+        return fail(ld, &ld->given[KEY_PERIOD], "[input] period = 0: a "
+                    "process controller is sampled, its period must be > 0 "
+                    "(only a plugin runs continuously)");
+    e->kind = plugin ? FU_EXT_PLUGIN : FU_EXT_PROCESS;
+    e->timeout = real_of(ld, KEY_TIMEOUT);
+    char q[FU_INI_QUOTE_MAX], text[FU_INI_QUOTE_MAX + 64];
+    if (w->set != NULL)
+        snprintf(text, sizeof text, "--set %s", fu_ini_quote(w->set, q));
+    else
+        snprintf(text, sizeof text, "%s:%d", ld->name, w->line);
+    if (dup_text(ld, w, text, &e->where) != 0)
+        return -1;
+    snprintf(text, sizeof text, "[input] %s = %s", fu_sc_keys[k].name,
+             fu_ini_quote(ld->val[k].text, q));
+    if (dup_text(ld, w, text, &e->label) != 0
+        || dup_text(ld, w, ld->name, &e->scenario) != 0)
+        return -1;
+    if (plugin
+        && resolve_file(ld, KEY_PLUGIN, ld->val[KEY_PLUGIN].text, 0,
+                        &e->plugin) != 0)
+        return -1;
+    if (!plugin
+        && (dup_text(ld, w, ld->val[KEY_COMMAND].text, &e->command) != 0
+            || resolve_file(ld, KEY_DIRECTORY, is_given(ld, KEY_DIRECTORY)
+                            ? ld->val[KEY_DIRECTORY].text : ".", 1,
+                            &e->directory) != 0))
+        return -1;
+    e->keys = ld->ckeys;
+    e->values = ld->cvals;
+    e->nkeys = ld->nc;
+    ld->ckeys = ld->cvals = NULL;
+    ld->nc = 0;
+    return 0;
+}
+
 /* The controller of a closed-loop input type (after finish_model). */
 static int finish_control(loader *ld, fu_scenario *sc)
 {
     fu_control *c = &sc->ctl;
     const fu_input_type type = sc->in.type;
+    if (type == FU_INPUT_PLUGIN || type == FU_INPUT_PROCESS)
+        return finish_external(ld, sc);
+    if (ld->nc > 0)
+        return fail(ld, &ld->cwhere[0], "[controller] %s: the section is "
+                    "read only by [input] type = plugin or process (here "
+                    "type = %s)", ld->ckeys[0], fu_input_type_name(type));
     if (type != FU_INPUT_FEEDBACK && type != FU_INPUT_SWINGUP) {
         c->law = FU_LAW_OPEN;
         return 0;
@@ -944,8 +1190,126 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->limit = real_of(ld, KEY_LIMIT);
     c->gain = real_of(ld, KEY_GAIN);
     c->catch_angle = real_of(ld, KEY_CATCH_ANGLE);
+    /* hysteresis: released further out than caught */
+    c->release_angle = real_or(ld, KEY_RELEASE_ANGLE,
+                               fmin(2.0 * c->catch_angle,
+                                    0.5 * (c->catch_angle + FU_PI)));
+    if (type == FU_INPUT_SWINGUP && !(c->release_angle > c->catch_angle)) {
+        char r[32], a[32];
+        const key_id later = ld->given[KEY_RELEASE_ANGLE].seq
+                             > ld->given[KEY_CATCH_ANGLE].seq
+                             ? KEY_RELEASE_ANGLE : KEY_CATCH_ANGLE;
+        return fail(ld, &ld->given[later], "[input] release_angle = %s must "
+                    "exceed catch_angle = %s (the hand-over back to swing-up "
+                    "lies beyond the catch)", real_text(c->release_angle, r),
+                    real_text(c->catch_angle, a));
+    }
+    static const key_id pulse_keys[] = {
+        KEY_PULSE_TIME, KEY_PULSE_WIDTH, KEY_PULSE_VALUE,
+    };
+    const int pulse = given_at_end(ld, pulse_keys, N_ELEMS(pulse_keys), 1);
+    char missing[128];
+    if (pulse >= 0 && list_missing(ld, pulse_keys, N_ELEMS(pulse_keys),
+                                   missing, sizeof missing) > 0)
+        return fail(ld, &ld->given[pulse], "[input] a pulse needs "
+                    "pulse_time, pulse_width and pulse_value: missing %s",
+                    missing);
+    c->pulse_time = real_of(ld, KEY_PULSE_TIME);
+    c->pulse_width = real_of(ld, KEY_PULSE_WIDTH);
+    c->pulse_value = real_of(ld, KEY_PULSE_VALUE);
     c->b_theta = sc->b_theta;
+    c->pend_tau_c = sc->frp.model == FU_FRICTION_COULOMB
+                    || sc->frp.model == FU_FRICTION_STICTION ? sc->frp.tau_c : 0.0;
+    c->arm_tau_v = sc->fr.tau_v;
+    c->arm_tau_c = sc->fr.model >= FU_FRICTION_COULOMB ? sc->fr.tau_c : 0.0;
+    if (type == FU_INPUT_FEEDBACK) {
+        c->delay = real_of(ld, KEY_DELAY);
+        c->resolution = real_of(ld, KEY_RESOLUTION);
+        c->dead_zone = real_of(ld, KEY_DEAD_ZONE);
+    }
     return finish_gains(ld, c, fu_input_type_name(type));
+}
+
+/* 1 when the law reads the state at sampling instants only: it may see
+ * it measured ([sensor]), late and through an amplifier. */
+static int sampled_law(const fu_control *c)
+{
+    return (c->law == FU_LAW_FEEDBACK || c->law == FU_LAW_EXTERNAL)
+           && c->period > 0;
+}
+
+/* A feedback law's delay, resolution and dead zone act on what a sampled
+ * law holds; a continuous law's would jump or bend between samples. */
+static int finish_loop(loader *ld, const fu_control *c)
+{
+    static const struct {
+        key_id key;
+        const char *why;
+    } needs_period[] = {
+        { KEY_DELAY, "a sampled law's u_k acts from k period + delay; a "
+          "continuous law's latency (a delay differential equation) is not "
+          "modelled" },
+        { KEY_RESOLUTION, "the DAC rounds what a sampled law holds; a "
+          "continuous law through it would jump at every step of u" },
+        { KEY_DEAD_ZONE, "the dead zone acts on what a sampled law holds; "
+          "a continuous law's corners at +-dead_zone are not located" },
+    };
+    char a[32], b[32];
+    if (c->law != FU_LAW_FEEDBACK && c->law != FU_LAW_EXTERNAL)
+        return 0;
+    for (size_t i = 0; i < N_ELEMS(needs_period); i++) {
+        const key_id k = needs_period[i].key;
+        if (!sampled_law(c) && real_of(ld, k) > 0)
+            return fail(ld, &ld->given[k], "[input] %s = %s needs period "
+                        "> 0: %s", fu_sc_keys[k].name,
+                        real_text(real_of(ld, k), a), needs_period[i].why);
+    }
+    if (sampled_law(c) && c->delay > (FU_CONTROL_QUEUE - 1) * c->period)
+        return fail(ld, &ld->given[KEY_DELAY], "[input] delay = %s is more "
+                    "than %d sampling periods (period = %s)",
+                    real_text(c->delay, a), FU_CONTROL_QUEUE - 1,
+                    real_text(c->period, b));
+    return 0;
+}
+
+static const key_id sensor_keys[] = {
+    KEY_S_ENCODER_COUNTS, KEY_S_NOISE_STD, KEY_S_SEED, KEY_S_VELOCITY,
+    KEY_S_CUTOFF,
+};
+
+/* [sensor] (after finish_control): only a sampled law reads it. */
+static int finish_sensor(loader *ld, fu_scenario *sc)
+{
+    const int first = given_at_end(ld, sensor_keys, N_ELEMS(sensor_keys), 1);
+    if (first < 0)
+        return 0;
+    if (!sampled_law(&sc->ctl)) {
+        const char *type = fu_input_type_name(sc->in.type);
+        char why[160];
+        if (sc->ctl.law == FU_LAW_OPEN)
+            snprintf(why, sizeof why, "type = %s is open loop ([output] "
+                     "encoder_counts, noise_std, seed measure the rows)",
+                     type);
+        else
+            snprintf(why, sizeof why, "type = %s%s is continuous: a "
+                     "measured state would make u jump at every count "
+                     "change", type, sc->ctl.law == FU_LAW_SWINGUP
+                     ? "'s energy law" : " with period = 0");
+        return fail(ld, &ld->given[first], "[sensor] %s: key not used: the "
+                    "sensor is read by a sampled law ([input] type = "
+                    "feedback, plugin or process with period > 0); %s",
+                    fu_sc_keys[first].name, why);
+    }
+    const fu_velocity v = (fu_velocity)integer_of(ld, KEY_S_VELOCITY);
+    if (check_uses(ld, fu_sc_velocity_uses[v], KEY_S_VELOCITY,
+                   fu_measure_velocity_name(v)) != 0)
+        return -1;
+    sc->sensor.enc.encoder_counts = integer_of(ld, KEY_S_ENCODER_COUNTS);
+    sc->sensor.enc.noise_std = real_of(ld, KEY_S_NOISE_STD);
+    sc->sensor.enc.seed = integer_of(ld, KEY_S_SEED);
+    sc->sensor.velocity = v;
+    sc->sensor.cutoff = real_of(ld, KEY_S_CUTOFF);
+    return 0;
 }
 
 static const key_id motor_keys[] = { KEY_R_M, KEY_K_T, KEY_K_M, KEY_U_MAX };
@@ -1056,6 +1420,7 @@ static int finish(loader *ld, fu_scenario *sc)
         || finish_pendulum_friction(ld, sc) != 0
         || finish_initial(ld, sc) != 0 || finish_input(ld, sc) != 0
         || finish_motor(ld, sc) != 0 || finish_control(ld, sc) != 0
+        || finish_loop(ld, &sc->ctl) != 0 || finish_sensor(ld, sc) != 0
         || finish_solver(ld, sc) != 0 || finish_output(ld, sc) != 0
         || finish_limits(ld, sc) != 0)
         return -1;
@@ -1106,7 +1471,16 @@ int fu_scenario_load_stream(FILE *in, const char *name,
     rc = 0;
 
 cleanup:
-    free(ld.val[KEY_FILE].text);
+    for (int k = 0; k < KEY_COUNT; k++)
+        if (fu_sc_keys[k].kind == KIND_PATH)
+            free(ld.val[k].text);
+    for (int i = 0; i < ld.nc; i++) {
+        free(ld.ckeys[i]);
+        free(ld.cvals[i]);
+    }
+    free(ld.ckeys);
+    free(ld.cvals);
+    free(ld.cwhere);
     if (rc != 0) {
         fu_scenario_free(sc);
         memset(sc, 0, sizeof *sc);
@@ -1133,4 +1507,5 @@ int fu_scenario_load(const char *path, const char *const *sets, int nsets,
 void fu_scenario_free(fu_scenario *sc)
 {
     fu_input_free(&sc->in);
+    fu_ext_spec_free(&sc->ctl.ext);
 }

@@ -1,7 +1,7 @@
 /* Scenario files: the INI document that describes one simulation run.
  *
  * Sections [model] [friction] [pendulum_friction] [initial] [input]
- * [motor] [solver] [output]; furuta-sim-scenario(5) gives every key with
+ * [motor] [sensor] [solver] [output]; furuta-sim-scenario(5) gives every key with
  * its unit, default and range (src/scenario_keys.c holds them). Loading
  * validates everything (unknown or duplicate keys, strict numbers, ranges,
  * cross-key rules) and reports the first problem as "FILE:LINE: message". */
@@ -43,6 +43,8 @@ typedef struct fu_scenario {
     /* [input] (open-loop types) and [motor] */
     fu_input in;
     fu_control ctl;           /* law FU_LAW_OPEN for open-loop inputs */
+    /* [sensor]: what a sampled law reads (inactive for any other input) */
+    fu_sensor sensor;
     /* [solver] */
     double t_end;
     fu_method method;
@@ -61,9 +63,10 @@ typedef struct fu_scenario {
 
 /* Loads the scenario at `path` ("-" reads stdin; it is then named "<stdin>"
  * in messages and relative table paths resolve against the working
- * directory), applies the overrides `sets[0..nsets-1]`, each
- * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE"), and
- * validates. On success returns 0 and *sc owns its table (free with
+ * directory), applies the overrides `sets[0..nsets-1]` in order, each
+ * "SECTION.KEY=VALUE" (errors name "--set SECTION.KEY=VALUE") or
+ * "SECTION.KEY", which removes the key, as if the file had not given it
+ * (errors name "--unset SECTION.KEY"), and validates. On success returns 0 and *sc owns its table (free with
  * fu_scenario_free). On failure returns -1, fills err, and *sc holds
  * nothing to free. Loading computes nothing that only a run needs: with
  * designed gains sc->ctl.L is zero until fu_control_resolve, and sc->in is
@@ -81,6 +84,17 @@ int fu_scenario_load(const char *path, const char *const *sets, int nsets,
 int fu_scenario_load_stream(FILE *in, const char *name,
                             const char *const *sets, int nsets,
                             fu_scenario *sc, fu_error *err);
+
+/* fu_scenario_load for a scenario held in memory: the len bytes at text
+ * (no terminating NUL needed; a NUL byte among them is an error), named
+ * `name` in messages ("NAME:LINE: message"; NULL: "<text>"). Relative table
+ * paths resolve against the directory part of name, as for
+ * fu_scenario_load_stream: name a text after the file it stands for to
+ * find that file's data/. Same overrides, results and failure contract as
+ * fu_scenario_load. */
+int fu_scenario_load_text(const char *text, size_t len, const char *name,
+                          const char *const *sets, int nsets,
+                          fu_scenario *sc, fu_error *err);
 
 /* Frees what sc owns. */
 void fu_scenario_free(fu_scenario *sc);

@@ -49,6 +49,8 @@ static const char *const usage_text =
     "\n"
     "Options:\n"
     "  --set SECTION.KEY=VALUE  override or add a scenario key (repeatable)\n"
+    "  --unset SECTION.KEY      remove a scenario key: its default, as if\n"
+    "                           the file had not given it (repeatable)\n"
     "  -o FILE                  write the trajectory to FILE (replaced only\n"
     "                           when the run succeeds; - is stdout)\n"
     "  --events FILE            write every mode switch to FILE as CSV\n"
@@ -96,8 +98,8 @@ static int take_argument(void *user, fu_cli_option opt, const char *v)
     case FU_OPT_FORMAT:
         return fu_cli_choice(o->cmd, opt, v, formats, 2, &o->npy);
     case FU_OPT_SET:
-        o->sets[o->nsets++] = v;
-        return -1;
+    case FU_OPT_UNSET:
+        return fu_cli_override(opt, v, o->sets, &o->nsets);
     case FU_OPT_OUTPUT:
         o->out_path = v;
         return -1;
@@ -147,6 +149,16 @@ static void print_stats(const fu_sim_stats *st, double cpu_run)
             st->steps, st->rhs_evals, st->root_evals, st->err_test_fails,
             st->nonlin_fails, st->events, st->restarts, st->rows,
             st->t_reached);
+    if (st->swingup) {   /* the swing-up's outcome */
+        fprintf(stderr, "catches = %ld\nreleases = %ld\n", st->catches,
+                st->releases);
+        if (st->first_catch >= 0)
+            fprintf(stderr, "first_catch = %.17g\n", st->first_catch);
+        else
+            fputs("first_catch = none\n", stderr);
+        fprintf(stderr, "time_balanced = %.17g\nbalanced_at_end = %s\n",
+                st->time_balanced, st->balanced ? "yes" : "no");
+    }
     /* the run alone, without starting the process and loading the
      * scenario: what the solver (and the output) cost */
     fprintf(stderr, "cpu_run_s = %.6f\n", cpu_run);
