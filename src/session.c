@@ -28,6 +28,9 @@ struct fu_session {
     int failed;                /* the last step's integration failed */
     fu_measure meas;           /* [output] encoder_counts, noise_std, seed */
     fu_measure_state ms;
+    fu_sensor sensor;          /* [sensor], when active: it wins */
+    fu_sensor_state ss;        /* read once per reset and per step */
+    int use_sensor;
     double y_meas[4];
     fu_session_event *events;  /* the last step's */
     size_t nevents, cap;
@@ -58,6 +61,10 @@ static void measure(fu_session *s)
 {
     fu_sample now;
     fu_sim_sample(s->sim, &now);
+    if (s->use_sensor) {
+        fu_sensor_read(&s->ss, now.y, s->y_meas);
+        return;
+    }
     memcpy(s->y_meas, now.y, sizeof s->y_meas);
     if (fu_measure_active(&s->meas))
         fu_measure_apply(&s->ms, &s->y_meas[FU_Y_PHI],
@@ -103,7 +110,16 @@ fu_session *fu_session_open(const fu_scenario *sc, fu_error *err)
     s->dt = sc->dt;
     s->motor = sc->ctl.R_m > 0;
     s->meas = sc->meas;
-    if (fu_session_reset(s, NULL, sc->meas.seed, err) != 0) {
+    s->sensor = sc->sensor;
+    s->use_sensor = fu_sensor_active(&sc->sensor);
+    if (s->use_sensor && !(s->dt > 0 && isfinite(s->dt))) {
+        fu_error_set(err, "[sensor]: a session reads it every [output] dt, "
+                     "and dt = %g is not a positive finite time", s->dt);
+        fu_session_close(s);
+        return NULL;
+    }
+    if (fu_session_reset(s, NULL, s->use_sensor ? sc->sensor.enc.seed
+                                                 : sc->meas.seed, err) != 0) {
         fu_session_close(s);
         return NULL;
     }
@@ -134,7 +150,15 @@ int fu_session_reset(fu_session *s, const double *y0, long seed,
     s->failed = 0;
     s->fresh = 1;
     memcpy(s->y0, y, sizeof s->y0);
-    if (seed >= 0) {
+    if (s->use_sensor) {   /* a new run of the sensor: no memory */
+        const fu_measure_state keep = s->ss.enc;
+        fu_sensor sn = s->sensor;
+        if (seed >= 0)
+            sn.enc.seed = seed;
+        fu_sensor_init(&s->ss, &sn, s->dt);
+        if (seed < 0)
+            s->ss.enc = keep;
+    } else if (seed >= 0) {
         fu_measure m = s->meas;
         m.seed = seed;
         fu_measure_init(&s->ms, &m);
@@ -161,6 +185,10 @@ int fu_session_step(fu_session *s, double u, double h, fu_error *err)
     if (!(t + h > t))
         return fu_error_set(err, "step: h = %g is below the time resolution "
                             "at t = %.17g", h, t);
+    if (s->use_sensor && fabs(h - s->dt) > 1e-9 * s->dt)
+        return fu_error_set(err, "step: h = %.17g: the [sensor] is read once "
+                            "per step, every [output] dt = %.17g; step by dt",
+                            h, s->dt);
     s->err = err;
     s->nevents = 0;
     int rc = s->fresh ? fu_sim_restart(s->sim, s->y0, u, err)

@@ -29,8 +29,8 @@
  * [pendulum_friction], [initial] (the state reset goes to unless given),
  * [motor], [solver] (method, rtol, atol, max_step; max_steps bounds the
  * solver steps of one step; max_events the mode switches since the last
- * reset), [output] encoder_counts, noise_std and seed (the measured
- * state). The scenario's own [input] is replaced by the caller's u: an
+ * reset), [output] encoder_counts, noise_std and seed, or [sensor] when
+ * active (the measured state, fu_session_measured). The scenario's own [input] is replaced by the caller's u: an
  * open-loop input (constant, step, table, ...) is ignored; a controller
  * (feedback, swingup, or any input that computes u itself) is refused by
  * fu_session_open, as is a nonzero [input] delay (a session has no input
@@ -124,11 +124,17 @@ int fu_session_step(fu_session *s, double u, double h, fu_error *err);
 /* The view at the time reached. */
 void fu_session_read(const fu_session *s, fu_session_view *v);
 
-/* The measured state at the time reached: for now the [output]
- * measurement model (furuta/measure.h: seeded noise on the angles, then
- * quantisation to encoder_counts; velocities exact), one draw per reset
- * and per step, so the stream depends only on their number. The exact
- * state when the scenario has no measurement model. */
+/* The measured state at the time reached: with an active [sensor]
+ * (sc->sensor: the sampled loop's model, fu_sensor_read of
+ * furuta/measure.h: encoders, noise, estimated velocities) that sensor,
+ * read once per reset and per step with period = [output] dt, every step
+ * then of length dt (to 1e-9 relative; another h is FU_ERR_INPUT), a
+ * reset starting its memory afresh (the seed as below); else the [output]
+ * measurement model (seeded noise on the angles, then quantisation to
+ * encoder_counts; velocities exact), one draw per reset and per step, so
+ * the stream depends only on their number. The exact state when the
+ * scenario has neither. (The loader keeps [sensor] for sampled laws only:
+ * a session gets it from a fu_scenario the caller fills.) */
 void fu_session_measured(const fu_session *s, double y[4]);
 
 /* The mode switches of the last step, in time order, *n of them (0 after

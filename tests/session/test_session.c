@@ -12,6 +12,9 @@
  *    (k+1) dt - k dt (the same doubles as the table's k * dt);
  *  - a reset reproduces a run bit for bit, the measured state included
  *    (same seed; another seed gives other noise; SEED_KEEP goes on);
+ *  - with [sensor], the measured state is fu_sensor_read's on the exact
+ *    states, bit for bit, the angles whole encoder steps; a step other
+ *    than dt is refused;
  *  - two sessions stepped interleaved give what each gives alone;
  *  - bad uses are errors (FU_ERR_INPUT) that change nothing: h <= 0, NaN,
  *    inf; u NaN, inf; a step after a failed integration (until a reset);
@@ -19,6 +22,7 @@
  *
  * Usage: unit_session PLANT.INI CONTROLLER.INI */
 #include "furuta/session.h"
+#include "furuta/measure.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -458,6 +462,75 @@ static void bad_uses(const char *controller)
     fu_session_close(NULL);
 }
 
+/* With [sensor] (set here: the loader keeps it for sampled laws) the
+ * measured state is the loop's sensor model, read once per reset and per
+ * step with period = [output] dt: an independent fu_sensor_state fed the
+ * exact states gives the same numbers bit for bit; the angles are whole
+ * multiples of the encoder step; a reset with the seed reproduces; a step
+ * other than dt is refused. */
+static void sensor_reads(void)
+{
+    fu_scenario sc;
+    if (load(&sc, NULL, 0) != 0)
+        return;
+    sc.dt = 0.005;
+    sc.sensor.enc.encoder_counts = 1024;
+    sc.sensor.enc.noise_std = 2e-3;
+    sc.sensor.enc.seed = 9;
+    sc.sensor.velocity = FU_VEL_TUSTIN;
+    sc.sensor.cutoff = 50;
+    double u[EP];
+    inputs(u, EP, 0.03, 13);
+    fu_error err;
+    fu_error_clear(&err);
+    fu_session *s = fu_session_open(&sc, &err);
+    CHECK(s != NULL);
+    if (!s) {
+        fprintf(stderr, "%s\n", err.msg);
+        fu_scenario_free(&sc);
+        return;
+    }
+    fu_session_view v;
+    fu_session_read(s, &v);
+    fu_sensor_state ref;
+    fu_sensor_init(&ref, &sc.sensor, sc.dt);
+    double m[4];
+    fu_sensor_read(&ref, v.y, m);
+    CHECK(memcmp(m, v.y_meas, sizeof m) == 0);
+    CHECK(episode(s, u, EP, sc.dt, ya, ma) == 0);
+    const double q = 2 * 3.14159265358979323846 / 1024;
+    int same = 1, whole = 1, moved = 0;
+    for (int k = 0; k < EP; k++) {
+        fu_sensor_read(&ref, ya[k], m);
+        same &= memcmp(m, ma[k], sizeof m) == 0;
+        for (int j = 0; j < 4; j += 2) {
+            const double c = ma[k][j] / q;
+            whole &= fabs(c - nearbyint(c)) < 1e-9;
+        }
+        moved |= ma[k][1] != ya[k][1] && ma[k][1] != 0;
+    }
+    CHECK(same);
+    CHECK(whole);
+    CHECK(moved);                 /* the filtered velocity is not phidot */
+    CHECK(!same_block(ya, ma, EP));
+    CHECK(fu_session_reset(s, NULL, 9, &err) == 0);
+    CHECK(episode(s, u, EP, sc.dt, yb, mb) == 0);
+    CHECK(same_block(ma, mb, EP));
+    /* SEED_KEEP: the same states, the noise stream going on */
+    CHECK(fu_session_reset(s, NULL, FU_SESSION_SEED_KEEP, &err) == 0);
+    CHECK(episode(s, u, EP, sc.dt, yc, mc) == 0);
+    CHECK(same_block(ya, yc, EP) && !same_block(ma, mc, EP));
+    /* a step other than dt: refused, nothing changed */
+    fu_session_read(s, &v);
+    CHECK(fu_session_step(s, 0.0, 2 * sc.dt, &err) != 0);
+    CHECK(err.code == FU_ERR_INPUT && strstr(err.msg, "[sensor]") != NULL);
+    fu_session_view w;
+    fu_session_read(s, &w);
+    CHECK(w.t == v.t);
+    fu_session_close(s);
+    fu_scenario_free(&sc);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3) {
@@ -476,6 +549,7 @@ int main(int argc, char **argv)
     against_table("both joints", both, 3, 1.0 / 128, 0.03, 256, 1);
     view_invariants();
     reset_reproduces();
+    sensor_reads();
     interleaved();
     bad_uses(argv[2]);
     return check_done();
