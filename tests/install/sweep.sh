@@ -11,6 +11,15 @@
 #    Slurm array script (SLURM_ARRAY_TASK_ID set by hand), then
 #    --summarize, gives the same summary; and so does --sshloginfile with
 #    this machine (':') only;
+#  - the summary's theta_wrapped, events_CAUSE and --stats columns agree
+#    with a direct run; the failure count and causes are printed;
+#  - a typo in a grid key (or after --) stops the sweep before any run
+#    with furuta-sim's own message, status 2, no output directory;
+#  - ranges A:B:N and log:A:B:N give the expected values (integers
+#    without a fraction); seeded random axes are reproducible, differ with
+#    the seed, have the moments of their law (2000 samples) and are the
+#    same at every grid point;
+#  - a progress display on a terminal (script(1)), none otherwise;
 #  - bad command lines fail with status 2.
 # tools/sweep installs GNU parallel itself when it is missing.
 #
@@ -45,7 +54,7 @@ csvs=$(find "$tmp/grid" -maxdepth 1 -name '*.csv' ! -name summary.csv | wc -l)
 [ "$csvs" -eq 4 ] || bad "2x2 sweep: $csvs CSVs, not 4"
 [ "$(wc -l <"$tmp/grid/summary.csv")" -eq 5 ] ||
     bad "2x2 sweep: summary.csv has $(wc -l <"$tmp/grid/summary.csv") lines, not 5"
-head -n 1 "$tmp/grid/summary.csv" | grep -qx 'run,initial.theta,friction.tau_s,status,t,phi,phidot,theta,thetadot,events,max_abs_theta,max_abs_dtheta,csv,message' ||
+head -n 1 "$tmp/grid/summary.csv" | grep -qx 'run,initial.theta,friction.tau_s,status,t,phi,phidot,theta,thetadot,theta_wrapped,events,max_abs_theta,max_abs_dtheta,events_breakaway,events_reversal,events_stick,steps,rhs_evals,root_evals,err_test_fails,nonlin_conv_fails,restarts,rows,t_reached,csv,message' ||
     bad "2x2 sweep: header $(head -n 1 "$tmp/grid/summary.csv")"
 row=0
 for theta in 1.2 1.5; do
@@ -62,7 +71,8 @@ for theta in 1.2 1.5; do
             *) bad "CSV name ${csv##*/} does not say theta=$theta, tau_s=$tau_s" ;;
         esac
         "$exe" --set solver.t_end=1.5 --set initial.theta=$theta --set friction.tau_s=$tau_s \
-            --events "$tmp/direct-events.csv" "$scenario" >"$tmp/direct.csv"
+            --events "$tmp/direct-events.csv" --stats "$scenario" >"$tmp/direct.csv" \
+            2>"$tmp/direct-stats"
         cmp -s "$csv" "$tmp/direct.csv" ||
             bad "${csv##*/} differs from a direct run with the same overrides"
         last=$(tail -n 1 "$tmp/direct.csv" | cut -d, -f1-5)
@@ -75,29 +85,148 @@ for theta in 1.2 1.5; do
         [ "$(field "$s" $row max_abs_theta)" = "$max" ] ||
             bad "summary row $row: max_abs_theta $(field "$s" $row max_abs_theta), not $max"
         [ -z "$(field "$s" $row message)" ] || bad "summary row $row: a message for a good run"
+        # the final theta wrapped into (-pi, pi], independently
+        want=$(/usr/bin/python3 -c 'import math, sys; print("%.17g" % math.atan2(math.sin(float(sys.argv[1])), math.cos(float(sys.argv[1]))))' \
+            "$(tail -n 1 "$tmp/direct.csv" | cut -d, -f4)")
+        /usr/bin/python3 -c 'import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2])) > 1e-15)' \
+            "$(field "$s" $row theta_wrapped)" "$want" ||
+            bad "summary row $row: theta_wrapped $(field "$s" $row theta_wrapped), not $want"
+        # events by cause, and the --stats lines, as a direct run gives them
+        for cause in breakaway reversal stick; do
+            want=$(grep -c ",$cause\$" "$tmp/direct-events.csv" || true)
+            [ "$(field "$s" $row events_$cause)" = "$want" ] ||
+                bad "summary row $row: events_$cause $(field "$s" $row events_$cause), not $want"
+        done
+        for stat in steps rhs_evals root_evals rows t_reached; do
+            want=$(sed -n "s/^$stat = //p" "$tmp/direct-stats")
+            [ "$(field "$s" $row $stat)" = "$want" ] ||
+                bad "summary row $row: $stat $(field "$s" $row $stat), not $want (--stats)"
+        done
     done
 done
 
 # --- failing combinations -------------------------------------------------
 status=0
-"$sweep" "$scenario" --grid friction.tau_s=0.005,0.015 --grid solver.max_steps=1,10000 \
+"$sweep" "$scenario" --grid friction.tau_s=0.015,0.005 --grid solver.max_steps=10000,1 \
     -o "$tmp/failing" -- --set solver.t_end=1 2>"$tmp/err" || status=$?
 [ "$status" -eq 3 ] || bad "failing sweep: status $status, not 3: $(cat "$tmp/err")"
 s=$tmp/failing/summary.csv
 [ "$(wc -l <"$s")" -eq 5 ] || bad "failing sweep: $(wc -l <"$s") summary lines, not 5"
-for row in 1 2; do   # tau_s = 0.005 is below tau_c: a bad scenario
+for row in 3 4; do   # tau_s = 0.005 is below tau_c: a bad scenario
     [ "$(field "$s" $row status)" = 2 ] || bad "tau_s=0.005 row $row: status $(field "$s" $row status), not 2"
     sed -n "$((row + 1))p" "$s" | grep -q 'tau_s = 0.005 is below tau_c' ||
         bad "tau_s=0.005 row $row: no message: $(sed -n "$((row + 1))p" "$s")"
 done
-[ "$(field "$s" 3 status)" = 3 ] || bad "max_steps=1: status $(field "$s" 3 status), not 3"
-sed -n 4p "$s" | grep -q 'max_steps = 1' || bad "max_steps=1: no message: $(sed -n 4p "$s")"
-partial=$(field "$s" 3 csv)
+[ "$(field "$s" 2 status)" = 3 ] || bad "max_steps=1: status $(field "$s" 2 status), not 3"
+sed -n 3p "$s" | grep -q 'max_steps = 1' || bad "max_steps=1: no message: $(sed -n 3p "$s")"
+sed -n 3p "$s" | grep -q 'rhs_evals' && bad "max_steps=1: the --stats lines are in the message"
+partial=$(field "$s" 2 csv)
 if [ ! -f "$tmp/failing/$partial" ] || [[ $partial != *.csv.partial ]]; then
     bad "max_steps=1: the summary does not name its .partial CSV ($partial)"
 fi
-if [ "$(field "$s" 4 status)" != 0 ] || [ "$(field "$s" 4 t)" != 1 ]; then
-    bad "the good run among failing ones: $(sed -n 5p "$s")"
+if [ "$(field "$s" 1 status)" != 0 ] || [ "$(field "$s" 1 t)" != 1 ]; then
+    bad "the good run among failing ones: $(sed -n 2p "$s")"
+fi
+# the failure count, and why, on stderr
+grep -q '4 runs: 1 succeeded, 3 failed' "$tmp/err" || bad "failing sweep: no failure count: $(cat "$tmp/err")"
+grep -q '2 failed with status 2: .*tau_s = 0.005 is below tau_c' "$tmp/err" ||
+    bad "failing sweep: the failures are not grouped by cause: $(cat "$tmp/err")"
+# no terminal: no progress bar in the captured stderr
+grep -q '%' "$tmp/err" && bad "failing sweep: a progress display without a terminal: $(cat "$tmp/err")"
+
+# --- a grid typo: furuta-sim's own message before any run -----------------
+status=0
+"$sweep" "$scenario" --grid initial.theta=1,1.2 --grid initial.thta=0:1:3 \
+    -o "$tmp/typo" -- --set solver.t_end=1 2>"$tmp/err" || status=$?
+[ "$status" -eq 2 ] || bad "grid typo: status $status, not 2"
+grep -q "^--set initial.thta=0: \[initial\] unknown key 'thta'" "$tmp/err" ||
+    bad "grid typo: not furuta-sim's message: $(cat "$tmp/err")"
+grep -q 'running' "$tmp/err" && bad "grid typo: runs were started"
+[ ! -e "$tmp/typo" ] || bad "grid typo: the output directory was made"
+# and a typo in a --set of ARGS, checked the same way
+status=0
+"$sweep" "$scenario" --grid initial.theta=1 -o "$tmp/typo" -- --set solver.t_edn=1 \
+    2>"$tmp/err" || status=$?
+[ "$status" -eq 2 ] && grep -q "unknown key 't_edn'" "$tmp/err" ||
+    bad "a typo after --: status $status: $(cat "$tmp/err")"
+
+# --- ranges ---------------------------------------------------------------
+# column FILE NAME: a summary column's values, one a line
+column() {
+    awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $(c[name]) }' "$1"
+}
+"$sweep" "$scenario" --grid initial.theta=log:0.5:2:3,1.5 --grid initial.thetadot=0:1:5 \
+    -o "$tmp/ranges" -- --set solver.t_end=0.05 2>"$tmp/err" ||
+    bad "range sweep failed: $(cat "$tmp/err")"
+got=$(column "$tmp/ranges/summary.csv" initial.theta | uniq | paste -sd' ' -)
+[ "$got" = "0.5 1 2 1.5" ] || bad "log:0.5:2:3,1.5 gave '$got', not '0.5 1 2 1.5'"
+got=$(column "$tmp/ranges/summary.csv" initial.thetadot | head -n 5 | paste -sd' ' -)
+[ "$got" = "0 0.25 0.5 0.75 1" ] || bad "0:1:5 gave '$got', not '0 0.25 0.5 0.75 1'"
+[ "$(column "$tmp/ranges/summary.csv" status | sort -u)" = 0 ] || bad "range sweep: a run failed"
+# an integer key takes integral values without a fraction
+n=$("$sweep" "$scenario" --grid solver.max_steps=1000:5000:5 -o "$tmp/int" --prepare 2>"$tmp/err") ||
+    bad "integer range: $(cat "$tmp/err")"
+[ "$(cut -f3 "$tmp/int/.sweep/runs.tsv" | paste -sd' ' -)" = "solver.max_steps=1000 solver.max_steps=2000 solver.max_steps=3000 solver.max_steps=4000 solver.max_steps=5000" ] ||
+    bad "1000:5000:5: $(cut -f3 "$tmp/int/.sweep/runs.tsv" | paste -sd' ' -)"
+
+# --- seeded random sampling ------------------------------------------------
+prep() {   # OUTDIR SEED: 2000 samples of two random axes, prepared only
+    "$sweep" "$scenario" --grid 'initial.theta=uniform(1,1.5)' \
+        --grid 'friction.tau_s=normal(0.015,0.001)' --samples 2000 --seed "$2" \
+        -o "$1" --prepare >/dev/null 2>"$tmp/err" || bad "random --prepare: $(cat "$tmp/err")"
+}
+prep "$tmp/r1" 7
+prep "$tmp/r2" 7
+prep "$tmp/r3" 8
+cmp -s "$tmp/r1/.sweep/runs.tsv" "$tmp/r2/.sweep/runs.tsv" || bad "the same seed gave other samples"
+cmp -s "$tmp/r1/.sweep/runs.tsv" "$tmp/r3/.sweep/runs.tsv" && bad "another seed gave the same samples"
+[ "$(wc -l <"$tmp/r1/.sweep/runs.tsv")" -eq 2000 ] || bad "--samples 2000: not 2000 runs"
+# the moments, within 4 standard errors (means), 5 % (standard deviations)
+/usr/bin/python3 - "$tmp/r1/.sweep/runs.tsv" <<'EOF' || bad "random samples: wrong distribution"
+import math, sys
+u, g = [], []
+for line in open(sys.argv[1]):
+    f = dict(p.split('=') for p in line.rstrip('\n').split('\t')[2:])
+    u.append(float(f['initial.theta'])); g.append(float(f['friction.tau_s']))
+def moments(x):
+    m = sum(x) / len(x)
+    return m, math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1))
+n = len(u)
+mu, su = moments(u)
+mg, sg = moments(g)
+ok = True
+def check(cond, what):
+    global ok
+    if not cond:
+        print('FAIL:', what, file=sys.stderr); ok = False
+check(min(u) >= 1 and max(u) <= 1.5, 'uniform(1,1.5) outside [1, 1.5]')
+check(abs(mu - 1.25) < 4 * (0.5 / math.sqrt(12)) / math.sqrt(n), f'uniform mean {mu}')
+check(abs(su / (0.5 / math.sqrt(12)) - 1) < 0.05, f'uniform sd {su}')
+check(abs(mg - 0.015) < 4 * 0.001 / math.sqrt(n), f'normal mean {mg}')
+check(abs(sg / 0.001 - 1) < 0.05, f'normal sd {sg}')
+within = sum(abs(v - 0.015) < 0.001 for v in g) / n
+check(abs(within - 0.6827) < 0.04, f'normal: {within} within one sd')
+# the two axes are drawn independently
+cov = sum((a - mu) * (b - mg) for a, b in zip(u, g)) / (n - 1)
+check(abs(cov / (su * sg)) < 4 / math.sqrt(n), f'correlation {cov / (su * sg)}')
+sys.exit(0 if ok else 1)
+EOF
+# random axes with a grid: every grid point gets the same samples; and they run
+"$sweep" "$scenario" --grid initial.theta=1,1.2 --grid 'friction.tau_s=uniform(0.012,0.02)' \
+    --samples 3 --seed 3 -o "$tmp/dr" -- --set solver.t_end=0.05 2>"$tmp/err" ||
+    bad "a randomised sweep failed: $(cat "$tmp/err")"
+[ "$(column "$tmp/dr/summary.csv" friction.tau_s | head -n 3)" = \
+  "$(column "$tmp/dr/summary.csv" friction.tau_s | tail -n 3)" ] ||
+    bad "the grid points got different random samples"
+[ "$(column "$tmp/dr/summary.csv" status | sort -u)" = 0 ] || bad "randomised sweep: a run failed"
+
+# --- a progress display on a terminal ---------------------------------------
+if command -v script >/dev/null 2>&1; then
+    script -qec "'$sweep' '$scenario' --grid initial.theta=1,1.2 -o '$tmp/tty' -- --set solver.t_end=0.05" \
+        /dev/null >"$tmp/tty.out" 2>&1 </dev/null || bad "sweep on a terminal failed: $(cat "$tmp/tty.out")"
+    grep -q '100%' "$tmp/tty.out" || bad "no progress display on a terminal: $(cat -v "$tmp/tty.out")"
+else
+    say "note: no script(1): the progress display on a terminal is not checked"
 fi
 
 # --- prepared, then as a Slurm array; and through --sshloginfile ------------
@@ -144,7 +273,17 @@ expect_usage 'an empty value' "$scenario" --grid initial.theta=1,,2
 expect_usage 'given twice' "$scenario" --grid initial.theta=1 --grid initial.theta=2
 expect_usage 'not empty and not a sweep' "$scenario" --grid initial.theta=1 -o "$tmp/full"
 expect_usage 'sets the outputs itself' "$scenario" --grid initial.theta=1 -o "$tmp/x" -- -o a.csv
+expect_usage 'sets the outputs itself' "$scenario" --grid initial.theta=1 -o "$tmp/x" -- --stats
+expect_usage 'a linear range is A:B:N' "$scenario" --grid initial.theta=1:2
+expect_usage 'at least 2' "$scenario" --grid initial.theta=1:2:1
+expect_usage "'x' is not a number" "$scenario" --grid initial.theta=1:x:3
+expect_usage 'needs A > 0' "$scenario" --grid initial.theta=log:0:1:3
+expect_usage 'needs A < B' "$scenario" --grid 'initial.theta=uniform(2,1)'
+expect_usage 'needs S > 0' "$scenario" --grid 'initial.theta=normal(1,0)'
+expect_usage 'needs --samples' "$scenario" --grid 'initial.theta=normal(1,0.1)'
+expect_usage '--samples needs a random axis' "$scenario" --grid initial.theta=1 --samples 3
+expect_usage 'give a non-negative integer' "$scenario" --grid 'initial.theta=normal(1,0.1)' --samples 3 --seed x
 [ -f "$tmp/full/keep" ] || bad "a refused sweep touched its -o directory"
 
 [ "$fail" -eq 0 ] || exit 1
-echo "sweep: grids, failures, Slurm array and sshlogin runs summarised"
+echo "sweep: grids, ranges, random samples, typos, failures, Slurm array and sshlogin runs summarised"
