@@ -5,9 +5,21 @@
 #    SVG that parses as XML; --small gives a PNG too;
 #  - a CSV with only some columns, in another order, is plotted, and the
 #    missing columns are named;
+#  - a CSV with only t,theta,energy,p_phi gets an energy and a p_phi panel
+#    with their curves (not empty panels), and no mode panel;
+#  - events are lines across every time panel, one per event, in the
+#    key by cause with their number;
+#  - no mode panel for a smooth model (viscous: a constant mode), one for
+#    stiction; --wrap-theta draws theta in [-pi, pi] with breaks at wraps;
+#  - .npy input draws what the same run's CSV draws; several runs are
+#    overlaid with their labels; --overlay adds measured points;
+#  - 60,001 rows: drawn decimated (fewer points), every curve's extremes
+#    kept exactly; the time is printed, not asserted;
 #  - bad input (a missing file, a file without a header, no `t` column, a
-#    bad events file, an unknown output type) fails with status 2, a clear
-#    message and no plot.
+#    bad events file, a bad row, an unknown output type) fails with status
+#    2, a clear message and no plot.
+# FURUTA_PLOT_KEEP=STEM makes tools/plot keep its gnuplot script and data
+# (STEM.gp, STEM.dat: one data block per curve, in the order drawn).
 # tools/plot installs gnuplot-nox itself when it is missing.
 #
 # Usage: plot.sh SOURCE_DIR FURUTA_SIM
@@ -75,6 +87,101 @@ else
     bad "tools/plot on some columns failed: $(cat "$tmp/err")"
 fi
 
+# --- energy and p_phi, no mode -------------------------------------------
+"$exe" --set output.columns=t,theta,energy,p_phi "$src/scenarios/lund-swingup.ini" >"$tmp/tep.csv"
+if FURUTA_PLOT_KEEP=$tmp/tep "$plot" "$tmp/tep.csv" -o "$tmp/tep.svg" 2>"$tmp/err"; then
+    grep -q "panel 'energy \[J\]': energy$" "$tmp/err" || bad "t,theta,energy,p_phi: no energy panel: $(cat "$tmp/err")"
+    grep -q "panel 'p_phi \[kg m^2/s\]': p_phi$" "$tmp/err" || bad "t,theta,energy,p_phi: no p_phi panel: $(cat "$tmp/err")"
+    grep -q "panel 'friction mode" "$tmp/err" && bad "t,theta,energy,p_phi: a mode panel without a mode column"
+    # the SVG has the panels' labels, and three curves of all 501 rows
+    /usr/bin/python3 - "$tmp/tep.svg" "$tmp/tep.dat" <<'EOF' || bad "t,theta,energy,p_phi: the panels are not drawn"
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+text = ' '.join(''.join(e.itertext()) for e in root.iter() if e.tag.endswith('text'))
+for label in ('energy [J]', 'p_phi [kg m^2/s]', 'angle [rad]'):
+    assert label in text, (label, text)
+blocks = open(sys.argv[2]).read().split('\n\n\n')
+assert len(blocks) == 3, len(blocks)
+for b in blocks:
+    assert len(b.split()) == 2 * 501, len(b.split())
+EOF
+else
+    bad "tools/plot on t,theta,energy,p_phi failed: $(cat "$tmp/err")"
+fi
+
+# --- events across every panel ------------------------------------------------
+FURUTA_PLOT_KEEP=$tmp/ev "$plot" "$tmp/release.csv" --events "$tmp/events.csv" \
+    -o "$tmp/ev.svg" 2>"$tmp/err" || bad "tools/plot --events failed: $(cat "$tmp/err")"
+nev=$(($(wc -l <"$tmp/events.csv") - 1))
+narrow=$(grep -c '^set arrow from first' "$tmp/ev.gp" || true)
+[ "$narrow" -eq "$nev" ] || bad "--events: $narrow event lines, not $nev"
+# the lines are set before the first time panel and kept until the phase portrait
+awk '/^set arrow/ && !plotted { a = 1 } /^plot / { plotted++; if (!a) bad = 1 }
+     /^unset .*arrow/ { exit } END { exit bad || plotted < 5 }' "$tmp/ev.gp" ||
+    bad "--events: the event lines are not across every time panel"
+for cause in breakaway reversal stick; do
+    n=$(grep -c ",$cause\$" "$tmp/events.csv")
+    grep -q "$cause ($n)" "$tmp/ev.svg" || bad "--events: no key '$cause ($n)'"
+done
+grep -q "panel 'friction mode (0: stuck)': mode" "$tmp/err" || bad "stiction: no mode panel"
+
+# --- no mode panel for a smooth model -----------------------------------------
+"$exe" "$src/scenarios/viscous-spin.ini" >"$tmp/visc.csv"
+"$plot" "$tmp/visc.csv" -o "$tmp/visc.png" 2>"$tmp/err" || bad "viscous: $(cat "$tmp/err")"
+grep -q "panel 'friction mode" "$tmp/err" && bad "viscous: a mode panel for a smooth model"
+grep -q 'no mode panel' "$tmp/err" || bad "viscous: no note about the mode: $(cat "$tmp/err")"
+
+# --- wrapped theta --------------------------------------------------------------
+"$exe" --set output.columns=t,theta "$src/scenarios/lund-release.ini" >"$tmp/th.csv"
+FURUTA_PLOT_KEEP=$tmp/wrap "$plot" "$tmp/th.csv" --wrap-theta -o "$tmp/wrap.png" 2>"$tmp/err" ||
+    bad "--wrap-theta failed: $(cat "$tmp/err")"
+/usr/bin/python3 - "$tmp/wrap.dat" "$tmp/th.csv" <<'EOF' || bad "--wrap-theta: theta not wrapped"
+import math, sys
+block = open(sys.argv[1]).read().split('\n\n\n')[0]
+ys = [float(l.split()[1]) for l in block.split('\n') if l.strip()]
+assert max(ys) <= math.pi and min(ys) >= -math.pi, (min(ys), max(ys))
+raw = [float(l.split(',')[1]) for l in open(sys.argv[2]).read().split('\n')[1:] if l]
+assert max(raw) > math.pi            # the run does cross pi ...
+assert '\n\n' in block.strip('\n')   # ... and the line breaks there
+EOF
+
+# --- .npy input, several runs, measured points ---------------------------------
+"$exe" -o "$tmp/release.npy" "$src/scenarios/lund-release.ini"
+FURUTA_PLOT_KEEP=$tmp/npy "$plot" "$tmp/release.npy" -o "$tmp/npy.png" 2>"$tmp/err" ||
+    bad "tools/plot on .npy failed: $(cat "$tmp/err")"
+FURUTA_PLOT_KEEP=$tmp/csv "$plot" "$tmp/release.csv" -o "$tmp/csv.png" 2>"$tmp/err" ||
+    bad "tools/plot on the CSV failed: $(cat "$tmp/err")"
+cmp -s "$tmp/npy.dat" "$tmp/csv.dat" || bad ".npy: drawn otherwise than the same run's CSV"
+"$exe" --set initial.theta=1.2 -o "$tmp/other.csv" "$src/scenarios/lund-release.ini"
+"$plot" "$tmp/release.npy" "$tmp/other.csv" --label 'theta(0) = pi/2' --label 'theta(0) = 1.2' \
+    --overlay "$tmp/th.csv" -o "$tmp/two.svg" 2>"$tmp/err" || bad "two runs: $(cat "$tmp/err")"
+for t in 'theta (theta(0) = pi/2)' 'theta (theta(0) = 1.2)' 'energy (theta(0) = 1.2)' 'theta (measured)'; do
+    grep -qF "$t" "$tmp/two.svg" || bad "two runs: no key '$t'"
+done
+
+# --- 60,001 rows: decimated for drawing, the extremes kept ----------------------
+"$exe" --set output.dt=0.00016666666666666666 -o "$tmp/long.csv" "$src/scenarios/lund-release.ini"
+[ "$(wc -l <"$tmp/long.csv")" -eq 60002 ] || bad "the long run has not 60,001 rows"
+start=$(date +%s.%N)
+FURUTA_PLOT_KEEP=$tmp/long "$plot" "$tmp/long.csv" -o "$tmp/long.png" 2>"$tmp/err" ||
+    bad "tools/plot on 60,001 rows failed: $(cat "$tmp/err")"
+end=$(date +%s.%N)
+say "note: tools/plot drew 60,001 rows in $(echo "$end - $start" | bc 2>/dev/null || echo "?") s (wall clock; not asserted)"
+png_ok "$tmp/long.png" 1500 1000 || bad "60,001 rows: not a valid PNG"
+/usr/bin/python3 - "$tmp/long.dat" "$tmp/long.csv" <<'EOF' || bad "60,001 rows: the decimation lost an extreme or did not decimate"
+import sys
+import numpy as np
+blocks = open(sys.argv[1]).read().split('\n\n\n')
+cols = ['phi', 'theta', 'phidot', 'thetadot', 'tau_u', 'tau_f', 'energy', 'mode']
+d = np.genfromtxt(sys.argv[2], delimiter=',', names=True)
+for name, b in zip(cols, blocks):
+    y = np.array([float(l.split()[1]) for l in b.split('\n') if l.strip()])
+    assert len(y) < 60001 / 4, (name, len(y))
+    full = d[name]
+    assert float('%.10g' % full.max()) == y.max(), (name, full.max(), y.max())
+    assert float('%.10g' % full.min()) == y.min(), (name, full.min(), y.min())
+EOF
+
 # --- bad input ----------------------------------------------------------
 printf '0,1.5,0\n0.01,1.6,0\n' >"$tmp/nohead.csv"
 printf 'phi,theta\n0,1\n' >"$tmp/no-t.csv"
@@ -94,6 +201,12 @@ expect_bad 'missing.csv: no such file' "$tmp/missing.csv"
 expect_bad 'no header line' "$tmp/nohead.csv"
 expect_bad 'empty' "$tmp/empty.csv"
 expect_bad "no column 't'" "$tmp/no-t.csv"
+printf 't,theta\n0,1\n0.1,x\n' >"$tmp/badrow.csv"
+expect_bad "badrow.csv:3: 'x' is not a number" "$tmp/badrow.csv"
+printf 't,theta\n0,1\n0.1\n' >"$tmp/short.csv"
+expect_bad "short.csv:3: 1 fields, the header has 2" "$tmp/short.csv"
+printf 'not numpy' >"$tmp/bad.npy"
+expect_bad "bad.npy: not a readable .npy file" "$tmp/bad.npy"
 expect_bad 'not t,from_mode,to_mode,cause' "$tmp/release.csv" --events "$tmp/release.csv"
 expect_bad 'no such readable file' "$tmp/release.csv" --events "$tmp/none.csv"
 status=0
@@ -103,4 +216,4 @@ if [ "$status" -ne 2 ] || ! grep -q 'must end in .png or .svg' "$tmp/err"; then
 fi
 
 [ "$fail" -eq 0 ] || exit 1
-echo "plot: PNG and SVG plots drawn; bad input refused"
+echo "plot: PNG and SVG plots drawn (energy, events, modes, wrap, .npy, overlays, 60,001 rows); bad input refused"
