@@ -1,6 +1,6 @@
 # Suite 'install': `meson install` into a DESTDIR, then the installed
 # binary on an installed scenario, `man -l` on the installed page and the
-# bash completion. Suite 'tools': tools/plot, tools/sweep, tools/bench
+# bash completion. Suite 'tools': tools/plot, tools/sweep, tools/animate, tools/bench
 # (that it runs, not how fast) on the built binary, and tools/mutants
 # (mutants.sh: generation and a run on a fixture). The scripts install
 # what they lack (man-db, gnuplot-nox, parallel, GNU time) through
@@ -42,6 +42,14 @@ test('bench', bash,
 # project (tests/install/mutants-fixture), not the mutation run itself.
 test('mutants', bash,
   args : [files('mutants.sh'), meson.project_source_root()],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
+
+# tools/animate: the GIF parsed (frames, delay, size), the geometry against
+# phi and theta, the scenario's lengths, bad input.
+test('animate', bash,
+  args : [files('animate.sh'), meson.project_source_root(), furuta_exe],
   env : tools_env,
   suite : 'tools',
   timeout : 300)
