@@ -1200,8 +1200,10 @@ default and range.
 The project's README.md (what it is, installing, examples), tests/README.md
 (the test suites, comparing trajectories, the regression references),
 tools/bench.d/README.md (the benchmark and its figures),
-tools/plot.d/README.md (*tools/plot*) and tools/sweep.d/README.md
-(*tools/sweep*). ../shared/MODEL.md: the model's derivation, whose
+tools/plot.d/README.md (*tools/plot*: every column group's panel, events,
+overlaid runs, .npy), tools/sweep.d/README.md (*tools/sweep*: ranges,
+random sampling, the summary) and tools/animate.d/README.md
+(*tools/animate*: a run as an animated GIF). ../shared/MODEL.md: the model's derivation, whose
 equation numbers the code and these pages cite.
 
 K. Gäfvert, _Modelling the Furuta Pendulum_, Department of Automatic
