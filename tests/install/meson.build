@@ -26,11 +26,12 @@ test('plot', bash,
   suite : 'tools',
   timeout : 300)
 
+# about 15 sweeps, each starting GNU parallel: minutes on a loaded machine
 test('sweep', bash,
   args : [files('sweep.sh'), meson.project_source_root(), furuta_exe],
   env : tools_env,
   suite : 'tools',
-  timeout : 300)
+  timeout : 600)
 
 test('bench', bash,
   args : [files('bench.sh'), meson.project_source_root(), furuta_exe],

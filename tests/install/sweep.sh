@@ -19,6 +19,8 @@
 #    without a fraction); seeded random axes are reproducible, differ with
 #    the seed, have the moments of their law (2000 samples) and are the
 #    same at every grid point;
+#  - a new --stats line and a new event cause (a fake furuta-sim adding
+#    them, as a controller's outcome would) become summary columns;
 #  - a progress display on a terminal (script(1)), none otherwise;
 #  - bad command lines fail with status 2.
 # tools/sweep installs GNU parallel itself when it is missing.
@@ -155,14 +157,20 @@ status=0
 column() {
     awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $(c[name]) }' "$1"
 }
-"$sweep" "$scenario" --grid initial.theta=log:0.5:2:3,1.5 --grid initial.thetadot=0:1:5 \
-    -o "$tmp/ranges" -- --set solver.t_end=0.05 2>"$tmp/err" ||
-    bad "range sweep failed: $(cat "$tmp/err")"
-got=$(column "$tmp/ranges/summary.csv" initial.theta | uniq | paste -sd' ' -)
-[ "$got" = "0.5 1 2 1.5" ] || bad "log:0.5:2:3,1.5 gave '$got', not '0.5 1 2 1.5'"
-got=$(column "$tmp/ranges/summary.csv" initial.thetadot | head -n 5 | paste -sd' ' -)
-[ "$got" = "0 0.25 0.5 0.75 1" ] || bad "0:1:5 gave '$got', not '0 0.25 0.5 0.75 1'"
-[ "$(column "$tmp/ranges/summary.csv" status | sort -u)" = 0 ] || bad "range sweep: a run failed"
+# (prepared only: the run list; the runs themselves are those of a grid)
+n=$("$sweep" "$scenario" --grid initial.theta=log:0.5:2:3,1.5 --grid initial.thetadot=0:1:5 \
+    -o "$tmp/ranges" --prepare 2>"$tmp/err") || bad "range sweep failed: $(cat "$tmp/err")"
+[ "$n" = 20 ] || bad "log:0.5:2:3,1.5 x 0:1:5: $n runs, not 20"
+got=$(cut -f3 "$tmp/ranges/.sweep/runs.tsv" | uniq | paste -sd' ' -)
+[ "$got" = "initial.theta=0.5 initial.theta=1 initial.theta=2 initial.theta=1.5" ] ||
+    bad "log:0.5:2:3,1.5 gave '$got', not 0.5 1 2 1.5"
+got=$(cut -f4 "$tmp/ranges/.sweep/runs.tsv" | head -n 5 | paste -sd' ' -)
+[ "$got" = "initial.thetadot=0 initial.thetadot=0.25 initial.thetadot=0.5 initial.thetadot=0.75 initial.thetadot=1" ] ||
+    bad "0:1:5 gave '$got', not 0 0.25 0.5 0.75 1"
+got=$("$sweep" "$scenario" --grid initial.theta=0:1:11 -o "$tmp/tenths" --prepare >/dev/null 2>&1 &&
+    cut -f3 "$tmp/tenths/.sweep/runs.tsv" | paste -sd' ' -)
+[ "$got" = "$(for v in 0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1; do printf 'initial.theta=%s ' $v; done | sed 's/ $//')" ] ||
+    bad "0:1:11 gave '$got', not 0, 0.1, ..., 1 exactly"
 # an integer key takes integral values without a fraction
 n=$("$sweep" "$scenario" --grid solver.max_steps=1000:5000:5 -o "$tmp/int" --prepare 2>"$tmp/err") ||
     bad "integer range: $(cat "$tmp/err")"
@@ -219,6 +227,27 @@ EOF
   "$(column "$tmp/dr/summary.csv" friction.tau_s | tail -n 3)" ] ||
     bad "the grid points got different random samples"
 [ "$(column "$tmp/dr/summary.csv" status | sort -u)" = 0 ] || bad "randomised sweep: a run failed"
+
+# --- what a controller reports appears in the summary ------------------------
+# A furuta-sim that also reports an outcome line with --stats and a
+# 'catch' event (as a swing-up supervisor does): new columns, no change here.
+cat >"$tmp/fake-sim" <<EOF
+#!/usr/bin/env bash
+status=0
+"$exe" "\$@" || status=\$?
+ev=
+while [ \$# -gt 0 ]; do [ "\$1" = --events ] && ev=\$2; shift; done
+[ -z "\$ev" ] || printf '0.5,0,0,catch\\n' >>"\$ev"
+echo 'balanced_at_end = 1' >&2
+exit \$status
+EOF
+chmod +x "$tmp/fake-sim"
+FURUTA_SIM=$tmp/fake-sim "$sweep" "$scenario" --grid initial.theta=1,1.2 -o "$tmp/outcome" \
+    -- --set solver.t_end=0.05 2>"$tmp/err" || bad "the outcome sweep failed: $(cat "$tmp/err")"
+[ "$(column "$tmp/outcome/summary.csv" balanced_at_end | paste -sd' ' -)" = "1 1" ] ||
+    bad "a new --stats line is not a summary column: $(head -n 1 "$tmp/outcome/summary.csv")"
+[ "$(column "$tmp/outcome/summary.csv" events_catch | paste -sd' ' -)" = "1 1" ] ||
+    bad "a new event cause is not a summary column: $(head -n 1 "$tmp/outcome/summary.csv")"
 
 # --- a progress display on a terminal ---------------------------------------
 if command -v script >/dev/null 2>&1; then
