@@ -9,8 +9,8 @@
 #    with their curves (not empty panels), and no mode panel;
 #  - events are lines across every time panel, one per event, in the
 #    key by cause with their number;
-#  - no mode panel for a smooth model (viscous: a constant mode), one for
-#    stiction; --wrap-theta draws theta in [-pi, pi] with breaks at wraps;
+#  - no mode panel for a smooth model (viscous: a constant mode; none: the
+#    sign of phidot, with and without its events), one for stiction; --wrap-theta draws theta in [-pi, pi] with breaks at wraps;
 #  - .npy input draws what the same run's CSV draws; several runs are
 #    overlaid with their labels; --overlay adds measured points;
 #  - 60,001 rows: drawn decimated (fewer points), every curve's extremes
@@ -130,6 +130,13 @@ grep -q "panel 'friction mode (0: stuck)': mode" "$tmp/err" || bad "stiction: no
 "$plot" "$tmp/visc.csv" -o "$tmp/visc.png" 2>"$tmp/err" || bad "viscous: $(cat "$tmp/err")"
 grep -q "panel 'friction mode" "$tmp/err" && bad "viscous: a mode panel for a smooth model"
 grep -q 'no mode panel' "$tmp/err" || bad "viscous: no note about the mode: $(cat "$tmp/err")"
+# friction model none: the mode (the sign of phidot) changes, and is still no friction mode
+"$exe" --events "$tmp/swev.csv" "$src/scenarios/lund-swingup.ini" >"$tmp/sw.csv"
+for ev in '' "--events $tmp/swev.csv"; do
+    # shellcheck disable=SC2086  # $ev is two words or none
+    "$plot" "$tmp/sw.csv" $ev -o "$tmp/sw.png" 2>"$tmp/err" || bad "model none: $(cat "$tmp/err")"
+    grep -q "panel 'friction" "$tmp/err" && bad "model none ${ev:+(with --events)}: a mode panel"
+done
 
 # --- wrapped theta --------------------------------------------------------------
 "$exe" --set output.columns=t,theta "$src/scenarios/lund-release.ini" >"$tmp/th.csv"
@@ -162,11 +169,10 @@ done
 # --- 60,001 rows: decimated for drawing, the extremes kept ----------------------
 "$exe" --set output.dt=0.00016666666666666666 -o "$tmp/long.csv" "$src/scenarios/lund-release.ini"
 [ "$(wc -l <"$tmp/long.csv")" -eq 60002 ] || bad "the long run has not 60,001 rows"
-start=$(date +%s.%N)
-FURUTA_PLOT_KEEP=$tmp/long "$plot" "$tmp/long.csv" -o "$tmp/long.png" 2>"$tmp/err" ||
-    bad "tools/plot on 60,001 rows failed: $(cat "$tmp/err")"
-end=$(date +%s.%N)
-say "note: tools/plot drew 60,001 rows in $(echo "$end - $start" | bc 2>/dev/null || echo "?") s (wall clock; not asserted)"
+TIMEFORMAT='%R s wall clock, %U s user, %S s sys'
+{ time FURUTA_PLOT_KEEP=$tmp/long "$plot" "$tmp/long.csv" -o "$tmp/long.png" 2>"$tmp/err" ||
+    bad "tools/plot on 60,001 rows failed: $(cat "$tmp/err")"; } 2>"$tmp/time"
+say "note: tools/plot drew 60,001 rows in $(cat "$tmp/time") (not asserted)"
 png_ok "$tmp/long.png" 1500 1000 || bad "60,001 rows: not a valid PNG"
 /usr/bin/python3 - "$tmp/long.dat" "$tmp/long.csv" <<'EOF' || bad "60,001 rows: the decimation lost an extreme or did not decimate"
 import sys

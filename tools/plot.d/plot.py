@@ -163,6 +163,33 @@ def read_events(path):
     return out
 
 
+ARM_CAUSES = {'stick', 'breakaway', 'reversal', 'band_enter', 'band_exit', 'band_push',
+              'band_hold', 'slide', 'slide_end'}
+RATE = {'mode': 'phidot', 'mode_theta': 'thetadot'}
+
+
+def hybrid(run, col, evs):
+    """Whether the mode column COL is a friction mode worth a panel, not
+    a smooth model's (none, viscous), whose mode is only the sign of the
+    rate. With the events: a hybrid joint has friction events (the mode
+    switches at them). Without: the mode changes after the first row, and
+    it is not the sign of the rate on every row with no stuck row (a
+    Coulomb joint that never sticks also looks smooth this way: its
+    reversals are in its events)."""
+    m = run[col]
+    if len(m) < 3 or np.ptp(m[1:]) == 0:
+        return False
+    if evs is not None:
+        causes = ARM_CAUSES if col == 'mode' else {c + '_theta' for c in
+                                                   ('stick', 'breakaway', 'reversal')}
+        return any(c in causes for _, c in evs)
+    rate = RATE[col]
+    if rate in run:
+        if np.all(m == np.sign(run[rate])) and not np.any(m[1:] == 0):
+            return False
+    return True
+
+
 # --- decimation, for drawing only ---------------------------------------------
 
 def decimate(t, y, t0, t1, buckets):
@@ -303,9 +330,7 @@ def main(argv):
     if other:
         panels.append(('other columns', [(c, c) for c in other]))
     modes = [c for c in MODES if c in main_run]
-    # a mode constant after the first row is no friction mode: a smooth model
-    # (none, viscous: the sign of phidot, which starts at 0 from rest)
-    varying = [c for c in modes if len(main_run[c]) > 2 and np.ptp(main_run[c][1:]) > 0]
+    varying = [c for c in modes if hybrid(main_run, c, evs if events is not None else None)]
     if varying:
         panels.append(('friction mode (0: stuck)', [(c, c) for c in varying]))
     missing = [c for c in ('phi', 'theta', 'phidot', 'thetadot', 'tau_u', 'tau_f', 'mode')
@@ -313,8 +338,8 @@ def main(argv):
     if missing:
         say(f'note: {runs[0]} has no column {" ".join(missing)}: those curves are left out')
     if modes and not varying:
-        say('note: the friction mode never changes (a smooth model): no mode panel, '
-            'no stuck shading')
+        say('note: the friction mode is only the sign of the rate (a smooth model, or no '
+            'friction event): no mode panel, no stuck shading')
     elif not modes:
         say("note: no 'mode' column: stuck intervals are not shaded")
     phase = 'theta' in main_run and 'thetadot' in main_run
