@@ -11,6 +11,7 @@
 #    key by cause with their number;
 #  - no mode panel for a smooth model (viscous: a constant mode; none: the
 #    sign of phidot, with and without its events), one for stiction; --wrap-theta draws theta in [-pi, pi] with breaks at wraps;
+#  - --start/--end draw a part of the time axis (its rows, its events);
 #  - .npy input draws what the same run's CSV draws; several runs are
 #    overlaid with their labels; --overlay adds measured points;
 #  - 60,001 rows: drawn decimated (fewer points), every curve's extremes
@@ -166,6 +167,21 @@ for t in 'theta (theta(0) = pi/2)' 'theta (theta(0) = 1.2)' 'energy (theta(0) = 
     grep -qF "$t" "$tmp/two.svg" || bad "two runs: no key '$t'"
 done
 
+# --- a part of the time axis ------------------------------------------------------
+FURUTA_PLOT_KEEP=$tmp/part "$plot" "$tmp/release.csv" --events "$tmp/events.csv" --start 0.5 --end 2 \
+    -o "$tmp/part.png" 2>"$tmp/err" || bad "--start/--end failed: $(cat "$tmp/err")"
+grep -q '^set xrange \[0.5:2.0\]' "$tmp/part.gp" || bad "--start 0.5 --end 2: not the time axis drawn"
+want=$(awk -F, 'NR > 1 && $1 >= 0.5 && $1 <= 2' "$tmp/events.csv" | wc -l)
+[ "$(grep -c '^set arrow from first' "$tmp/part.gp")" -eq "$want" ] ||
+    bad "--start 0.5 --end 2: not the $want event lines inside"
+# the rows inside and one either side (the lines reach the edges): 0.49 .. 2.01
+/usr/bin/python3 -c '
+import sys
+b = open(sys.argv[1]).read().split("\n\n\n")[0]
+t = [float(l.split()[0]) for l in b.split("\n") if l.strip()]
+assert abs(t[0] - 0.49) < 1e-9 and abs(t[-1] - 2.01) < 1e-9 and len(t) == 153, (t[0], t[-1], len(t))
+' "$tmp/part.dat" || bad "--start 0.5 --end 2: not the rows 0.49 to 2.01"
+
 # --- 60,001 rows: decimated for drawing, the extremes kept ----------------------
 "$exe" --set output.dt=0.00016666666666666666 -o "$tmp/long.csv" "$src/scenarios/lund-release.ini"
 [ "$(wc -l <"$tmp/long.csv")" -eq 60002 ] || bad "the long run has not 60,001 rows"
@@ -213,6 +229,9 @@ printf 't,theta\n0,1\n0.1\n' >"$tmp/short.csv"
 expect_bad "short.csv:3: 1 fields, the header has 2" "$tmp/short.csv"
 printf 'not numpy' >"$tmp/bad.npy"
 expect_bad "bad.npy: not a readable .npy file" "$tmp/bad.npy"
+expect_bad "give a time in seconds" "$tmp/release.csv" --start x
+expect_bad "no rows between --start and --end" "$tmp/release.csv" --start 20
+expect_bad "is not before --end" "$tmp/release.csv" --start 2 --end 1
 expect_bad 'not t,from_mode,to_mode,cause' "$tmp/release.csv" --events "$tmp/release.csv"
 expect_bad 'no such readable file' "$tmp/release.csv" --events "$tmp/none.csv"
 status=0

@@ -21,7 +21,7 @@ import numpy as np
 USAGE = """\
 Usage: tools/plot RUN [RUN...] [-o PLOT.png|PLOT.svg] [--events EVENTS.csv]
                   [--overlay MEASURED]... [--label NAME]... [--wrap-theta]
-                  [--title TITLE] [--size W,H] [--small]
+                  [--start T] [--end T] [--title TITLE] [--size W,H] [--small]
 
 Plots furuta-sim trajectories (CSV or .npy) with gnuplot: against time the
 angles, rates, torques, energy, p_phi, work and power columns present, and
@@ -39,6 +39,7 @@ beside the first RUN.
   --label NAME     the name of each RUN in the key, in order (default:
                    the file names)
   --wrap-theta     draw theta wrapped into (-pi, pi] (0 upright)
+  --start T, --end T   draw only this part of the time axis [s]
   --title TITLE    the plot's title (default: the first RUN's name)
   --size W,H       the plot's size in pixels (default 1500,1000)
   --small          a small PNG (libgd, not anti-aliased: a fifth of the
@@ -246,7 +247,7 @@ def q(s):
 
 def main(argv):
     runs, labels, overlays = [], [], []
-    out = events = title = None
+    out = events = title = start = end = None
     size = '1500,1000'
     small = wrap_theta = False
     i = 0
@@ -259,7 +260,8 @@ def main(argv):
             small = True
         elif a == '--wrap-theta':
             wrap_theta = True
-        elif a in ('-o', '--events', '--overlay', '--title', '--size', '--label'):
+        elif a in ('-o', '--events', '--overlay', '--title', '--size', '--label', '--start',
+                   '--end'):
             if i + 1 >= len(argv):
                 raise BadInput(f"option '{a}' needs an argument")
             v = argv[i + 1]
@@ -274,6 +276,17 @@ def main(argv):
                 title = v
             elif a == '--size':
                 size = v
+            elif a in ('--start', '--end'):
+                try:
+                    x = float(v)
+                except ValueError:
+                    x = float('nan')
+                if not math.isfinite(x):
+                    raise BadInput(f'{a} {v}: give a time in seconds')
+                if a == '--start':
+                    start = x
+                else:
+                    end = x
             else:
                 labels.append(v)
         elif a.startswith('-') and a != '-':
@@ -310,6 +323,24 @@ def main(argv):
     evs = read_events(events) if events is not None else []
     if events is not None and not evs:
         say(f'note: {events} lists no events')
+    if start is not None or end is not None:
+        lo = start if start is not None else -math.inf
+        hi = end if end is not None else math.inf
+        if not lo < hi:
+            raise BadInput(f'--start {start:g} is not before --end {end:g}')
+        for cols in data + meas:
+            t = cols['t']
+            # the rows inside, and one either side so the lines reach the edges
+            inside = np.flatnonzero((t >= lo) & (t <= hi))
+            if len(inside):
+                keep = np.arange(max(inside[0] - 1, 0), min(inside[-1] + 2, len(t)))
+            else:
+                keep = inside
+            for k in list(cols):
+                cols[k] = cols[k][keep]
+        if len(data[0]['t']) == 0:
+            raise BadInput(f'{runs[0]}: no rows between --start and --end')
+        evs = [e for e in evs if lo <= e[0] <= hi]
     main_run = data[0]
     if wrap_theta:
         for cols in data + meas:
@@ -350,8 +381,12 @@ def main(argv):
     for ylabel, cols in panels:
         say(f"panel '{ylabel}': " + ', '.join(c[0] for c in cols))
 
-    t0 = min(float(np.min(c['t'])) for c in data)
-    t1 = max(float(np.max(c['t'])) for c in data)
+    t0 = min(float(np.min(c['t'])) for c in data if len(c['t']))
+    t1 = max(float(np.max(c['t'])) for c in data if len(c['t']))
+    if start is not None:
+        t0 = start
+    if end is not None:
+        t1 = end
     if t1 <= t0:
         t1 = t0 + 1
     left, right = 0.07, 0.60
