@@ -7,8 +7,10 @@
 furuta_headers = files(
   'analysis.h',
   'control.h',
+  'controller.h',
   'csv.h',
   'error.h',
+  'extctl.h',
   'friction.h',
   'furuta.h',
   'ident.h',
