@@ -17,14 +17,14 @@ stick-slip friction
 
 *furuta-sim* [_OPTIONS_] _SCENARIO_
 
-*furuta-sim describe* [*--set* _SECTION.KEY_=_VALUE_]... _SCENARIO_
+*furuta-sim describe* [*--set* _SECTION.KEY_=_VALUE_]... [*--unset* _SECTION.KEY_]... _SCENARIO_
 
 *furuta-sim equilibria* [*--phidot* _W_] [*--format* csv|ini] [*--set* ...] _SCENARIO_
 
 *furuta-sim linearize* [*--about* upright|hanging] [*--format* ini|csv] [*--set* ...] _SCENARIO_
 
 *furuta-sim gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_
-*--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+*--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--format* ini] [*--set* ...] _SCENARIO_
 
 *furuta-sim identify* [_OPTIONS_] _DATA_...
 
@@ -54,6 +54,16 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	Override or add a scenario key, e.g. *--set friction.tau_s=0.02*.
 	Repeatable; the last one wins. Validated exactly like the file; errors
 	name the *--set*. Also accepted by every subcommand.
+
+*--unset* _SECTION.KEY_
+	Remove a scenario key, as if the file had not given it: its default
+	applies, or none (a required key is then missing). Overrides apply in
+	the order given, mixed with *--set*. For example, a scenario with a
+	viscous arm runs without friction with *--set friction.model=none*
+	*--unset friction.tau_v* (*--set* alone is refused: model none uses no
+	*tau_v*). Repeatable; section and key are
+	checked as for *--set*, errors name the *--unset*. Accepted wherever
+	*--set* is; in *tools/sweep* after its *--*.
 
 *-o* _FILE_
 	Write the trajectory to _FILE_ instead of standard output (*-o -* is
@@ -88,6 +98,12 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 	CPU seconds of the run alone *cpu_run_s* (without starting the process
 	and loading the scenario) and per right-hand-side evaluation
 	*cpu_per_rhs_us* (microseconds), and the peak memory *peak_rss_kib*.
+	With *[input] type = swingup* also its outcome, after *t_reached*:
+	*catches* and *releases* (the *catch* and *release* events),
+	*first_catch* (the time of the first catch, or *none*: never caught),
+	*time_balanced* (seconds spent caught, up to *t_reached*) and
+	*balanced_at_end* (*yes* when the balancing law is in charge at
+	*t_reached*, else *no*), for a sweep to summarise.
 
 *--max-rows* _N_
 	Refuse (exit status 2, before writing anything) a run that would write
@@ -100,7 +116,7 @@ quietly: the simulator is ended by SIGPIPE, as the shell expects.
 *--version*
 	Print the version and the SUNDIALS version it was built with.
 
-Every option but *--set* may be given once. An option of another command
+Every option but *--set* and *--unset* may be given once. An option of another command
 is refused with "does not go with", an unknown one with "unknown option";
 numbers are plain decimals as in scenario files (*0x10*, *nan*, *1e400*
 and empty values are errors). Messages quote the user's text with its
@@ -111,7 +127,7 @@ control characters written as \\xNN.
 Without a command, *furuta-sim* simulates. The first argument may instead
 name one of these commands; each has its own *--help*.
 
-*describe* [*--set* ...] _SCENARIO_
+*describe* [*--set* ...] [*--unset* ...] _SCENARIO_
 	Print the fully resolved scenario: every key with its value (defaults
 	filled in, numbers with 17 significant digits, a table's path made
 	absolute) and, for a physical or rigid-body parameter set, the derived
@@ -139,7 +155,7 @@ name one of these commands; each has its own *--help*.
 	sections *[linearization]*, *[closed_form]*, *[jacobian]* and
 	*[check]*; CSV has the columns *source,quantity,row,col,value*.
 
-*gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_ *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--set* ...] _SCENARIO_
+*gains* *--about* upright|hanging *--omega1* _W1_ *--zeta1* _Z1_ *--omega2* _W2_ *--zeta2* _Z2_ [*--period* _H_] [*--format* ini] [*--set* ...] _SCENARIO_
 	State-feedback gains L of eq. (40) (upright) or (41) (hanging) that
 	place the closed-loop poles at the roots of (s^2 + 2 _Z1_ _W1_ s +
 	_W1_^2)(s^2 + 2 _Z2_ _W2_ s + _W2_^2), with _W_ > 0 and _Z_ >= 0,
@@ -148,7 +164,17 @@ name one of these commands; each has its own *--help*.
 	discrete design (poles z = e^(s _H_)) and *period* = _H_. Checks follow
 	as *# name = value* comment lines: the gains by numerical pole
 	placement, the closed-loop eigenvalues next to the requested poles, and
-	each discrete gain's relative difference.
+	each discrete gain's relative difference. *--format ini* prints the
+	*[input]* section alone, to paste in place of a scenario's *[input]*.
+	The section keeps the scenario's *[input]* *limit*, when it has one.
+
+	With a *[motor]* the gains are in volts, as the scenario's controller
+	applies them: L = (R_m/k_t) L_tau - (0, k_m, 0, 0), where L_tau
+	(*# continuous.gains*) is the torque design, so that u = -L (x - x0)
+	gives the torque -L_tau (x - x0) with the back-EMF compensated (the
+	motor's values follow as comments). *--period* is then refused: a
+	voltage held between samples cannot compensate a back-EMF that changes
+	with phidot.
 
 *identify* [_OPTIONS_] _DATA_...
 	Fit alpha, beta, gamma, delta (eq. 17), tau_c and tau_v (Coulomb +
@@ -383,10 +409,14 @@ per switch, with the mode codes of *COLUMNS*. The causes:
 *catch*
 	The swing-up hands over to the balancing law.
 
+*release*
+	The pendulum left *release_angle* while balancing: back to the
+	swing-up.
+
 Several switches can happen at one instant (a controller's saturation
 corner where the arm breaks away or sticks): all are handled and reported,
 the friction mode's first, then the controller's (saturation corners, then
-the angle wrap or the catch), each with its own line at the same *t*.
+the angle wrap, the catch or the release), each with its own line at the same *t*.
 
 A run stops (exit status 3, "chattering") once 100 mode switches in a row
 each follow the previous one within 1e-9 \* max(1, |t|) seconds (Zeno

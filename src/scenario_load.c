@@ -11,7 +11,9 @@
  * apply the rules that involve several keys (exactly one parameter set, keys
  * a friction model or input type does not use, tau_s >= tau_c, required
  * keys) and the defaults taken from another key. Errors name the place a
- * value came from: "FILE:LINE: " or "--set SECTION.KEY=VALUE: ".
+ * value came from: "FILE:LINE: ", "--set SECTION.KEY=VALUE: " or
+ * "--unset SECTION.KEY: " (an override without '=', which removes the key:
+ * as if the file had not given it).
  *
  * The loader stores what the file says and checks limits cheaply; what
  * only a run needs is computed when one starts (fu_sim_run): the gains
@@ -26,6 +28,7 @@
 #include "scenario_keys.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,9 +88,10 @@ static int fail(loader *ld, const where *w, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     char q[FU_INI_QUOTE_MAX];
-    if (w->set != NULL)
-        return fu_error_set(ld->err, "--set %s: %s", fu_ini_quote(w->set, q),
-                            msg);
+    if (w->set != NULL)   /* an override without '=' is an --unset */
+        return fu_error_set(ld->err, "--%s %s: %s",
+                            strchr(w->set, '=') ? "set" : "unset",
+                            fu_ini_quote(w->set, q), msg);
     return fu_error_at(ld->err, ld->name, w->line, "%s", msg);
 }
 
@@ -472,6 +476,22 @@ static int store_controller_key(loader *ld, const char *name,
     return 0;
 }
 
+/* The key `name` of section sec, or -1 with the error naming the known
+ * ones. */
+static int find_key(loader *ld, section sec, const char *name,
+                    const where *w)
+{
+    const int k = fu_sc_find_key(sec, name);
+    if (k < 0) {
+        char known[256];
+        fu_sc_list_section_keys(sec, known, sizeof known);
+        char q[FU_INI_QUOTE_MAX];
+        fail(ld, w, "[%s] unknown key '%s' (known: %s)",
+             fu_sc_section_names[sec], fu_ini_quote(name, q), known);
+    }
+    return k;
+}
+
 /* The one way a value enters: from the file (w->set == NULL), where a
  * second occurrence is an error, or from --set, which replaces. */
 static int store_value(loader *ld, section sec, const char *name,
@@ -479,14 +499,9 @@ static int store_value(loader *ld, section sec, const char *name,
 {
     if (sec == SEC_CONTROLLER)
         return store_controller_key(ld, name, text, w);
-    const int k = fu_sc_find_key(sec, name);
-    if (k < 0) {
-        char known[256];
-        fu_sc_list_section_keys(sec, known, sizeof known);
-        char q[FU_INI_QUOTE_MAX];
-        return fail(ld, w, "[%s] unknown key '%s' (known: %s)",
-                    fu_sc_section_names[sec], fu_ini_quote(name, q), known);
-    }
+    const int k = find_key(ld, sec, name, w);
+    if (k < 0)
+        return -1;
     if (is_given(ld, (key_id)k) && w->set == NULL)
         return fail(ld, w, "[%s] duplicate key %s (first given on line %d)",
                     fu_sc_section_names[sec], name, ld->given[k].line);
@@ -526,8 +541,48 @@ static int on_line(void *user, const char *sec, const char *key,
     return 0;
 }
 
+/* --unset of a [controller] key: gone from the keys the controller gets
+ * (nothing to do when no one gave it). */
+static int unset_controller_key(loader *ld, const char *name, const where *w)
+{
+    char q[FU_INI_QUOTE_MAX];
+    if (!controller_name_ok(name))
+        return fail(ld, w, "[controller] key '%s': a controller key is a "
+                    "name of letters, digits and '_', not starting with a "
+                    "digit", fu_ini_quote(name, q));
+    for (int i = 0; i < ld->nc; i++) {
+        if (strcmp(ld->ckeys[i], name) != 0)
+            continue;
+        free(ld->ckeys[i]);
+        free(ld->cvals[i]);
+        for (int j = i + 1; j < ld->nc; j++) {
+            ld->ckeys[j - 1] = ld->ckeys[j];
+            ld->cvals[j - 1] = ld->cvals[j];
+            ld->cwhere[j - 1] = ld->cwhere[j];
+        }
+        ld->nc--;
+        break;
+    }
+    return 0;
+}
+
+/* --unset: key k as if the file had not given it (its default back, or
+ * nothing). */
+static int unset_value(loader *ld, key_id k)
+{
+    if (fu_sc_keys[k].kind == KIND_PATH)
+        free(ld->val[k].text);
+    memset(&ld->val[k], 0, sizeof ld->val[k]);
+    memset(&ld->given[k], 0, sizeof ld->given[k]);
+    if (fu_sc_keys[k].dflt != NULL
+        && parse_value(ld, k, fu_sc_keys[k].dflt) != NULL)
+        return fu_error_code_set(ld->err, FU_ERR_NOMEM, "out of memory");
+    return 0;
+}
+
 /* One --set SECTION.KEY=VALUE (blanks around the parts are trimmed; the
- * value is taken literally, with no comment stripping). */
+ * value is taken literally, with no comment stripping), or without '=' an
+ * --unset SECTION.KEY. */
 static int apply_set(loader *ld, const char *arg)
 {
     const where w = { ++ld->seq, 0, arg };
@@ -541,27 +596,31 @@ static int apply_set(loader *ld, const char *arg)
     strcpy(copy, arg);
 
     char *eq = strchr(copy, '=');
-    if (eq == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '=')");
-        goto cleanup;
-    }
-    *eq = '\0';
+    if (eq != NULL)
+        *eq = '\0';
     char *dot = strchr(copy, '.');
     if (dot == NULL) {
-        fail(ld, &w, "expected SECTION.KEY=VALUE (no '.' between section "
-             "and key)");
+        fail(ld, &w, eq ? "expected SECTION.KEY=VALUE (no '.' between "
+             "section and key)" : "expected SECTION.KEY (no '.' between "
+             "section and key)");
         goto cleanup;
     }
     *dot = '\0';
     const char *sec_name = fu_ini_trim(copy);
     const char *key = fu_ini_trim(dot + 1);
-    const char *text = fu_ini_trim(eq + 1);
     section sec;
     if (fu_sc_find_section(sec_name, &sec) != 0) {
         unknown_section(ld, sec_name, &w);
         goto cleanup;
     }
-    rc = store_value(ld, sec, key, text, &w);
+    if (eq != NULL) {
+        rc = store_value(ld, sec, key, fu_ini_trim(eq + 1), &w);
+    } else if (sec == SEC_CONTROLLER) {
+        rc = unset_controller_key(ld, key, &w);
+    } else {
+        const int k = find_key(ld, sec, key, &w);
+        rc = k < 0 ? -1 : unset_value(ld, (key_id)k);
+    }
 
 cleanup:
     free(copy);
@@ -1131,7 +1190,38 @@ static int finish_control(loader *ld, fu_scenario *sc)
     c->limit = real_of(ld, KEY_LIMIT);
     c->gain = real_of(ld, KEY_GAIN);
     c->catch_angle = real_of(ld, KEY_CATCH_ANGLE);
+    /* hysteresis: released further out than caught */
+    c->release_angle = real_or(ld, KEY_RELEASE_ANGLE,
+                               fmin(2.0 * c->catch_angle,
+                                    0.5 * (c->catch_angle + FU_PI)));
+    if (type == FU_INPUT_SWINGUP && !(c->release_angle > c->catch_angle)) {
+        char r[32], a[32];
+        const key_id later = ld->given[KEY_RELEASE_ANGLE].seq
+                             > ld->given[KEY_CATCH_ANGLE].seq
+                             ? KEY_RELEASE_ANGLE : KEY_CATCH_ANGLE;
+        return fail(ld, &ld->given[later], "[input] release_angle = %s must "
+                    "exceed catch_angle = %s (the hand-over back to swing-up "
+                    "lies beyond the catch)", real_text(c->release_angle, r),
+                    real_text(c->catch_angle, a));
+    }
+    static const key_id pulse_keys[] = {
+        KEY_PULSE_TIME, KEY_PULSE_WIDTH, KEY_PULSE_VALUE,
+    };
+    const int pulse = given_at_end(ld, pulse_keys, N_ELEMS(pulse_keys), 1);
+    char missing[128];
+    if (pulse >= 0 && list_missing(ld, pulse_keys, N_ELEMS(pulse_keys),
+                                   missing, sizeof missing) > 0)
+        return fail(ld, &ld->given[pulse], "[input] a pulse needs "
+                    "pulse_time, pulse_width and pulse_value: missing %s",
+                    missing);
+    c->pulse_time = real_of(ld, KEY_PULSE_TIME);
+    c->pulse_width = real_of(ld, KEY_PULSE_WIDTH);
+    c->pulse_value = real_of(ld, KEY_PULSE_VALUE);
     c->b_theta = sc->b_theta;
+    c->pend_tau_c = sc->frp.model == FU_FRICTION_COULOMB
+                    || sc->frp.model == FU_FRICTION_STICTION ? sc->frp.tau_c : 0.0;
+    c->arm_tau_v = sc->fr.tau_v;
+    c->arm_tau_c = sc->fr.model >= FU_FRICTION_COULOMB ? sc->fr.tau_c : 0.0;
     if (type == FU_INPUT_FEEDBACK) {
         c->delay = real_of(ld, KEY_DELAY);
         c->resolution = real_of(ld, KEY_RESOLUTION);
