@@ -132,7 +132,12 @@ grep -q "panel 'friction mode (0: stuck)': mode" "$tmp/err" || bad "stiction: no
 grep -q "panel 'friction mode" "$tmp/err" && bad "viscous: a mode panel for a smooth model"
 grep -q 'no mode panel' "$tmp/err" || bad "viscous: no note about the mode: $(cat "$tmp/err")"
 # friction model none: the mode (the sign of phidot) changes, and is still no friction mode
-"$exe" --events "$tmp/swev.csv" "$src/scenarios/lund-swingup.ini" >"$tmp/sw.csv"
+"$exe" --events "$tmp/swev.csv" "$src/scenarios/qube-servo2.ini" >"$tmp/sw.csv"
+"$exe" describe "$src/scenarios/qube-servo2.ini" | sed -n '/^\[friction\]/,/^$/p' |
+    grep -qx 'model = none' || bad "qube-servo2.ini has friction now: pick another scenario with model none"
+[ "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "mode") c = i; next }
+              NR > 2 { print $c }' "$tmp/sw.csv" | sort -u | wc -l)" -gt 1 ] ||
+    bad "qube-servo2.ini: the mode no longer changes: pick another scenario"
 for ev in '' "--events $tmp/swev.csv"; do
     # shellcheck disable=SC2086  # $ev is two words or none
     "$plot" "$tmp/sw.csv" $ev -o "$tmp/sw.png" 2>"$tmp/err" || bad "model none: $(cat "$tmp/err")"
