@@ -27,6 +27,7 @@ lib_sources = files(
   'scenario_keys.c',
   'scenario_load.c',
   'scenario_text.c',
+  'session.c',
   'sim.c',
   'table.c',
   'version.c',

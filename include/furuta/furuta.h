@@ -4,6 +4,7 @@
  * gives its functions' contracts:
  *   scenario.h  load a scenario (file, stream, text; --set overrides)
  *   sim.h       run it whole, rows and events to callbacks
+ *   session.h   step it from a control loop (the step API)
  *   output.h    write a run's rows as the command line does (CSV, .npy)
  *   error.h     the error record every fallible function fills
  *   version.h   the version compiled against, and the library's
@@ -42,6 +43,7 @@ extern "C" {
 #include "furuta/replay.h"
 #include "furuta/sample.h"
 #include "furuta/scenario.h"
+#include "furuta/session.h"
 #include "furuta/sim.h"
 #include "furuta/version.h"
 
