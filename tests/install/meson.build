@@ -1,7 +1,8 @@
 # Suite 'install': `meson install` into a DESTDIR, then the installed
 # binary on an installed scenario, `man -l` on the installed page and the
 # bash completion (install.sh), and a program built against the installed
-# libfuruta (library.sh). Suite 'tools': tools/plot, tools/sweep, tools/bench
+# libfuruta (library.sh). Suite 'tools': tools/plot, tools/sweep,
+# tools/animate, tools/bench
 # (that it runs, not how fast) on the built binary, and tools/mutants
 # (mutants.sh: generation and a run on a fixture). The scripts install
 # what they lack (man-db, gnuplot-nox, parallel, GNU time) through
@@ -38,11 +39,12 @@ test('plot', bash,
   suite : 'tools',
   timeout : 300)
 
+# about 15 sweeps, each starting GNU parallel: minutes on a loaded machine
 test('sweep', bash,
   args : [files('sweep.sh'), meson.project_source_root(), furuta_exe],
   env : tools_env,
   suite : 'tools',
-  timeout : 300)
+  timeout : 600)
 
 test('bench', bash,
   args : [files('bench.sh'), meson.project_source_root(), furuta_exe],
@@ -55,6 +57,14 @@ test('bench', bash,
 # project (tests/install/mutants-fixture), not the mutation run itself.
 test('mutants', bash,
   args : [files('mutants.sh'), meson.project_source_root()],
+  env : tools_env,
+  suite : 'tools',
+  timeout : 300)
+
+# tools/animate: the GIF parsed (frames, delay, size), the geometry against
+# phi and theta, the scenario's lengths, bad input.
+test('animate', bash,
+  args : [files('animate.sh'), meson.project_source_root(), furuta_exe],
   env : tools_env,
   suite : 'tools',
   timeout : 300)
