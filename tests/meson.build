@@ -3,6 +3,22 @@
 # regression (stored references, via the binary), cli (the binary's options),
 # fuzz (-Dfuzz=true: the fuzz harnesses' regression corpus, tests/fuzz).
 test_inc = include_directories('.')
+# A sanitized libfuruta.so loaded by an uninstrumented python: the
+# sanitizers' runtimes must be loaded first (LD_PRELOAD), and python's own
+# allocations are not ours to judge. Tests and tools that start python on
+# the library take it from FURUTA_PY_PRELOAD.
+sanitizer_preload = ''
+if get_option('b_sanitize') != 'none'
+  preload = []
+  foreach rt : [['address', 'libasan.so'], ['undefined', 'libubsan.so']]
+    if get_option('b_sanitize').contains(rt[0])
+      preload += run_command(cc.cmd_array() + ['-print-file-name=' + rt[1]],
+                             check : true).stdout().strip()
+    endif
+  endforeach
+  sanitizer_preload = ' '.join(preload)
+endif
+
 subdir('unit')
 subdir('session')  # the step API (furuta/session.h)
 subdir('python')   # its Python binding (tools/python)

@@ -355,6 +355,8 @@ if [ ! -x /usr/bin/python3 ] || ! /usr/bin/python3 -c 'import numpy' 2>/dev/null
     say "note: /usr/bin/python3 with numpy missing: the installed binding not run"
 elif [ -f "$pydir/furuta.py" ] && [ -s "$tmp/hold/session.out" ]; then
     (cd "$tmp" && env -u FURUTA_LIB -u FURUTA_BUILD PYTHONPATH="$pydir" \
+        ${FURUTA_PY_PRELOAD:+LD_PRELOAD="$FURUTA_PY_PRELOAD"} \
+        ${FURUTA_PY_PRELOAD:+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1} \
         /usr/bin/python3 - "$lib/libfuruta.so.0" "$share/sine-stickslip.ini" \
         "$h" "$tmp/hold/session.out" "${us[@]:0:50}") >"$tmp/py.out" 2>&1 <<'PY' ||
 import os, sys

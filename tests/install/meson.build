@@ -11,7 +11,8 @@
 bash = find_program('bash')
 meson_prog = find_program('meson')
 tools_env = {'FURUTA_BUILD' : meson.project_build_root(),
-             'FURUTA_SIM' : furuta_exe.full_path()}
+             'FURUTA_SIM' : furuta_exe.full_path(),
+             'FURUTA_PY_PRELOAD' : sanitizer_preload}
 
 test('install', bash,
   args : [files('install.sh'), meson_prog.full_path(),

@@ -8,17 +8,8 @@ if py3_numpy.found()
   py_env.set('FURUTA_SIM', furuta_exe.full_path())
   # A sanitized library in an uninstrumented python: its runtime must be
   # loaded first, and python's own allocations are not ours to judge.
-  sanitize = get_option('b_sanitize')
-  if sanitize != 'none'
-    cc = meson.get_compiler('c')
-    preload = []
-    foreach rt : [['address', 'libasan.so'], ['undefined', 'libubsan.so']]
-      if sanitize.contains(rt[0])
-        preload += run_command(cc.cmd_array() + ['-print-file-name=' + rt[1]],
-                               check : true).stdout().strip()
-      endif
-    endforeach
-    py_env.set('LD_PRELOAD', ' '.join(preload))
+  if sanitizer_preload != ''
+    py_env.set('LD_PRELOAD', sanitizer_preload)
     py_env.set('ASAN_OPTIONS', 'detect_leaks=0:abort_on_error=1')
   endif
   test('python-binding', py3_numpy,
