@@ -106,7 +106,10 @@ hasf nosuch-line.err "$tmp/nosuch.ini:15: [input] plugin = nosuch.so: cannot ope
 refusedf notelf 2 'cannot load' "$psc"
 hasf notelf.err "$psc:15: [input] plugin = plugin.ini: cannot load: "
 refusedf noentry 2 'no function' --set "input.plugin=$mods/bad_plugin_noentry.so" "$psc"
-hasf noentry.err "[input] plugin = $mods/bad_plugin_noentry.so: no function furuta_controller() in it"
+# (the value is quoted shortened when long: a deep build path is)
+hasf noentry.err "[input] plugin = "
+hasf noentry.err "bad_plugin_noentr"
+hasf noentry.err ": no function furuta_controller() in it (a controller plugin defines it"
 refusedf nullentry 2 'returned NULL' --set "input.plugin=$mods/bad_plugin_nullentry.so" "$psc"
 hasf nullentry.err "furuta_controller() returned NULL"
 refusedf version 2 'version' --set "input.plugin=$mods/bad_plugin_version.so" "$psc"
